@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.19)
+
+project(hamilton
+  VERSION 0.1.0
+  DESCRIPTION "Header-only C++17 quaternions and 3D rotations on Eigen"
+  LANGUAGES CXX)
+
+include(GNUInstallDirs)
+
+# PROJECT_IS_TOP_LEVEL arrives in CMake 3.21; compute it for older versions.
+if(NOT DEFINED PROJECT_IS_TOP_LEVEL)
+  if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+    set(PROJECT_IS_TOP_LEVEL ON)
+  else()
+    set(PROJECT_IS_TOP_LEVEL OFF)
+  endif()
+endif()
+
+# A top-level build with no build type (and no CMAKE_BUILD_TYPE in the environment)
+# is an optimised one: the accuracy tests and examples are meant to run at speed.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HAMILTON_BUILD_TESTS "Build hamilton's tests" ${PROJECT_IS_TOP_LEVEL})
+option(HAMILTON_BUILD_EXAMPLES "Build hamilton's examples" ${PROJECT_IS_TOP_LEVEL})
+option(HAMILTON_BUILD_BENCHMARKS "Build hamilton's benchmarks (needs Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
+option(HAMILTON_WARNINGS_AS_ERRORS "Treat warnings as errors in hamilton's own targets" OFF)
+option(HAMILTON_INSTALL "Generate hamilton's install rules" ${PROJECT_IS_TOP_LEVEL})
+
+# Eigen 3.3 up to 5. No version is passed to find_package: Eigen 3.4's version file
+# (SameMajorVersion) rejects the range 3.3...5, and Eigen 5's rejects a plain 3.3.
+# The lower bound is checked here instead.
+find_package(Eigen3 REQUIRED NO_MODULE)
+if(Eigen3_VERSION VERSION_LESS 3.3)
+  message(FATAL_ERROR "hamilton needs Eigen 3.3 or newer; found ${Eigen3_VERSION}")
+endif()
+
+add_library(hamilton INTERFACE)
+add_library(hamilton::hamilton ALIAS hamilton)
+target_compile_features(hamilton INTERFACE cxx_std_17)
+target_include_directories(hamilton INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(hamilton INTERFACE Eigen3::Eigen)
+
+include(cmake/HamiltonWarnings.cmake)
+
+if(HAMILTON_INSTALL)
+  include(cmake/HamiltonInstall.cmake)
+endif()
+
+if(HAMILTON_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(HAMILTON_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+if(HAMILTON_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(benchmarks)
+  else()
+    message(STATUS "hamilton: Google Benchmark not found, benchmarks are not built")
+  endif()
+endif()

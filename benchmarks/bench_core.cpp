@@ -1,0 +1,158 @@
+// Microbenchmarks of the hot paths: product, rotating a vector, q → R, R → q and,
+// for the seed's two claims, 3×3 matrix composition and matrix rotation of a vector.
+// hamilton, Eigen and (when installed) GLM run the same loop on the same data.
+#include "libraries.hpp"
+
+namespace {
+
+template <typename Lib, typename T>
+struct Arrays {
+  std::vector<typename Lib::template Quat<T>> a, b;
+  std::vector<typename Lib::template Vec<T>> v;
+  std::vector<typename Lib::template Mat<T>> m, m2;
+  explicit Arrays(std::size_t n) {
+    const auto qa = bench::random_quaternions<T>(n, 1), qb = bench::random_quaternions<T>(n, 2);
+    const auto vv = bench::random_vectors<T>(n, 3);
+    for (std::size_t i = 0; i < n; ++i) {
+      a.push_back(Lib::quat(qa[i]));
+      b.push_back(Lib::quat(qb[i]));
+      v.push_back(Lib::vec(vv[i]));
+      m.push_back(Lib::to_matrix(a.back()));
+      m2.push_back(Lib::to_matrix(b.back()));
+    }
+  }
+};
+
+template <typename Lib, typename T>
+void product(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Arrays<Lib, T> d(n);
+  std::vector<typename Lib::template Quat<T>> out(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = Lib::mul(d.a[i], d.b[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+template <typename Lib, typename T>
+void rotate(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Arrays<Lib, T> d(n);
+  std::vector<typename Lib::template Vec<T>> out(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = Lib::rotate(d.a[i], d.v[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+template <typename Lib, typename T>
+void to_matrix(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Arrays<Lib, T> d(n);
+  std::vector<typename Lib::template Mat<T>> out(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = Lib::to_matrix(d.a[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+template <typename Lib, typename T>
+void from_matrix(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Arrays<Lib, T> d(n);
+  std::vector<typename Lib::template Quat<T>> out(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = Lib::from_matrix(d.m[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+// The seed: "quaternion multiplication requires fewer operations compared to
+// multiplication of two rotation matrices" — compare with `product`.
+template <typename Lib, typename T>
+void matrix_product(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Arrays<Lib, T> d(n);
+  std::vector<typename Lib::template Mat<T>> out(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = Lib::mat_mul(d.m[i], d.m2[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+// The seed: "quaternion-based rotation requires more operations when compared to
+// traditional rotation of vectors" — compare with `rotate`.
+template <typename Lib, typename T>
+void matrix_rotate(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Arrays<Lib, T> d(n);
+  std::vector<typename Lib::template Vec<T>> out(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = Lib::mat_rotate(d.m[i], d.v[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+// Latency: each product depends on the previous one.
+template <typename Lib, typename T>
+void product_latency(benchmark::State& state) {
+  const Arrays<Lib, T> d(64);
+  auto q = d.a[0];
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < 64; ++i) q = Lib::mul(q, d.b[i]);
+    benchmark::DoNotOptimize(q);
+  }
+  state.SetItemsProcessed(state.iterations() * 64);
+}
+
+// Latency: each rotation takes the previous result.
+template <typename Lib, typename T>
+void rotate_latency(benchmark::State& state) {
+  const Arrays<Lib, T> d(64);
+  auto v = d.v[0];
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < 64; ++i) v = Lib::rotate(d.a[i], v);
+    benchmark::DoNotOptimize(v);
+  }
+  state.SetItemsProcessed(state.iterations() * 64);
+}
+
+}  // namespace
+
+#define HAMILTON_BENCH_SIZED(fn, Lib, T) \
+  BENCHMARK_TEMPLATE(fn, Lib, T)->Name(#fn "/" #T "/" + std::string(Lib::name))->Apply(bench::sizes)
+#define HAMILTON_BENCH_LATENCY(fn, Lib, T) \
+  BENCHMARK_TEMPLATE(fn, Lib, T)->Name(#fn "/" #T "/" + std::string(Lib::name))
+
+#define HAMILTON_BENCH_ALL(Lib, T)                 \
+  HAMILTON_BENCH_SIZED(product, Lib, T);           \
+  HAMILTON_BENCH_SIZED(rotate, Lib, T);            \
+  HAMILTON_BENCH_SIZED(to_matrix, Lib, T);         \
+  HAMILTON_BENCH_SIZED(from_matrix, Lib, T);       \
+  HAMILTON_BENCH_SIZED(matrix_product, Lib, T);    \
+  HAMILTON_BENCH_SIZED(matrix_rotate, Lib, T);     \
+  HAMILTON_BENCH_LATENCY(product_latency, Lib, T); \
+  HAMILTON_BENCH_LATENCY(rotate_latency, Lib, T)
+
+HAMILTON_BENCH_ALL(bench::Hamilton, double);
+HAMILTON_BENCH_ALL(bench::EigenLib, double);
+HAMILTON_BENCH_ALL(bench::Hamilton, float);
+HAMILTON_BENCH_ALL(bench::EigenLib, float);
+#ifdef HAMILTON_BENCH_HAVE_GLM
+HAMILTON_BENCH_ALL(bench::Glm, double);
+HAMILTON_BENCH_ALL(bench::Glm, float);
+#endif
+
+BENCHMARK_MAIN();

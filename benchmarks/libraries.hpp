@@ -1,0 +1,132 @@
+// The libraries under comparison, behind one small interface each, so that every
+// benchmark runs the same loop over each library's own types on the same data.
+#pragma once
+
+#include <hamilton/hamilton.hpp>
+
+#include <Eigen/Geometry>
+
+#ifdef HAMILTON_BENCH_HAVE_GLM
+#define GLM_FORCE_INTRINSICS
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+#endif
+
+#include <benchmark/benchmark.h>
+
+#include <cstddef>
+#include <random>
+#include <vector>
+
+namespace bench {
+
+/// Haar-random unit quaternions (w, x, y, z), reproducible.
+template <typename T>
+std::vector<hamilton::Quaternion<T>> random_quaternions(std::size_t n, unsigned seed) {
+  std::mt19937_64 g(seed);
+  std::normal_distribution<double> d(0, 1);
+  std::vector<hamilton::Quaternion<T>> out(n);
+  for (auto& q : out) {
+    hamilton::Quaternion<double> p(d(g), d(g), d(g), d(g));
+    q = p.normalized().cast<T>();
+  }
+  return out;
+}
+
+template <typename T>
+std::vector<Eigen::Matrix<T, 3, 1>> random_vectors(std::size_t n, unsigned seed) {
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> d(-1, 1);
+  std::vector<Eigen::Matrix<T, 3, 1>> out(n);
+  for (auto& v : out) v = Eigen::Vector3d(d(g), d(g), d(g)).cast<T>();
+  return out;
+}
+
+struct Hamilton {
+  static constexpr const char* name = "hamilton";
+  template <typename T>
+  using Quat = hamilton::Quaternion<T>;
+  template <typename T>
+  using Vec = Eigen::Matrix<T, 3, 1>;
+  template <typename T>
+  using Mat = Eigen::Matrix<T, 3, 3>;
+  template <typename T>
+  static Quat<T> quat(const hamilton::Quaternion<T>& q) { return q; }
+  template <typename T>
+  static Vec<T> vec(const Eigen::Matrix<T, 3, 1>& v) { return v; }
+  template <typename T>
+  static Quat<T> mul(const Quat<T>& a, const Quat<T>& b) { return a * b; }
+  template <typename T>
+  static Vec<T> rotate(const Quat<T>& q, const Vec<T>& v) { return hamilton::rotate(q, v); }
+  template <typename T>
+  static Mat<T> to_matrix(const Quat<T>& q) { return hamilton::to_rotation_matrix(q); }
+  template <typename T>
+  static Quat<T> from_matrix(const Mat<T>& m) { return hamilton::from_rotation_matrix(m); }
+  template <typename T>
+  static Mat<T> mat_mul(const Mat<T>& a, const Mat<T>& b) { return a * b; }
+  template <typename T>
+  static Vec<T> mat_rotate(const Mat<T>& m, const Vec<T>& v) { return m * v; }
+};
+
+struct EigenLib {
+  static constexpr const char* name = "Eigen";
+  template <typename T>
+  using Quat = Eigen::Quaternion<T>;
+  template <typename T>
+  using Vec = Eigen::Matrix<T, 3, 1>;
+  template <typename T>
+  using Mat = Eigen::Matrix<T, 3, 3>;
+  template <typename T>
+  static Quat<T> quat(const hamilton::Quaternion<T>& q) { return Quat<T>(q.w(), q.x(), q.y(), q.z()); }
+  template <typename T>
+  static Vec<T> vec(const Eigen::Matrix<T, 3, 1>& v) { return v; }
+  template <typename T>
+  static Quat<T> mul(const Quat<T>& a, const Quat<T>& b) { return a * b; }
+  template <typename T>
+  static Vec<T> rotate(const Quat<T>& q, const Vec<T>& v) { return q * v; }
+  template <typename T>
+  static Mat<T> to_matrix(const Quat<T>& q) { return q.toRotationMatrix(); }
+  template <typename T>
+  static Quat<T> from_matrix(const Mat<T>& m) { return Quat<T>(m); }
+  template <typename T>
+  static Mat<T> mat_mul(const Mat<T>& a, const Mat<T>& b) { return a * b; }
+  template <typename T>
+  static Vec<T> mat_rotate(const Mat<T>& m, const Vec<T>& v) { return m * v; }
+  template <typename T>
+  static Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t) { return a.slerp(t, b); }
+};
+
+#ifdef HAMILTON_BENCH_HAVE_GLM
+struct Glm {
+  static constexpr const char* name = "GLM";
+  template <typename T>
+  using Quat = glm::qua<T, glm::defaultp>;
+  template <typename T>
+  using Vec = glm::vec<3, T, glm::defaultp>;
+  template <typename T>
+  using Mat = glm::mat<3, 3, T, glm::defaultp>;
+  template <typename T>
+  static Quat<T> quat(const hamilton::Quaternion<T>& q) { return Quat<T>(q.w(), q.x(), q.y(), q.z()); }
+  template <typename T>
+  static Vec<T> vec(const Eigen::Matrix<T, 3, 1>& v) { return Vec<T>(v(0), v(1), v(2)); }
+  template <typename T>
+  static Quat<T> mul(const Quat<T>& a, const Quat<T>& b) { return a * b; }
+  template <typename T>
+  static Vec<T> rotate(const Quat<T>& q, const Vec<T>& v) { return q * v; }
+  template <typename T>
+  static Mat<T> to_matrix(const Quat<T>& q) { return glm::mat3_cast(q); }
+  template <typename T>
+  static Quat<T> from_matrix(const Mat<T>& m) { return glm::quat_cast(m); }
+  template <typename T>
+  static Mat<T> mat_mul(const Mat<T>& a, const Mat<T>& b) { return a * b; }
+  template <typename T>
+  static Vec<T> mat_rotate(const Mat<T>& m, const Vec<T>& v) { return m * v; }
+  template <typename T>
+  static Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t) { return glm::slerp(a, b, t); }
+};
+#endif
+
+/// Sizes: 1024 elements stay in L1/L2; 2^20 elements are memory-resident.
+inline void sizes(benchmark::internal::Benchmark* b) { b->Arg(1024)->Arg(1 << 20); }
+
+}  // namespace bench

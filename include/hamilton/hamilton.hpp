@@ -1,0 +1,11 @@
+// hamilton/hamilton.hpp — the umbrella header: everything hamilton offers.
+//
+// Conventions (README, ../CONVENTIONS.md): Hamilton's i² = j² = k² = ijk = −1,
+// scalar first (w, x, y, z), active rotations v' = q v q*, R(q1 q2) = R(q1) R(q2).
+#pragma once
+
+#include <hamilton/version.hpp>
+#include <hamilton/quaternion.hpp>
+#include <hamilton/product_matrices.hpp>
+#include <hamilton/rotation.hpp>
+#include <hamilton/rotation_matrix.hpp>

@@ -1,0 +1,242 @@
+// hamilton/quaternion.hpp — the quaternion type and its algebra.
+//
+// Convention (../CONVENTIONS.md, the seed's slides "Quaternions" and
+// "Quaternion Multiplication"): Hamilton's rules i² = j² = k² = ijk = −1,
+// ij = k, jk = i, ki = j; q = w + x i + y j + z k with the scalar first in
+// construction, in storage and in coeffs() = (w, x, y, z). The seed writes
+// q = q0 + qx i + qy j + qz k, so w = q0. Not the JPL convention.
+#pragma once
+
+#include <hamilton/detail/scalar.hpp>
+
+#include <Eigen/Core>
+
+#include <cassert>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+
+namespace hamilton {
+
+/// A quaternion q = w + x i + y j + z k with scalar type T, stored as (w, x, y, z).
+///
+/// T may be float, double, long double or any type whose math functions are
+/// found by argument-dependent lookup (Boost.Multiprecision, autodiff).
+/// Everything that needs no square root is constexpr.
+/// A default-constructed quaternion is the identity 1 + 0i + 0j + 0k.
+template <typename T>
+class Quaternion {
+ public:
+  using Scalar = T;
+  using Vector3 = Eigen::Matrix<T, 3, 1>;
+  using Vector4 = Eigen::Matrix<T, 4, 1>;
+
+  /// The identity, 1 + 0i + 0j + 0k.
+  constexpr Quaternion() : c_{T(1), T(0), T(0), T(0)} {}
+
+  /// q = w + x i + y j + z k.
+  constexpr Quaternion(const T& w, const T& x, const T& y, const T& z) : c_{w, x, y, z} {}
+
+  /// q = (w; v) in the seed's notation: scalar part w, vector part v.
+  Quaternion(const T& w, const Vector3& v) : c_{w, v(0), v(1), v(2)} {}
+
+  /// From four coefficients in hamilton's order (w, x, y, z).
+  explicit Quaternion(const Vector4& wxyz) : c_{wxyz(0), wxyz(1), wxyz(2), wxyz(3)} {}
+
+  /// The identity quaternion (1; 0).
+  static constexpr Quaternion identity() { return Quaternion(); }
+
+  /// The pure quaternion (0; v): how the seed embeds a vector v.
+  static Quaternion pure(const Vector3& v) { return Quaternion(T(0), v(0), v(1), v(2)); }
+
+  constexpr const T& w() const { return c_[0]; }
+  constexpr const T& x() const { return c_[1]; }
+  constexpr const T& y() const { return c_[2]; }
+  constexpr const T& z() const { return c_[3]; }
+  constexpr T& w() { return c_[0]; }
+  constexpr T& x() { return c_[1]; }
+  constexpr T& y() { return c_[2]; }
+  constexpr T& z() { return c_[3]; }
+
+  /// The real (scalar) part w.
+  constexpr const T& scalar() const { return c_[0]; }
+  constexpr T& scalar() { return c_[0]; }
+
+  /// The imaginary (vector) part (x, y, z), as a view that can be written through.
+  Eigen::Map<const Vector3> vec() const { return Eigen::Map<const Vector3>(c_ + 1); }
+  Eigen::Map<Vector3> vec() { return Eigen::Map<Vector3>(c_ + 1); }
+
+  /// The four coefficients (w, x, y, z), scalar first, as a view that can be written through.
+  Eigen::Map<const Vector4> coeffs() const { return Eigen::Map<const Vector4>(c_); }
+  Eigen::Map<Vector4> coeffs() { return Eigen::Map<Vector4>(c_); }
+
+  /// Pointer to the four contiguous coefficients w, x, y, z.
+  constexpr const T* data() const { return c_; }
+  constexpr T* data() { return c_; }
+
+  /// Coefficient i in storage order (0 = w, 1 = x, 2 = y, 3 = z).
+  constexpr const T& operator[](int i) const { return c_[i]; }
+  constexpr T& operator[](int i) { return c_[i]; }
+
+  /// True for a pure quaternion (w = 0 exactly).
+  constexpr bool is_pure() const { return c_[0] == T(0); }
+
+  /// The conjugate q* = (w; −v).
+  constexpr Quaternion conjugate() const { return Quaternion(c_[0], -c_[1], -c_[2], -c_[3]); }
+
+  /// |q|² = w² + x² + y² + z² = the scalar part of q q*.
+  constexpr T squared_norm() const {
+    return T(c_[0] * c_[0] + c_[1] * c_[1] + c_[2] * c_[2] + c_[3] * c_[3]);
+  }
+
+  /// |q|, the Euclidean norm of the four coefficients.
+  T norm() const { return detail::square_root(squared_norm()); }
+
+  /// q / |q|.
+  /// Precondition: q ≠ 0 (checked by assert; without asserts a zero q gives NaN
+  /// coefficients). Use checked_normalized() for data that may be zero.
+  Quaternion normalized() const {
+    const T n = norm();
+    assert(n > T(0) && "hamilton::Quaternion::normalized: the zero quaternion has no direction");
+    return *this / n;
+  }
+
+  /// q / |q|, or std::domain_error if q is zero or not finite. Scales by the largest
+  /// coefficient first, so a q whose |q|² underflows or overflows still normalises.
+  Quaternion checked_normalized() const {
+    T m = T(0);
+    bool finite = true;
+    for (int i = 0; i < 4; ++i) {
+      const T a = detail::abs_value(c_[i]);
+      finite = finite && detail::is_finite(a);
+      if (a > m) m = a;
+    }
+    if (!finite || !(m > T(0))) {
+      throw std::domain_error(
+          "hamilton::Quaternion::checked_normalized: cannot normalise a zero or non-finite quaternion");
+    }
+    const Quaternion s = *this / m;
+    return s / s.norm();
+  }
+
+  /// q⁻¹ = q* / |q|², so that q q⁻¹ = q⁻¹ q = 1.
+  /// Precondition: q ≠ 0 (checked by assert; without asserts a zero q gives
+  /// NaN or infinite coefficients). Use checked_inverse() for data that may be zero.
+  /// For a unit quaternion prefer conjugate(): it is exact and cheaper.
+  Quaternion inverse() const {
+    const T n2 = squared_norm();
+    assert(n2 > T(0) && "hamilton::Quaternion::inverse: the zero quaternion has no inverse");
+    return conjugate() / n2;
+  }
+
+  /// q⁻¹, or std::domain_error if |q|² is zero (or underflows to zero) or not finite.
+  Quaternion checked_inverse() const {
+    const T n2 = squared_norm();
+    if (!(n2 > T(0)) || !detail::is_finite(n2)) {
+      throw std::domain_error(
+          "hamilton::Quaternion::checked_inverse: the zero (or non-finite) quaternion has no inverse");
+    }
+    return conjugate() / n2;
+  }
+
+  /// The same quaternion in another scalar type.
+  template <typename U>
+  Quaternion<U> cast() const {
+    return Quaternion<U>(static_cast<U>(c_[0]), static_cast<U>(c_[1]), static_cast<U>(c_[2]),
+                         static_cast<U>(c_[3]));
+  }
+
+  constexpr Quaternion& operator+=(const Quaternion& b) {
+    for (int i = 0; i < 4; ++i) c_[i] += b.c_[i];
+    return *this;
+  }
+  constexpr Quaternion& operator-=(const Quaternion& b) {
+    for (int i = 0; i < 4; ++i) c_[i] -= b.c_[i];
+    return *this;
+  }
+  constexpr Quaternion& operator*=(const Quaternion& b) { return *this = *this * b; }
+  constexpr Quaternion& operator*=(const T& s) {
+    for (int i = 0; i < 4; ++i) c_[i] *= s;
+    return *this;
+  }
+  constexpr Quaternion& operator/=(const T& s) {
+    for (int i = 0; i < 4; ++i) c_[i] /= s;
+    return *this;
+  }
+
+  /// The Hamilton product a b = (a0 b0 − a·b; a0 b + b0 a + a × b), the seed's
+  /// "Quaternion Multiplication" slide. Not commutative.
+  friend constexpr Quaternion operator*(const Quaternion& a, const Quaternion& b) {
+    return Quaternion(T(a.c_[0] * b.c_[0] - a.c_[1] * b.c_[1] - a.c_[2] * b.c_[2] - a.c_[3] * b.c_[3]),
+                      T(a.c_[0] * b.c_[1] + a.c_[1] * b.c_[0] + a.c_[2] * b.c_[3] - a.c_[3] * b.c_[2]),
+                      T(a.c_[0] * b.c_[2] - a.c_[1] * b.c_[3] + a.c_[2] * b.c_[0] + a.c_[3] * b.c_[1]),
+                      T(a.c_[0] * b.c_[3] + a.c_[1] * b.c_[2] - a.c_[2] * b.c_[1] + a.c_[3] * b.c_[0]));
+  }
+  friend constexpr Quaternion operator+(Quaternion a, const Quaternion& b) { return a += b; }
+  friend constexpr Quaternion operator-(Quaternion a, const Quaternion& b) { return a -= b; }
+  friend constexpr Quaternion operator-(const Quaternion& a) {
+    return Quaternion(-a.c_[0], -a.c_[1], -a.c_[2], -a.c_[3]);
+  }
+  friend constexpr Quaternion operator*(Quaternion a, const T& s) { return a *= s; }
+  friend constexpr Quaternion operator*(const T& s, Quaternion a) { return a *= s; }
+  friend constexpr Quaternion operator/(Quaternion a, const T& s) { return a /= s; }
+
+  /// Exact, coefficient-wise equality. q and −q compare unequal here although
+  /// they are the same rotation: use is_same_rotation() to compare orientations.
+  friend constexpr bool operator==(const Quaternion& a, const Quaternion& b) {
+    return a.c_[0] == b.c_[0] && a.c_[1] == b.c_[1] && a.c_[2] == b.c_[2] && a.c_[3] == b.c_[3];
+  }
+  friend constexpr bool operator!=(const Quaternion& a, const Quaternion& b) { return !(a == b); }
+
+  /// Prints (w; x, y, z), the seed's (q0; q) notation.
+  friend std::ostream& operator<<(std::ostream& os, const Quaternion& q) {
+    return os << '(' << q.c_[0] << "; " << q.c_[1] << ", " << q.c_[2] << ", " << q.c_[3] << ')';
+  }
+
+ private:
+  T c_[4];
+};
+
+using Quaternionf = Quaternion<float>;
+using Quaterniond = Quaternion<double>;
+using Quaternionld = Quaternion<long double>;
+
+/// The 4-D dot product a·b = a0 b0 + ax bx + ay by + az bz (the seed's "." operator).
+/// For unit quaternions a·b = cos(φ/2), φ the angle of the rotation a* b.
+template <typename T>
+constexpr T dot(const Quaternion<T>& a, const Quaternion<T>& b) {
+  return T(a.w() * b.w() + a.x() * b.x() + a.y() * b.y() + a.z() * b.z());
+}
+
+/// The angle in [0, π] of the rotation that takes unit quaternion a to unit quaternion b,
+/// i.e. of a* b, with q and −q treated as the same rotation.
+/// Computed as 4·atan2(|a − b'|, |a + b'|) with b' = ±b on a's hemisphere, which stays
+/// accurate near 0 and near π where acos(|a·b|) loses half the digits.
+/// Precondition: a and b are unit (the formula is exact for unit inputs).
+template <typename T>
+T angular_distance(const Quaternion<T>& a, const Quaternion<T>& b) {
+  const Quaternion<T> bb = dot(a, b) < T(0) ? -b : b;
+  const T d = (a - bb).norm();
+  const T s = (a + bb).norm();
+  return T(T(4) * detail::arc_tangent2(d, s));
+}
+
+/// True when unit quaternions a and b are the same rotation to within `tolerance`
+/// radians of rotation angle; q and −q count as equal.
+template <typename T>
+bool is_same_rotation(const Quaternion<T>& a, const Quaternion<T>& b,
+                      const detail::type_identity_t<T>& tolerance) {
+  return angular_distance(a, b) <= tolerance;
+}
+
+/// True when a and b agree coefficient-wise to within `tolerance` in the ∞-norm
+/// (no sign freedom: this compares quaternions, not rotations).
+template <typename T>
+bool is_approx(const Quaternion<T>& a, const Quaternion<T>& b, const detail::type_identity_t<T>& tolerance) {
+  for (int i = 0; i < 4; ++i) {
+    if (!(detail::abs_value(T(a[i] - b[i])) <= tolerance)) return false;
+  }
+  return true;
+}
+
+}  // namespace hamilton

@@ -1,0 +1,114 @@
+// hamilton/rotation.hpp — unit quaternions as rotations: axis-angle, rotation
+// vectors and rotating a vector.
+//
+// Convention: active rotations, v' = q v q* (the seed's "Quaternions & Rotation
+// Matrices" slides); the rotation by angle θ about the unit axis u is
+// q = cos(θ/2) + sin(θ/2) u; q and −q are the same rotation; q1 q2 rotates by q2 first.
+#pragma once
+
+#include <hamilton/quaternion.hpp>
+
+#include <Eigen/Core>
+
+#include <cassert>
+
+namespace hamilton {
+
+/// A rotation by `angle` radians about the unit vector `axis` (right-hand rule).
+template <typename T>
+struct AxisAngle {
+  Eigen::Matrix<T, 3, 1> axis;
+  T angle;
+};
+
+/// q = cos(θ/2) + sin(θ/2) u, the rotation by θ = `angle` about the direction of `axis`.
+/// The axis is normalised here, so it need not be unit. Precondition: axis ≠ 0 (assert).
+template <typename Derived>
+Quaternion<typename Derived::Scalar> from_axis_angle(const Eigen::MatrixBase<Derived>& axis,
+                                                     const typename Derived::Scalar& angle) {
+  EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 3)
+  using T = typename Derived::Scalar;
+  const T n = axis.norm();
+  assert(n > T(0) && "hamilton::from_axis_angle: the axis must not be the zero vector");
+  T s;
+  T c;
+  detail::sine_cosine(T(angle / T(2)), s, c);
+  const T k = T(s / n);
+  return Quaternion<T>(c, T(k * axis(0)), T(k * axis(1)), T(k * axis(2)));
+}
+
+/// The same, from an AxisAngle.
+template <typename T>
+Quaternion<T> from_axis_angle(const AxisAngle<T>& aa) {
+  return from_axis_angle(aa.axis, aa.angle);
+}
+
+/// The axis and angle of the rotation q, with the angle in [0, π] and the axis unit.
+/// θ = 2·atan2(|v|, |w|) after putting q on the w ≥ 0 hemisphere: accurate near 0
+/// and near π, where 2·acos(w) is not. For the identity the axis is (1, 0, 0).
+/// q need not be unit (the angle is scale invariant); precondition: q ≠ 0.
+template <typename T>
+AxisAngle<T> to_axis_angle(const Quaternion<T>& q) {
+  const Quaternion<T> p = q.w() < T(0) ? -q : q;
+  const Eigen::Matrix<T, 3, 1> v = p.vec();
+  const T s = v.norm();
+  AxisAngle<T> out;
+  out.angle = T(T(2) * detail::arc_tangent2(s, p.w()));
+  if (s > T(0)) {
+    out.axis = v / s;
+  } else {
+    out.axis = Eigen::Matrix<T, 3, 1>::UnitX();
+  }
+  return out;
+}
+
+/// The rotation vector θu of q (θ in [0, π]): the logarithm map, twice the
+/// vector part of log q. Stable down to the zero rotation: θ/|v| = 2·atan2(|v|, w)/|v|
+/// keeps full relative accuracy for tiny |v|, and is 2/w at |v| = 0.
+/// q need not be unit; precondition: q ≠ 0.
+template <typename T>
+Eigen::Matrix<T, 3, 1> to_rotation_vector(const Quaternion<T>& q) {
+  const Quaternion<T> p = q.w() < T(0) ? -q : q;
+  const Eigen::Matrix<T, 3, 1> v = p.vec();
+  const T s = v.norm();
+  const T k = s > T(0) ? T(T(2) * detail::arc_tangent2(s, p.w()) / s) : T(T(2) / p.w());
+  return k * v;
+}
+
+/// The unit quaternion of the rotation vector θu: (cos(θ/2); sin(θ/2)/θ · θu), the
+/// exponential map. At θ = 0 the factor is its limit ½, which is also what a
+/// rotation vector so small that |θu|² underflows needs.
+template <typename Derived>
+Quaternion<typename Derived::Scalar> from_rotation_vector(const Eigen::MatrixBase<Derived>& rv) {
+  EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 3)
+  using T = typename Derived::Scalar;
+  const T theta = rv.norm();
+  T s;
+  T c;
+  detail::sine_cosine(T(theta / T(2)), s, c);
+  const T k = theta > T(0) ? T(s / theta) : T(T(1) / T(2));
+  return Quaternion<T>(c, T(k * rv(0)), T(k * rv(1)), T(k * rv(2)));
+}
+
+/// The vector v rotated by the unit quaternion q: the seed's q v q* with v the pure
+/// quaternion (0; v), computed without the two full products as
+///   t = 2 (u × v),  v' = v + w t + u × t,   where q = (w; u)
+/// (15 multiplications and 15 additions instead of 28 and 24).
+/// Precondition: q is unit (assert, |‖q‖² − 1| ≤ √eps). For many vectors and one
+/// quaternion, to_rotation_matrix(q) once and R·v is cheaper (9 mul, 6 add each).
+template <typename T>
+Eigen::Matrix<T, 3, 1> rotate(const Quaternion<T>& q, const detail::type_identity_t<Eigen::Matrix<T, 3, 1>>& v) {
+  assert(detail::is_unit_squared_norm(q.squared_norm()) && "hamilton::rotate: q must be a unit quaternion");
+  const T& w = q.w();
+  const T& ux = q.x();
+  const T& uy = q.y();
+  const T& uz = q.z();
+  const T tx = T(T(2) * (uy * v(2) - uz * v(1)));
+  const T ty = T(T(2) * (uz * v(0) - ux * v(2)));
+  const T tz = T(T(2) * (ux * v(1) - uy * v(0)));
+  return Eigen::Matrix<T, 3, 1>(T(v(0) + w * tx + (uy * tz - uz * ty)),
+                                T(v(1) + w * ty + (uz * tx - ux * tz)),
+                                T(v(2) + w * tz + (ux * ty - uy * tx)));
+}
+
+}  // namespace hamilton

@@ -1,0 +1,44 @@
+find_package(Catch2 2.13 REQUIRED)
+find_package(Boost 1.65 REQUIRED)
+include(Catch)
+
+# One executable per public header's concept; ctest lists every TEST_CASE.
+set(HAMILTON_TEST_SOURCES
+  test_quaternion.cpp
+  test_product_matrices.cpp
+  test_generic_scalars.cpp
+  test_rotation.cpp
+  test_rotation_matrix.cpp
+)
+
+foreach(src IN LISTS HAMILTON_TEST_SOURCES)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE hamilton::hamilton Catch2::Catch2WithMain Boost::headers)
+  hamilton_set_warnings(${name})
+  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+endforeach()
+
+# Not a test: prints hamilton's and Eigen's worst errors on the tests' inputs (README table).
+add_executable(accuracy_report accuracy_report.cpp)
+target_include_directories(accuracy_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(accuracy_report PRIVATE hamilton::hamilton)
+hamilton_set_warnings(accuracy_report)
+
+# Every public header compiles on its own, under the project's warnings.
+file(GLOB HAMILTON_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include
+  CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/hamilton/*.hpp)
+set(header_check_sources "")
+foreach(header IN LISTS HAMILTON_PUBLIC_HEADERS)
+  string(REPLACE "/" "_" stem ${header})
+  string(REPLACE "." "_" stem ${stem})
+  set(file ${CMAKE_CURRENT_BINARY_DIR}/header_check/${stem}.cpp)
+  file(CONFIGURE OUTPUT ${file} CONTENT "#include <${header}>\n#include <${header}>  // include guard\n")
+  list(APPEND header_check_sources ${file})
+endforeach()
+add_library(hamilton_header_check OBJECT ${header_check_sources})
+target_link_libraries(hamilton_header_check PRIVATE hamilton::hamilton)
+hamilton_set_warnings(hamilton_header_check)
+
+add_subdirectory(packaging)

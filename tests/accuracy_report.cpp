@@ -1,0 +1,61 @@
+// Prints the worst errors of hamilton and of Eigen's Geometry module on the same
+// inputs as the tests (10^5 random + ~10^5 adversarial rotations), as the README's
+// Markdown table. Errors in units of the type's epsilon.
+#include <hamilton/hamilton.hpp>
+
+#include "support/accuracy.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cstdio>
+
+using namespace hamilton_test;
+
+namespace {
+
+template <typename T>
+Eigen::Quaternion<T> eig(const hamilton::Quaternion<T>& q) {
+  return Eigen::Quaternion<T>(q.w(), q.x(), q.y(), q.z());
+}
+template <typename T>
+hamilton::Quaternion<T> ham(const Eigen::Quaternion<T>& q) {
+  return hamilton::Quaternion<T>(q.w(), q.x(), q.y(), q.z());
+}
+
+template <typename T>
+void rows(const char* type, const std::vector<RotationCase>& cases) {
+  using Q = hamilton::Quaternion<T>;
+  using M = Mat3<T>;
+  using V = Vec3<T>;
+  auto h_to = [](const Q& q) { return hamilton::to_rotation_matrix(q); };
+  auto e_to = [](const Q& q) { return M(eig(q).toRotationMatrix()); };
+  auto h_from = [](const M& R) { return hamilton::from_rotation_matrix(R); };
+  auto e_from = [](const M& R) { return ham(Eigen::Quaternion<T>(R)); };
+  auto h_rot = [](const Q& q, const V& v) { return hamilton::rotate(q, v); };
+  auto e_rot = [](const Q& q, const V& v) { return V(eig(q) * v); };
+
+  std::printf("| q → R, max abs entry error (%s) | %.2f | %.2f | 3 |\n", type, to_matrix_error<T>(cases, h_to),
+              to_matrix_error<T>(cases, e_to));
+  const FromMatrixError hf = from_matrix_error<T>(cases, h_from), ef = from_matrix_error<T>(cases, e_from);
+  std::printf("| R → q, ‖q − q_ref‖∞ (%s) | %.2f | %.2f | 2 |\n", type, hf.coefficients, ef.coefficients);
+  std::printf("| R → q, abs(‖q‖ − 1) (%s) | %.2f | %.2f | 2 |\n", type, hf.norm, ef.norm);
+  std::printf("| rotate, ‖v' − v'_ref‖∞ / ‖v‖ (%s) | %.2f | %.2f | 4 |\n", type, rotate_error<T>(cases, h_rot),
+              rotate_error<T>(cases, e_rot));
+  const FromMatrixError hq = quaternion_round_trip_error<T>(cases, h_to, h_from);
+  const FromMatrixError eq = quaternion_round_trip_error<T>(cases, e_to, e_from);
+  std::printf("| q → R → q (%s) | %.2f | %.2f | 2 |\n", type, hq.coefficients, eq.coefficients);
+  std::printf("| R → q → R (%s) | %.2f | %.2f | 3 |\n", type, matrix_round_trip_error<T>(cases, h_to, h_from),
+              matrix_round_trip_error<T>(cases, e_to, e_from));
+}
+
+}  // namespace
+
+int main() {
+  const std::vector<RotationCase> cases = rotation_cases(100000);
+  std::printf("| worst error, in eps | hamilton | Eigen %d.%d.%d | bound (tests) |\n|---|---|---|---|\n",
+              EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION);
+  rows<double>("double", cases);
+  rows<float>("float", cases);
+  std::printf("\n%zu rotations.\n", cases.size());
+  return 0;
+}

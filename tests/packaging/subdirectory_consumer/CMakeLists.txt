@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.19)
+project(hamilton_subdirectory_consumer LANGUAGES CXX)
+add_subdirectory(${HAMILTON_SOURCE_DIR} hamilton)
+add_executable(consumer ../consumer.cpp)
+target_link_libraries(consumer PRIVATE hamilton::hamilton)
