@@ -1,5 +1,6 @@
 set(HAMILTON_EXAMPLES
   algebra
+  lidar_attitude
 )
 foreach(name IN LISTS HAMILTON_EXAMPLES)
   add_executable(example_${name} ${name}.cpp)

@@ -9,6 +9,8 @@ set(HAMILTON_TEST_SOURCES
   test_generic_scalars.cpp
   test_rotation.cpp
   test_rotation_matrix.cpp
+  test_slerp.cpp
+  test_trajectory.cpp
 )
 
 foreach(src IN LISTS HAMILTON_TEST_SOURCES)

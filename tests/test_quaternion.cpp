@@ -69,7 +69,7 @@ TEST_CASE("the table of i, j, k is the one the seed derives the product from", "
   CHECK(table_product(table_product(i, j), k) == -one);
 }
 
-TEST_CASE("product formula (a0 b0 - a.b; a0 b + b0 a + a x b) against the component expansion",
+TEST_CASE("product formula (a0 b0 - a.b, a0 b + b0 a + a x b) against the component expansion",
           "[quaternion]") {
   std::mt19937_64 g(1);
   double worst = 0;
@@ -124,7 +124,7 @@ TEST_CASE("associative, not commutative, |ab| = |a||b|", "[quaternion]") {
   CHECK(comm == Quaterniond(0, 2 * cross(0), 2 * cross(1), 2 * cross(2)));
 }
 
-TEST_CASE("q q* = (|q|^2; 0), and (1; 0) for unit q", "[quaternion]") {
+TEST_CASE("q q* = (|q|^2, 0), and (1, 0) for unit q", "[quaternion]") {
   std::mt19937_64 g(4);
   for (int n = 0; n < 10000; ++n) {
     const Quaterniond q = random_quaternion(g);
@@ -270,7 +270,7 @@ TEST_CASE("orientations: q and -q are the same rotation", "[quaternion]") {
         Approx(3.141592653589793).epsilon(1e-15));
 }
 
-TEST_CASE("operator<< prints (w; x, y, z)", "[quaternion]") {
+TEST_CASE("operator<< prints the seed notation (w, then x y z)", "[quaternion]") {
   std::ostringstream os;
   os << Quaterniond(1, -2, 3.5, 0);
   CHECK(os.str() == "(1; -2, 3.5, 0)");

@@ -92,7 +92,7 @@ TEST_CASE("round trips q -> R -> q and R -> q -> R", "[rotation_matrix]") {
   CHECK(rqr_f <= 3);
 }
 
-TEST_CASE("from_rotation_matrix: option chosen by the largest of the four traces; sign w >= 0",
+TEST_CASE("from_rotation_matrix: option chosen by the largest of the four traces, sign w >= 0",
           "[rotation_matrix]") {
   // Exact half turns: each of the options 2–4 is the only one that works.
   Matrix3d Rx, Ry, Rz;

@@ -9,3 +9,5 @@
 #include <hamilton/product_matrices.hpp>
 #include <hamilton/rotation.hpp>
 #include <hamilton/rotation_matrix.hpp>
+#include <hamilton/slerp.hpp>
+#include <hamilton/trajectory.hpp>

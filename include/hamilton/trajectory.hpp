@@ -1,0 +1,272 @@
+// hamilton/trajectory.hpp — time-stamped attitudes, interpolated by SLERP.
+//
+// The seed's use of SLERP: a GNSS/INS unit gives attitude at 100–200 Hz, a LiDAR or
+// line camera needs one for every point or scan line (10^5–10^6 per second).
+// AttitudeTrajectory keeps the samples, precomputes each segment's great circle once,
+// and answers single queries by binary search and batches of sorted queries in one
+// forward pass.
+#pragma once
+
+#include <hamilton/detail/scalar.hpp>
+#include <hamilton/quaternion.hpp>
+#include <hamilton/rotation.hpp>
+#include <hamilton/slerp.hpp>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cstddef>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace hamilton {
+
+/// What AttitudeTrajectory::at() does with a time outside [start_time(), end_time()].
+enum class Extrapolation {
+  none,               ///< throw std::out_of_range (the default)
+  clamp,              ///< hold the first or last attitude
+  constant_velocity,  ///< continue the first or last segment at its angular velocity
+};
+
+/// Options of an AttitudeTrajectory.
+template <typename T>
+struct TrajectoryOptions {
+  Extrapolation extrapolation = Extrapolation::none;
+  /// Attitudes with |‖q‖ − 1| up to this are normalised; farther from unit they are
+  /// rejected as not attitudes. 1e-3 admits quaternions printed with a few digits.
+  T norm_tolerance = T(1) / T(1000);
+};
+
+/// Attitudes q_i at strictly increasing times t_i (body → world, active: v_world = q v_body q*),
+/// interpolated by SLERP between the bracketing samples.
+///
+/// On construction the attitudes are normalised and each is put on the hemisphere of its
+/// predecessor (q_{i+1} → −q_{i+1} when q_i·q_{i+1} < 0), so every segment takes the
+/// shorter arc; attitudes() returns them so. at(t_i) returns attitudes()[i] exactly.
+template <typename T>
+class AttitudeTrajectory {
+ public:
+  using Scalar = T;
+  using Vector3 = Eigen::Matrix<T, 3, 1>;
+
+  /// Validates and precomputes. Throws std::invalid_argument, naming the sample, for:
+  /// fewer than 2 samples, different numbers of times and attitudes, a non-finite time,
+  /// times not strictly increasing, a zero or non-finite attitude, or an attitude whose
+  /// norm is farther than options.norm_tolerance from 1.
+  AttitudeTrajectory(std::vector<T> times, std::vector<Quaternion<T>> attitudes,
+                     TrajectoryOptions<T> options = TrajectoryOptions<T>())
+      : times_(std::move(times)), attitudes_(std::move(attitudes)), options_(options) {
+    validate_and_normalise();
+    segments_.reserve(times_.size() - 1);
+    for (std::size_t i = 0; i + 1 < times_.size(); ++i) {
+      segments_.push_back(Segment(times_[i], times_[i + 1], attitudes_[i], attitudes_[i + 1]));
+    }
+  }
+
+  /// Convenience: the extrapolation policy alone.
+  AttitudeTrajectory(std::vector<T> times, std::vector<Quaternion<T>> attitudes, Extrapolation extrapolation)
+      : AttitudeTrajectory(std::move(times), std::move(attitudes), options_with(extrapolation)) {}
+
+  std::size_t size() const { return times_.size(); }
+  const T& start_time() const { return times_.front(); }
+  const T& end_time() const { return times_.back(); }
+  const std::vector<T>& times() const { return times_; }
+  /// The attitudes as stored: normalised, consecutive ones on the same hemisphere.
+  const std::vector<Quaternion<T>>& attitudes() const { return attitudes_; }
+  Extrapolation extrapolation() const { return options_.extrapolation; }
+
+  /// The attitude at time t: SLERP between the samples that bracket t.
+  /// Outside the span: std::out_of_range naming t and the span, unless the options chose
+  /// an extrapolation. A NaN time throws std::invalid_argument.
+  Quaternion<T> at(const T& t) const {
+    if (!(t >= start_time() && t <= end_time())) return outside(t);
+    return segments_[segment_index(t)].at(t);
+  }
+
+  /// Samples the trajectory at n times into out[0 … n−1]. Sorted (non-decreasing) times
+  /// take one forward pass over the segments; unsorted ones are still answered correctly,
+  /// by a binary search each. Same results, element by element, as at(). Throws as at()
+  /// does, for the first offending time, before writing anything.
+  void sample(const T* query_times, std::size_t n, Quaternion<T>* out) const {
+    if (n == 0) return;
+    bool sorted = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      const T& t = query_times[i];
+      if (!(t >= start_time() && t <= end_time())) {
+        if (t != t || options_.extrapolation == Extrapolation::none) (void)outside(t);  // throws
+      }
+      if (i > 0 && t < query_times[i - 1]) sorted = false;
+    }
+    if (!sorted) {
+      for (std::size_t i = 0; i < n; ++i) out[i] = at(query_times[i]);
+      return;
+    }
+    std::size_t k = 0;
+    const std::size_t last = segments_.size() - 1;
+    for (std::size_t i = 0; i < n; ++i) {
+      const T& t = query_times[i];
+      if (!(t >= start_time() && t <= end_time())) {
+        out[i] = outside(t);
+        continue;
+      }
+      while (k < last && t >= segments_[k].t1) ++k;
+      out[i] = segments_[k].at(t);
+    }
+  }
+
+  /// Samples at every time of `query_times`; see the pointer form.
+  std::vector<Quaternion<T>> sample(const std::vector<T>& query_times) const {
+    std::vector<Quaternion<T>> out(query_times.size());
+    sample(query_times.data(), query_times.size(), out.data());
+    return out;
+  }
+
+  /// The index i of the segment [t_i, t_{i+1}] used for time t (clamped to the first or
+  /// last segment outside the span); a time equal to t_i uses segment i (i < size − 1).
+  std::size_t segment_index(const T& t) const {
+    const auto it = std::upper_bound(times_.begin(), times_.end(), t);
+    const std::size_t i = it == times_.begin() ? 0 : static_cast<std::size_t>(it - times_.begin()) - 1;
+    return std::min(i, segments_.size() - 1);
+  }
+
+  /// The constant angular velocity (rad per unit of time) of segment i, in the world
+  /// frame: q_{i+1} q_i* is the rotation by |ω|·Δt about ω/|ω|.
+  Vector3 angular_velocity_world(std::size_t i) const {
+    check_segment(i);
+    return to_rotation_vector(attitudes_[i + 1] * attitudes_[i].conjugate()) * segments_[i].inverse_duration;
+  }
+
+  /// The same angular velocity in the body frame of the segment: q_i* q_{i+1}.
+  Vector3 angular_velocity_body(std::size_t i) const {
+    check_segment(i);
+    return to_rotation_vector(attitudes_[i].conjugate() * attitudes_[i + 1]) * segments_[i].inverse_duration;
+  }
+
+ private:
+  // One segment's great circle, precomputed: q(τ) = cos(τθ) q_i + sin(τθ) e, e = p/|p|,
+  // with τ = (t − t_i)/(t_{i+1} − t_i).
+  struct Segment {
+    T t0, t1, inverse_duration, theta;
+    Quaternion<T> start, end, unit_perp;
+
+    Segment(const T& a, const T& b, const Quaternion<T>& qa, const Quaternion<T>& qb)
+        : t0(a), t1(b), inverse_duration(T(1) / T(b - a)) {
+      const detail::GreatCircle<T> arc(qa, qb);
+      theta = arc.theta;
+      start = arc.start;
+      end = arc.end;
+      // e = p/|p|; where |p| underflows, p itself is negligible and e = 0 keeps q = q_i.
+      unit_perp = arc.sin_theta > T(0) ? Quaternion<T>(arc.perp / arc.sin_theta) : Quaternion<T>(T(0), T(0), T(0), T(0));
+    }
+
+    Quaternion<T> at(const T& t) const {
+      if (t == t0) return start;
+      if (t == t1) return end;
+      const T tau = T((t - t0) * inverse_duration);
+      T s;
+      T c;
+      detail::sine_cosine(T(tau * theta), s, c);
+      return c * start + s * unit_perp;
+    }
+  };
+
+  static TrajectoryOptions<T> options_with(Extrapolation e) {
+    TrajectoryOptions<T> o;
+    o.extrapolation = e;
+    return o;
+  }
+
+  void check_segment(std::size_t i) const {
+    if (i >= segments_.size()) {
+      std::ostringstream os;
+      os << "hamilton::AttitudeTrajectory: segment " << i << " does not exist (" << segments_.size()
+         << " segments)";
+      throw std::out_of_range(os.str());
+    }
+  }
+
+  [[noreturn]] static void fail(const std::string& what) {
+    throw std::invalid_argument("hamilton::AttitudeTrajectory: " + what);
+  }
+
+  void validate_and_normalise() {
+    if (times_.size() != attitudes_.size()) {
+      std::ostringstream os;
+      os << times_.size() << " times but " << attitudes_.size() << " attitudes: the sizes must match";
+      fail(os.str());
+    }
+    if (times_.size() < 2) {
+      std::ostringstream os;
+      os << "needs at least 2 samples to interpolate, got " << times_.size();
+      fail(os.str());
+    }
+    for (std::size_t i = 0; i < times_.size(); ++i) {
+      if (!detail::is_finite(times_[i])) {
+        std::ostringstream os;
+        os << "time " << i << " is not finite (" << times_[i] << ")";
+        fail(os.str());
+      }
+      if (i > 0 && !(times_[i] > times_[i - 1])) {
+        std::ostringstream os;
+        os << "times must be strictly increasing, but time " << i << " (" << times_[i] << ") follows "
+           << times_[i - 1];
+        fail(os.str());
+      }
+    }
+    for (std::size_t i = 0; i < attitudes_.size(); ++i) {
+      Quaternion<T>& q = attitudes_[i];
+      bool finite = true;
+      for (int c = 0; c < 4; ++c) finite = finite && detail::is_finite(q[c]);
+      const T n = q.norm();
+      if (!finite || !detail::is_finite(n)) {
+        std::ostringstream os;
+        os << "attitude " << i << " " << q << " is not finite";
+        fail(os.str());
+      }
+      if (!(n > T(0))) {
+        std::ostringstream os;
+        os << "attitude " << i << " is the zero quaternion";
+        fail(os.str());
+      }
+      if (!(detail::abs_value(T(n - T(1))) <= options_.norm_tolerance)) {
+        std::ostringstream os;
+        os << "attitude " << i << " " << q << " has norm " << n << ", farther from 1 than the tolerance "
+           << options_.norm_tolerance << ": not a unit quaternion";
+        fail(os.str());
+      }
+      q = q / n;
+      if (i > 0 && dot(attitudes_[i - 1], q) < T(0)) q = -q;
+    }
+  }
+
+  Quaternion<T> outside(const T& t) const {
+    if (t != t) fail("query time is NaN");
+    switch (options_.extrapolation) {
+      case Extrapolation::clamp:
+        return t < start_time() ? attitudes_.front() : attitudes_.back();
+      case Extrapolation::constant_velocity: {
+        const Segment& s = t < start_time() ? segments_.front() : segments_.back();
+        const T tau = T((t - s.t0) * s.inverse_duration);
+        T sn;
+        T cs;
+        detail::sine_cosine(T(tau * s.theta), sn, cs);
+        return cs * s.start + sn * s.unit_perp;
+      }
+      case Extrapolation::none:
+        break;
+    }
+    std::ostringstream os;
+    os << "hamilton::AttitudeTrajectory::at: time " << t << " is outside the span [" << start_time() << ", "
+       << end_time() << "] and no extrapolation was chosen";
+    throw std::out_of_range(os.str());
+  }
+
+  std::vector<T> times_;
+  std::vector<Quaternion<T>> attitudes_;
+  TrajectoryOptions<T> options_;
+  std::vector<Segment> segments_;
+};
+
+}  // namespace hamilton

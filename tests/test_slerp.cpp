@@ -1,0 +1,173 @@
+// Tests of hamilton/slerp.hpp against a long-double reference by a different formula,
+// q1 (q1* q2)^t, and the seed's properties of SLERP.
+#include <hamilton/rotation.hpp>
+#include <hamilton/slerp.hpp>
+
+#include "support/reference.hpp"
+
+#include <Eigen/Geometry>
+#include <catch2/catch.hpp>
+
+#include <limits>
+#include <random>
+
+using hamilton::Quaterniond;
+using hamilton::Quaternionf;
+using namespace hamilton_test;
+
+namespace {
+
+// q1 (q1* q2)^t on the shorter arc, the power through axis and angle; inputs normalised
+// in long double.
+QuatL reference_slerp(QuatL a, QuatL b, LD t) {
+  a = a / a.norm();
+  b = b / b.norm();
+  QuatL r = a.conjugate() * b;
+  if (r.w() < 0) r = -r;
+  const Vec3L v(r.x(), r.y(), r.z());
+  const LD s = v.norm();
+  const LD phi = 2 * std::atan2(s, r.w());
+  const Vec3L axis = s > 0 ? Vec3L(v / s) : Vec3L(1, 0, 0);
+  const LD h = t * phi / 2;
+  return a * QuatL(std::cos(h), std::sin(h) * axis(0), std::sin(h) * axis(1), std::sin(h) * axis(2));
+}
+
+struct Pair {
+  QuatL a, b;
+};
+
+// q1 Haar-random; q2 = ±q1 · (rotation by 10^u, u uniform in [−12, log10 π]) about a random axis.
+std::vector<Pair> pairs(std::size_t n, std::uint64_t seed) {
+  std::mt19937_64 g(seed);
+  std::uniform_real_distribution<double> expo(-12, std::log10(3.141592653589793));
+  std::uniform_real_distribution<double> coin(0, 1);
+  std::vector<Pair> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const QuatL a = haar_quaternion(g);
+    const LD angle = std::pow(10.0L, static_cast<LD>(expo(g)));
+    const Vec3L u = random_unit_vector(g);
+    QuatL b = a * QuatL(std::cos(angle / 2), std::sin(angle / 2) * u(0), std::sin(angle / 2) * u(1),
+                        std::sin(angle / 2) * u(2));
+    if (coin(g) < 0.5) b = -b;  // both hemispheres
+    out.push_back({a, b});
+  }
+  // Nearly antipodal quaternions are nearly the same rotation: q2 = −q1 · tiny turn.
+  for (int k = 1; k <= 17; ++k) {
+    const LD e = std::pow(10.0L, -static_cast<LD>(k));
+    const QuatL a = haar_quaternion(g);
+    out.push_back({a, -(a * QuatL(std::cos(e), std::sin(e), 0, 0))});
+    out.push_back({a, a});   // identical
+    out.push_back({a, -a});  // exactly antipodal: the same rotation
+  }
+  // The largest rotation between the two: a half turn (θ = π/2).
+  const QuatL a = haar_quaternion(g);
+  out.push_back({a, a * QuatL(0, 0, 1, 0)});
+  return out;
+}
+
+template <typename T>
+void check_accuracy() {
+  const std::vector<Pair> ps = pairs(100000, 41);
+  std::mt19937_64 g(42);
+  std::uniform_real_distribution<double> U(0, 1);
+  LD worst = 0, worst_norm = 0, worst_extra = 0;
+  for (std::size_t n = 0; n < ps.size(); ++n) {
+    const hamilton::Quaternion<T> a = to<T>(ps[n].a), b = to<T>(ps[n].b);
+    T t = static_cast<T>(U(g));
+    if (n % 64 == 0) t = 0;
+    if (n % 64 == 1) t = 1;
+    const hamilton::Quaternion<T> r = hamilton::slerp(a, b, t);
+    worst = std::max(worst, quaternion_error(r, reference_slerp(a.template cast<LD>(), b.template cast<LD>(), t)));
+    worst_norm = std::max(worst_norm, norm_error(r));
+    const T tx = static_cast<T>(4 * U(g) - 2);  // |t| ≤ 2
+    const hamilton::Quaternion<T> x = hamilton::slerp(a, b, tx);
+    worst_extra =
+        std::max(worst_extra, quaternion_error(x, reference_slerp(a.template cast<LD>(), b.template cast<LD>(), tx)));
+  }
+  INFO("slerp: worst " << in_eps<T>(worst) << " eps, norm " << in_eps<T>(worst_norm) << " eps, |t| <= 2: "
+                       << in_eps<T>(worst_extra) << " eps");
+  CHECK(in_eps<T>(worst) <= 2);
+  CHECK(in_eps<T>(worst_norm) <= 2);
+  CHECK(in_eps<T>(worst_extra) <= 5);
+}
+
+}  // namespace
+
+TEST_CASE("slerp accuracy <= 2 eps, unit to 2 eps, extrapolation <= 5 eps (double)", "[slerp]") {
+  check_accuracy<double>();
+}
+
+TEST_CASE("slerp accuracy <= 2 eps, unit to 2 eps, extrapolation <= 5 eps (float)", "[slerp]") {
+  check_accuracy<float>();
+}
+
+TEST_CASE("slerp: exact endpoints, shorter arc", "[slerp]") {
+  std::mt19937_64 g(43);
+  for (int n = 0; n < 1000; ++n) {
+    const Quaterniond a = to<double>(haar_quaternion(g)), b = to<double>(haar_quaternion(g));
+    REQUIRE(hamilton::slerp(a, b, 0.0) == a);
+    const Quaterniond end = hamilton::slerp(a, b, 1.0);
+    REQUIRE((end == b || end == -b));
+    REQUIRE(hamilton::dot(a, end) >= 0);  // the end on a's hemisphere
+    // The midpoint lies on the shorter arc: half the angle from each end.
+    const Quaterniond m = hamilton::slerp(a, b, 0.5);
+    REQUIRE(hamilton::angular_distance(a, m) == Approx(hamilton::angular_distance(a, b) / 2).margin(1e-14));
+    REQUIRE(hamilton::angular_distance(m, b) == Approx(hamilton::angular_distance(a, b) / 2).margin(1e-14));
+  }
+}
+
+TEST_CASE("slerp: constant angular velocity, equal steps give equal angles", "[slerp]") {
+  const Quaterniond a = hamilton::from_axis_angle(Eigen::Vector3d(1, 2, 3), 0.3);
+  const Quaterniond b = hamilton::from_axis_angle(Eigen::Vector3d(-1, 0, 2), 2.9);
+  const int steps = 100;
+  const double total = hamilton::angular_distance(a, b);
+  Quaterniond prev = a;
+  for (int k = 1; k <= steps; ++k) {
+    const Quaterniond q = hamilton::slerp(a, b, static_cast<double>(k) / steps);
+    REQUIRE(hamilton::angular_distance(prev, q) == Approx(total / steps).margin(1e-14));
+    // Equal cosines: q(t_k)·q(t_{k+1}) is the same for every step.
+    REQUIRE(hamilton::dot(prev, q) == Approx(std::cos(total / steps / 2)).margin(1e-15));
+    prev = q;
+  }
+}
+
+TEST_CASE("slerp: the double-angle relation q(2t).q1 = 2 (q(t).q1)^2 - 1", "[slerp]") {
+  std::mt19937_64 g(44);
+  std::uniform_real_distribution<double> U(0, 0.5);
+  for (int n = 0; n < 10000; ++n) {
+    const Quaterniond a = to<double>(haar_quaternion(g)), b = to<double>(haar_quaternion(g));
+    const double t = U(g);
+    const double c1 = hamilton::dot(hamilton::slerp(a, b, t), a);
+    const double c2 = hamilton::dot(hamilton::slerp(a, b, 2 * t), a);
+    REQUIRE(c2 == Approx(2 * c1 * c1 - 1).margin(1e-14));
+  }
+}
+
+TEST_CASE("slerp: near-identical and nearly antipodal ends", "[slerp]") {
+  const Quaterniond a = hamilton::from_axis_angle(Eigen::Vector3d(0.2, -0.4, 0.9), 1.1);
+  for (int k = 4; k <= 300; k += 4) {
+    const double e = std::pow(10.0, -k);
+    const Quaterniond b = a * Quaterniond(std::cos(e), std::sin(e), 0, 0);
+    for (const Quaterniond& end : {b, Quaterniond(-b)}) {
+      const Quaterniond m = hamilton::slerp(a, end, 0.25);
+      REQUIRE(std::isfinite(m.w()));
+      REQUIRE(std::abs(m.norm() - 1) <= 2 * std::numeric_limits<double>::epsilon());
+      // A quarter of the way: the rotation by 2e·0.25 about the same axis.
+      REQUIRE(hamilton::is_approx(m, a * Quaterniond(std::cos(e / 4), std::sin(e / 4), 0, 0), 4e-16));
+    }
+  }
+  // Identical and exactly antipodal ends: the same rotation throughout.
+  CHECK(hamilton::slerp(a, a, 0.3) == a);
+  CHECK(hamilton::slerp(a, Quaterniond(-a), 0.3) == a);
+}
+
+TEST_CASE("slerp agrees with Eigen's slerp", "[slerp]") {
+  std::mt19937_64 g(45);
+  std::uniform_real_distribution<double> U(0, 1);
+  for (int n = 0; n < 10000; ++n) {
+    const Quaterniond a = to<double>(haar_quaternion(g)), b = to<double>(haar_quaternion(g));
+    const double t = U(g);
+    const Eigen::Quaterniond e = Eigen::Quaterniond(a.w(), a.x(), a.y(), a.z()).slerp(t, Eigen::Quaterniond(b.w(), b.x(), b.y(), b.z()));
+    REQUIRE(hamilton::is_same_rotation(hamilton::slerp(a, b, t), Quaterniond(e.w(), e.x(), e.y(), e.z()), 1e-13));
+  }
+}

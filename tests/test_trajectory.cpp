@@ -1,0 +1,192 @@
+// Tests of hamilton/trajectory.hpp: interpolation, batches, extrapolation policies,
+// angular velocity and every bad-input path with its message.
+#include <hamilton/rotation.hpp>
+#include <hamilton/trajectory.hpp>
+
+#include "support/reference.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <limits>
+#include <random>
+
+using hamilton::AttitudeTrajectory;
+using hamilton::Extrapolation;
+using hamilton::Quaterniond;
+using Eigen::Vector3d;
+using namespace hamilton_test;
+
+namespace {
+constexpr double eps = std::numeric_limits<double>::epsilon();
+
+// A 200 Hz trajectory of random attitudes with random signs, over 5 s.
+struct Random200Hz {
+  std::vector<double> t;
+  std::vector<Quaterniond> q;
+  explicit Random200Hz(std::uint64_t seed, std::size_t n = 1001) {
+    std::mt19937_64 g(seed);
+    Quaterniond cur = to<double>(haar_quaternion(g));
+    for (std::size_t i = 0; i < n; ++i) {
+      t.push_back(static_cast<double>(i) / 200.0);
+      const Vector3d w = 0.05 * random_unit_vector(g).cast<double>();
+      cur = (cur * hamilton::from_rotation_vector(w)).normalized();
+      q.push_back((i % 3 == 0) ? Quaterniond(-cur) : cur);  // sign flips between neighbours
+    }
+  }
+};
+}  // namespace
+
+TEST_CASE("trajectory: exact at the keys, SLERP between them", "[trajectory]") {
+  const Random200Hz r(51);
+  const AttitudeTrajectory<double> traj(r.t, r.q);
+  REQUIRE(traj.size() == r.t.size());
+  for (std::size_t i = 0; i < r.t.size(); ++i) {
+    REQUIRE(traj.at(r.t[i]) == traj.attitudes()[i]);
+    REQUIRE(hamilton::is_same_rotation(traj.attitudes()[i], r.q[i], 8 * eps));
+    if (i > 0) REQUIRE(hamilton::dot(traj.attitudes()[i - 1], traj.attitudes()[i]) >= 0);
+  }
+  std::mt19937_64 g(52);
+  std::uniform_real_distribution<double> U(0, 5);
+  for (int n = 0; n < 10000; ++n) {
+    const double t = U(g);
+    const std::size_t i = traj.segment_index(t);
+    REQUIRE(r.t[i] <= t);
+    REQUIRE(t <= r.t[i + 1]);
+    const double tau = (t - r.t[i]) / (r.t[i + 1] - r.t[i]);
+    const Quaterniond expect = hamilton::slerp(r.q[i].normalized(), r.q[i + 1].normalized(), tau);
+    REQUIRE(hamilton::is_same_rotation(traj.at(t), expect, 8 * eps));
+  }
+}
+
+TEST_CASE("trajectory: equal cosines between equal time steps within a segment", "[trajectory]") {
+  const std::vector<double> t = {0.0, 0.01};
+  const std::vector<Quaterniond> q = {hamilton::from_axis_angle(Vector3d(1, 0, 0), 0.2),
+                                      hamilton::from_axis_angle(Vector3d(0, 1, 1), 0.9)};
+  const AttitudeTrajectory<double> traj(t, q);
+  const double c0 = hamilton::dot(traj.at(0.0), traj.at(0.001));
+  for (int k = 1; k < 9; ++k) {
+    REQUIRE(hamilton::dot(traj.at(0.001 * k), traj.at(0.001 * (k + 1))) == Approx(c0).margin(4 * eps));
+  }
+}
+
+TEST_CASE("trajectory: batch sampling equals at(), sorted or not", "[trajectory]") {
+  const Random200Hz r(53);
+  const AttitudeTrajectory<double> traj(r.t, r.q);
+  std::mt19937_64 g(54);
+  std::uniform_real_distribution<double> U(0, 5);
+  std::vector<double> times(20000);
+  for (double& t : times) t = U(g);
+  times.push_back(0.0);
+  times.push_back(5.0);
+  times.push_back(r.t[17]);
+  const std::vector<Quaterniond> unsorted = traj.sample(times);
+  std::vector<double> sorted_times = times;
+  std::sort(sorted_times.begin(), sorted_times.end());
+  const std::vector<Quaterniond> sorted = traj.sample(sorted_times);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    REQUIRE(unsorted[i] == traj.at(times[i]));
+    REQUIRE(sorted[i] == traj.at(sorted_times[i]));
+  }
+  // Repeated times, and an empty batch.
+  const std::vector<double> same(5, 2.5);
+  for (const Quaterniond& q : traj.sample(same)) REQUIRE(q == traj.at(2.5));
+  CHECK(traj.sample(std::vector<double>{}).empty());
+}
+
+TEST_CASE("trajectory: angular velocity per segment", "[trajectory]") {
+  // A constant turn rate of 0.5 rad/s about z, sampled at 10 Hz.
+  std::vector<double> t;
+  std::vector<Quaterniond> q;
+  const Quaterniond base = hamilton::from_axis_angle(Vector3d(1, 0, 0), 0.7);
+  for (int i = 0; i <= 20; ++i) {
+    t.push_back(0.1 * i);
+    q.push_back(hamilton::from_axis_angle(Vector3d::UnitZ(), 0.5 * t.back()) * base);
+  }
+  const AttitudeTrajectory<double> traj(t, q);
+  for (std::size_t i = 0; i < 20; ++i) {
+    REQUIRE((traj.angular_velocity_world(i) - Vector3d(0, 0, 0.5)).cwiseAbs().maxCoeff() <= 1e-13);
+    // In the body frame: base* z base.
+    const Vector3d body = hamilton::rotate(q[i].conjugate(), Vector3d(0, 0, 0.5));
+    REQUIRE((traj.angular_velocity_body(i) - body).cwiseAbs().maxCoeff() <= 1e-13);
+  }
+  CHECK_THROWS_AS(traj.angular_velocity_world(20), std::out_of_range);
+  // Interpolation follows the constant rate exactly.
+  REQUIRE(hamilton::is_same_rotation(traj.at(0.537),
+                                     hamilton::from_axis_angle(Vector3d::UnitZ(), 0.5 * 0.537) * base, 1e-14));
+}
+
+TEST_CASE("trajectory: outside the span", "[trajectory]") {
+  const std::vector<double> t = {1.0, 2.0, 3.0};
+  const std::vector<Quaterniond> q = {Quaterniond::identity(), hamilton::from_axis_angle(Vector3d::UnitZ(), 0.2),
+                                      hamilton::from_axis_angle(Vector3d::UnitZ(), 0.6)};
+  const AttitudeTrajectory<double> none(t, q);
+  CHECK_THROWS_AS(none.at(0.5), std::out_of_range);
+  CHECK_THROWS_WITH(none.at(3.5), Catch::Contains("time 3.5 is outside the span [1, 3]"));
+  CHECK_THROWS_AS(none.sample(std::vector<double>{1.5, 4.0}), std::out_of_range);
+  CHECK_THROWS_WITH(none.at(std::nan("")), Catch::Contains("NaN"));
+
+  const AttitudeTrajectory<double> clamp(t, q, Extrapolation::clamp);
+  CHECK(clamp.at(-10.0) == clamp.attitudes().front());
+  CHECK(clamp.at(10.0) == clamp.attitudes().back());
+  CHECK_THROWS_AS(clamp.at(std::nan("")), std::invalid_argument);
+
+  const AttitudeTrajectory<double> cv(t, q, Extrapolation::constant_velocity);
+  // The last segment turns 0.4 rad/s about z; 0.5 s after the end: 0.6 + 0.2 rad.
+  CHECK(hamilton::is_same_rotation(cv.at(3.5), hamilton::from_axis_angle(Vector3d::UnitZ(), 0.8), 1e-14));
+  // The first turns 0.2 rad/s; 1 s before the start: −0.2 rad.
+  CHECK(hamilton::is_same_rotation(cv.at(0.0), hamilton::from_axis_angle(Vector3d::UnitZ(), -0.2), 1e-14));
+  const std::vector<Quaterniond> s = cv.sample(std::vector<double>{0.0, 2.0, 3.5});
+  CHECK(s[0] == cv.at(0.0));
+  CHECK(s[2] == cv.at(3.5));
+}
+
+TEST_CASE("trajectory: bad input is rejected with a clear message", "[trajectory]") {
+  const Quaterniond id = Quaterniond::identity();
+  using V = std::vector<double>;
+  using Q = std::vector<Quaterniond>;
+  CHECK_THROWS_WITH(AttitudeTrajectory<double>(V{0.0}, Q{id}), Catch::Contains("at least 2 samples to interpolate, got 1"));
+  CHECK_THROWS_WITH(AttitudeTrajectory<double>(V{}, Q{}), Catch::Contains("at least 2 samples to interpolate, got 0"));
+  CHECK_THROWS_WITH(AttitudeTrajectory<double>(V{0.0, 1.0, 2.0}, Q{id, id}),
+                    Catch::Contains("3 times but 2 attitudes"));
+  CHECK_THROWS_WITH(AttitudeTrajectory<double>(V{0.0, std::nan(""), 2.0}, Q{id, id, id}),
+                    Catch::Contains("time 1 is not finite"));
+  CHECK_THROWS_WITH(AttitudeTrajectory<double>(V{0.0, std::numeric_limits<double>::infinity()}, Q{id, id}),
+                    Catch::Contains("time 1 is not finite"));
+  CHECK_THROWS_WITH(AttitudeTrajectory<double>(V{0.0, 2.0, 1.0}, Q{id, id, id}),
+                    Catch::Contains("strictly increasing, but time 2 (1) follows 2"));
+  CHECK_THROWS_WITH(AttitudeTrajectory<double>(V{0.0, 1.0, 1.0}, Q{id, id, id}),
+                    Catch::Contains("strictly increasing"));
+  CHECK_THROWS_WITH(AttitudeTrajectory<double>(V{0.0, 1.0}, Q{id, Quaterniond(0, 0, 0, 0)}),
+                    Catch::Contains("attitude 1 is the zero quaternion"));
+  CHECK_THROWS_WITH(AttitudeTrajectory<double>(V{0.0, 1.0}, Q{Quaterniond(std::nan(""), 0, 0, 0), id}),
+                    Catch::Contains("attitude 0 (nan; 0, 0, 0) is not finite"));
+  CHECK_THROWS_WITH(AttitudeTrajectory<double>(V{0.0, 1.0}, Q{id, Quaterniond(1, 1, 0, 0)}),
+                    Catch::Contains("attitude 1 (1; 1, 0, 0) has norm 1.41421"));
+  // Within the norm tolerance: normalised on input.
+  const AttitudeTrajectory<double> ok(V{0.0, 1.0}, Q{Quaterniond(1.0004, 0, 0, 0), Quaterniond(0, 0, 0.9996, 0)});
+  CHECK(std::abs(ok.attitudes()[0].norm() - 1) <= eps);
+  CHECK(std::abs(ok.attitudes()[1].norm() - 1) <= eps);
+  // The tolerance is the caller's to choose.
+  hamilton::TrajectoryOptions<double> strict;
+  strict.norm_tolerance = 1e-6;
+  CHECK_THROWS_AS(AttitudeTrajectory<double>(V{0.0, 1.0}, Q{Quaterniond(1.0004, 0, 0, 0), id}, strict),
+                  std::invalid_argument);
+}
+
+TEST_CASE("trajectory: float and long double", "[trajectory]") {
+  const std::vector<float> t = {0.f, 0.005f, 0.01f};
+  const std::vector<hamilton::Quaternionf> q = {
+      hamilton::Quaternionf::identity(), hamilton::from_axis_angle(Eigen::Vector3f::UnitY(), 0.01f),
+      hamilton::from_axis_angle(Eigen::Vector3f::UnitY(), 0.02f)};
+  const AttitudeTrajectory<float> tf(t, q);
+  CHECK(hamilton::is_same_rotation(tf.at(0.0075f), hamilton::from_axis_angle(Eigen::Vector3f::UnitY(), 0.015f),
+                                   1e-6f));
+  const std::vector<long double> tl = {0, 1};
+  const std::vector<hamilton::Quaternionld> ql = {hamilton::Quaternionld::identity(),
+                                                  hamilton::Quaternionld(0, 0, 0, 1)};
+  const AttitudeTrajectory<long double> tld(tl, ql);
+  CHECK(hamilton::is_same_rotation(tld.at(0.5L),
+                                   hamilton::from_axis_angle(Eigen::Matrix<long double, 3, 1>::UnitZ(), pi_ld() / 2),
+                                   1e-18L));
+}
