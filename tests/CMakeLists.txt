@@ -11,6 +11,7 @@ set(HAMILTON_TEST_SOURCES
   test_rotation_matrix.cpp
   test_slerp.cpp
   test_trajectory.cpp
+  test_euler.cpp
 )
 
 foreach(src IN LISTS HAMILTON_TEST_SOURCES)

@@ -4,6 +4,7 @@
 #include <hamilton/hamilton.hpp>
 
 #include "support/accuracy.hpp"
+#include "support/euler_reference.hpp"
 
 #include <Eigen/Geometry>
 
@@ -48,6 +49,29 @@ void rows(const char* type, const std::vector<RotationCase>& cases) {
               matrix_round_trip_error<T>(cases, e_to, e_from));
 }
 
+// Euler angles: worst |R(angles) − R| over rotations near and at gimbal lock, and over
+// random rotations, all twelve sequences; Eigen's R.eulerAngles on the same rotations.
+void euler_rows() {
+  double h_lock = 0, e_lock = 0, h_rand = 0, e_rand = 0;
+  std::mt19937_64 g(5);
+  for (const hamilton::EulerSequence s : all_sequences()) {
+    const auto l = letters(s);
+    auto measure = [&](const hamilton::Quaterniond& q, double& h, double& e) {
+      const Mat3L ref = reference_matrix(q);
+      const hamilton::EulerAngles<double> r = hamilton::to_euler(s, q);
+      h = std::max(h, in_eps<double>(max_abs_diff(product_of_elementary(s, r[0], r[1], r[2]), ref)));
+      const Eigen::Vector3d a = hamilton::to_rotation_matrix(q).eulerAngles(l[0], l[1], l[2]);
+      e = std::max(e, in_eps<double>(max_abs_diff(product_of_elementary(s, a(0), a(1), a(2)), ref)));
+    };
+    for (const hamilton::Quaterniond& q : near_lock_rotations(s, 400, 63)) measure(q, h_lock, e_lock);
+    for (int n = 0; n < 20000; ++n) measure(to<double>(haar_quaternion(g)), h_rand, e_rand);
+  }
+  std::printf("| Euler angles → R, abs(R(angles) − R), near and at lock, 12 sequences (double) | %.2f | %.2f | 4 |\n",
+              h_lock, e_lock);
+  std::printf("| Euler angles → R, abs(R(angles) − R), random rotations, 12 sequences (double) | %.2f | %.2f | 4 |\n",
+              h_rand, e_rand);
+}
+
 }  // namespace
 
 int main() {
@@ -56,6 +80,7 @@ int main() {
               EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION);
   rows<double>("double", cases);
   rows<float>("float", cases);
+  euler_rows();
   std::printf("\n%zu rotations.\n", cases.size());
   return 0;
 }

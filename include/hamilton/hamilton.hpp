@@ -10,4 +10,5 @@
 #include <hamilton/rotation.hpp>
 #include <hamilton/rotation_matrix.hpp>
 #include <hamilton/slerp.hpp>
+#include <hamilton/euler.hpp>
 #include <hamilton/trajectory.hpp>

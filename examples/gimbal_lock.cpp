@@ -1,0 +1,88 @@
+// Gimbal lock in omega-phi-kappa (R = R_X(ω) R_Y(φ) R_Z(κ)), as on the seed's last
+// slides: at φ = 90° the ω and κ rotations turn about the same axis in space, one degree
+// of freedom is lost, and interpolating the angles through that region wobbles.
+#include <hamilton/hamilton.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+using hamilton::degrees;
+using hamilton::Quaterniond;
+using hamilton::to_degrees;
+
+namespace {
+
+double max_abs(const Eigen::Matrix3d& m) { return m.cwiseAbs().maxCoeff(); }
+
+void print_matrix(const char* label, const Eigen::Matrix3d& R) {
+  std::printf("%s\n", label);
+  for (int i = 0; i < 3; ++i) std::printf("    [% .6f % .6f % .6f]\n", R(i, 0), R(i, 1), R(i, 2));
+}
+
+}  // namespace
+
+int main() {
+  std::printf("1. Two different triples, one rotation (the seed's example)\n");
+  const Quaterniond a = hamilton::from_omega_phi_kappa(degrees(90.0), degrees(90.0), degrees(90.0));
+  const Quaterniond b = hamilton::from_omega_phi_kappa(degrees(180.0), degrees(90.0), degrees(0.0));
+  print_matrix("  R(90, 90, 90):", hamilton::to_rotation_matrix(a));
+  print_matrix("  R(180, 90, 0):", hamilton::to_rotation_matrix(b));
+  std::printf("  max |difference| = %.1e, angle between them = %.1e rad\n\n",
+              max_abs(hamilton::to_rotation_matrix(a) - hamilton::to_rotation_matrix(b)),
+              hamilton::angular_distance(a, b));
+
+  std::printf("2. At phi = 90 deg, omega + d and kappa - d change nothing\n");
+  for (const double d : {1.0, 10.0, 45.0, 123.0}) {
+    const Quaterniond c =
+        hamilton::from_omega_phi_kappa(degrees(90.0 + d), degrees(90.0), degrees(90.0 - d));
+    std::printf("  d = %5.1f deg: angle from R(90, 90, 90) = %.1e rad\n", d, hamilton::angular_distance(a, c));
+  }
+  std::printf("  ...while at phi = 60 deg the same change is a real rotation:\n");
+  const Quaterniond a60 = hamilton::from_omega_phi_kappa(degrees(90.0), degrees(60.0), degrees(90.0));
+  const Quaterniond c60 = hamilton::from_omega_phi_kappa(degrees(100.0), degrees(60.0), degrees(80.0));
+  std::printf("  d = 10 deg at phi = 60: angle = %.4f rad\n\n", hamilton::angular_distance(a60, c60));
+
+  std::printf("3. What extraction reports\n");
+  const hamilton::EulerAngles<double> r = hamilton::to_omega_phi_kappa(a);
+  std::printf("  to_omega_phi_kappa(R(90, 90, 90)) = (%.6f, %.6f, %.6f) deg, gimbal_lock = %s\n",
+              to_degrees(r[0]), to_degrees(r[1]), to_degrees(r[2]), r.gimbal_lock ? "true" : "false");
+  std::printf("  rule at lock: kappa = 0 and omega carries omega + kappa; the rotation is reproduced:"
+              " angle = %.1e rad\n",
+              hamilton::angular_distance(hamilton::from_omega_phi_kappa(r[0], r[1], r[2]), a));
+  const Quaterniond near = hamilton::from_omega_phi_kappa(degrees(30.0), degrees(90.0) - 1e-9, degrees(20.0));
+  const hamilton::EulerAngles<double> rn = hamilton::to_omega_phi_kappa(near);
+  std::printf("  1e-9 rad from lock: (%.6f, %.9f, %.6f) deg, gimbal_lock = %s, lock_distance = %.1e rad\n\n",
+              to_degrees(rn[0]), to_degrees(rn[1]), to_degrees(rn[2]), rn.gimbal_lock ? "true" : "false",
+              rn.lock_distance);
+
+  std::printf("4. Interpolating through the lock: angles wobble, SLERP does not\n");
+  // A steady 30 deg pitch-up about the body's y axis, passing phi = 90 deg.
+  const Quaterniond start = hamilton::from_omega_phi_kappa(degrees(20.0), degrees(75.0), degrees(40.0));
+  const Quaterniond end = start * hamilton::from_axis_angle(Eigen::Vector3d::UnitY(), degrees(30.0));
+  const hamilton::EulerAngles<double> e0 = hamilton::to_omega_phi_kappa(start);
+  const hamilton::EulerAngles<double> e1 = hamilton::to_omega_phi_kappa(end);
+  std::printf("  start (%.1f, %.1f, %.1f) deg, end (%.1f, %.1f, %.1f) deg: 30 deg apart\n", to_degrees(e0[0]),
+              to_degrees(e0[1]), to_degrees(e0[2]), to_degrees(e1[0]), to_degrees(e1[1]), to_degrees(e1[2]));
+  std::printf("     t   angle from start: SLERP   angle lerp   | angle lerp off the SLERP path\n");
+  double path_slerp = 0, path_euler = 0, worst = 0;
+  Quaterniond prev_s = start, prev_e = start;
+  for (int k = 0; k <= 20; ++k) {
+    const double t = k / 20.0;
+    const Quaterniond s = hamilton::slerp(start, end, t);
+    const Quaterniond e = hamilton::from_omega_phi_kappa(e0[0] + t * (e1[0] - e0[0]), e0[1] + t * (e1[1] - e0[1]),
+                                                         e0[2] + t * (e1[2] - e0[2]));
+    path_slerp += hamilton::angular_distance(prev_s, s);
+    path_euler += hamilton::angular_distance(prev_e, e);
+    prev_s = s;
+    prev_e = e;
+    const double off = hamilton::angular_distance(s, e);
+    worst = std::max(worst, off);
+    if (k % 4 == 0) {
+      std::printf("  %4.2f   %20.2f deg %10.2f deg   | %8.2f deg\n", t, to_degrees(hamilton::angular_distance(start, s)),
+                  to_degrees(hamilton::angular_distance(start, e)), to_degrees(off));
+    }
+  }
+  std::printf("  path length: SLERP %.2f deg (the 30 deg turn), angle lerp %.2f deg; worst gap %.2f deg\n",
+              to_degrees(path_slerp), to_degrees(path_euler), to_degrees(worst));
+  return 0;
+}

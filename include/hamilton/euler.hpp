@@ -1,0 +1,259 @@
+// hamilton/euler.hpp — Euler angles in all twelve sequences, and gimbal lock.
+//
+// Convention (../CONVENTIONS.md): EulerSequence::XYZ means intrinsic rotations,
+//     R = R_X(a) · R_Y(b) · R_Z(c),
+// R_X(a) the active rotation by a about x (scipy's upper-case "XYZ"). The extrinsic
+// reading of the same letters is the reverse product (see from_euler_extrinsic).
+// Photogrammetry's omega-phi-kappa is XYZ: R = R_X(ω) R_Y(φ) R_Z(κ). Angles in radians.
+//
+// Extracted angles are canonical: the first and third in [−π, π]; the middle one in
+// [−π/2, π/2] for the six Tait–Bryan sequences (three different axes) and in [0, π] for
+// the six proper Euler sequences (first axis = third axis).
+#pragma once
+
+#include <hamilton/detail/scalar.hpp>
+#include <hamilton/quaternion.hpp>
+#include <hamilton/rotation_matrix.hpp>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstddef>
+
+namespace hamilton {
+
+/// The twelve intrinsic rotation sequences. XYZ: R = R_X(a) R_Y(b) R_Z(c).
+enum class EulerSequence {
+  XYZ,
+  XZY,
+  YXZ,
+  YZX,
+  ZXY,
+  ZYX,
+  XYX,
+  XZX,
+  YXY,
+  YZY,
+  ZXZ,
+  ZYZ,
+  /// Photogrammetry's (ω, φ, κ): R = R_X(ω) R_Y(φ) R_Z(κ), the same sequence as XYZ.
+  omega_phi_kappa = XYZ,
+};
+
+/// π/180 · degrees, for writing angles in degrees: from_euler(seq, degrees(90), …).
+template <typename T>
+T degrees(const T& deg) {
+  return T(deg * detail::pi<T>() / T(180));
+}
+/// Angles given as double literals: degrees(90.0).
+inline double degrees(int deg) { return degrees(static_cast<double>(deg)); }
+
+/// 180/π · radians.
+template <typename T>
+T to_degrees(const T& rad) {
+  return T(rad * T(180) / detail::pi<T>());
+}
+
+/// Three Euler angles in sequence order, with what extraction found about gimbal lock.
+template <typename T>
+struct EulerAngles {
+  /// The angles in sequence order: for XYZ, (a, b, c) with R = R_X(a) R_Y(b) R_Z(c).
+  std::array<T, 3> angles;
+  /// True when the rotation is at gimbal lock to within rounding: the middle angle is at
+  /// its lock value (±π/2 Tait–Bryan, 0 or π proper Euler), the first and third axes
+  /// coincide in space, and only their sum (or difference) is determined. The split rule
+  /// was then applied: the third angle is 0 and the first carries the whole turn.
+  bool gimbal_lock = false;
+  /// How far (radians) the middle angle is from the nearest lock value. Small values mean
+  /// the first and third angles are individually ill-conditioned (the rotation is still
+  /// reproduced); compare with your own threshold (scipy warns below about 1e-7).
+  T lock_distance = T(0);
+
+  const T& operator[](std::size_t i) const { return angles[i]; }
+  T& operator[](std::size_t i) { return angles[i]; }
+};
+
+namespace detail {
+
+/// Axes of a sequence: quaternion indices 1 = x, 2 = y, 3 = z of the first, second and
+/// third rotation, whether it is proper Euler (first = third), and the sign ε of the
+/// permutation (i, j, k) of the three different axes (e_i e_j = ε e_k).
+struct EulerAxes {
+  int i, j, k;
+  bool proper;
+  int parity;
+};
+
+constexpr EulerAxes euler_axes(EulerSequence s) {
+  switch (s) {
+    case EulerSequence::XYZ: return {1, 2, 3, false, 1};
+    case EulerSequence::XZY: return {1, 3, 2, false, -1};
+    case EulerSequence::YXZ: return {2, 1, 3, false, -1};
+    case EulerSequence::YZX: return {2, 3, 1, false, 1};
+    case EulerSequence::ZXY: return {3, 1, 2, false, 1};
+    case EulerSequence::ZYX: return {3, 2, 1, false, -1};
+    case EulerSequence::XYX: return {1, 2, 3, true, 1};
+    case EulerSequence::XZX: return {1, 3, 2, true, -1};
+    case EulerSequence::YXY: return {2, 1, 3, true, -1};
+    case EulerSequence::YZY: return {2, 3, 1, true, 1};
+    case EulerSequence::ZXZ: return {3, 1, 2, true, 1};
+    case EulerSequence::ZYZ: return {3, 2, 1, true, -1};
+  }
+  return {1, 2, 3, false, 1};
+}
+
+/// The same letters read in reverse: the extrinsic sequence of an intrinsic one.
+constexpr EulerSequence reversed(EulerSequence s) {
+  switch (s) {
+    case EulerSequence::XYZ: return EulerSequence::ZYX;
+    case EulerSequence::XZY: return EulerSequence::YZX;
+    case EulerSequence::YXZ: return EulerSequence::ZXY;
+    case EulerSequence::YZX: return EulerSequence::XZY;
+    case EulerSequence::ZXY: return EulerSequence::YXZ;
+    case EulerSequence::ZYX: return EulerSequence::XYZ;
+    default: return s;  // proper Euler sequences read the same both ways
+  }
+}
+
+/// The elementary rotation by `angle` about coordinate axis `axis` (1 = x, 2 = y, 3 = z).
+template <typename T>
+Quaternion<T> axis_rotation(int axis, const T& angle) {
+  T s;
+  T c;
+  sine_cosine(T(angle / T(2)), s, c);
+  Quaternion<T> q(c, T(0), T(0), T(0));
+  q[axis] = s;
+  return q;
+}
+
+}  // namespace detail
+
+/// The unit quaternion of the intrinsic rotation sequence: for XYZ, q = q_X(a) q_Y(b) q_Z(c),
+/// so that R(q) = R_X(a) R_Y(b) R_Z(c). Any angles (radians).
+template <typename T>
+Quaternion<T> from_euler(EulerSequence seq, const T& a, const detail::type_identity_t<T>& b,
+                         const detail::type_identity_t<T>& c) {
+  const detail::EulerAxes ax = detail::euler_axes(seq);
+  const int third = ax.proper ? ax.i : ax.k;
+  return detail::axis_rotation(ax.i, a) * detail::axis_rotation(ax.j, T(b)) * detail::axis_rotation(third, T(c));
+}
+
+/// The rotation matrix of the intrinsic sequence: R_X(a) R_Y(b) R_Z(c) for XYZ.
+template <typename T>
+Eigen::Matrix<T, 3, 3> euler_to_rotation_matrix(EulerSequence seq, const T& a, const detail::type_identity_t<T>& b,
+                                                const detail::type_identity_t<T>& c) {
+  return to_rotation_matrix(from_euler(seq, a, b, c));
+}
+
+/// The Euler angles of q in sequence `seq`, in the canonical ranges, with gimbal lock
+/// reported (see EulerAngles).
+///
+/// Method: directly from the quaternion, by half angles. For a proper sequence (i, j, i)
+///   (w, q_i, q_j, ε q_k) = (cos B cos(A+C), cos B sin(A+C), sin B cos(A−C), sin B sin(A−C)),
+/// for a Tait–Bryan sequence (i, j, k)
+///   (w ± q_j, q_i ± ε q_k) = (cos B ± sin B)·(cos(A ± εC), sin(A ± εC)),
+/// with A, B, C half the angles; every angle is then an atan2 of such pairs, accurate
+/// everywhere (no asin or acos), never NaN, and q need not be unit. At gimbal lock (the
+/// vanishing pair below rounding) the third angle is set to 0 and the first takes the sum.
+/// Precondition: q ≠ 0 (for q = 0 the angles are finite but meaningless).
+template <typename T>
+EulerAngles<T> to_euler(EulerSequence seq, const Quaternion<T>& q) {
+  const detail::EulerAxes ax = detail::euler_axes(seq);
+  const T p = detail::pi<T>();
+  const T half_pi = T(p / T(2));
+  const T eps = detail::epsilon<T>();
+  const T e = T(ax.parity);
+  const T w = q.w(), qi = q[ax.i], qj = q[ax.j], qk = T(e * q[ax.k]);
+
+  // Two points on circles: (x+, y+) = r+ (cos s, sin s) and (x−, y−) = r− (cos d, sin d).
+  T xp, yp, xm, ym;
+  if (ax.proper) {
+    xp = w, yp = qi;   // r+ = cos B, s = A + C
+    xm = qj, ym = qk;  // r− = sin B, d = A − C
+  } else {
+    xp = T(w + qj), yp = T(qi + qk);  // r+ = cos B + sin B, s = A + εC
+    xm = T(w - qj), ym = T(qi - qk);  // r− = cos B − sin B, d = A − εC
+  }
+  const T rp2 = T(xp * xp + yp * yp);
+  const T rm2 = T(xm * xm + ym * ym);
+
+  // Each angle is one atan2 of a (sine, cosine) pair scaled alike, so nothing is doubled
+  // after rounding and no 2π is added or subtracted: the first and third angles come from
+  // the angle sum and difference formulas applied to the two points, the middle one from
+  //   Tait–Bryan: sin b ∝ r+² − r−² = 4(w q_j + ε q_i q_k), cos b ∝ 2 r+ r−;
+  //   proper:     sin b ∝ 2 r+ r−,  cos b ∝ r+² − r−² = w² + q_i² − q_j² − q_k².
+  const T two_r = T(T(2) * detail::square_root(T(rp2 * rm2)));
+  EulerAngles<T> out;
+  if (ax.proper) {
+    const T cos_b = T((w * w + qi * qi) - (qj * qj + qk * qk));
+    out.angles[1] = detail::arc_tangent2(two_r, cos_b);  // [0, π]
+    out.lock_distance = out.angles[1] < half_pi ? out.angles[1] : T(p - out.angles[1]);
+  } else {
+    const T sin_b = T(T(4) * (w * qj + qi * qk));
+    out.angles[1] = detail::arc_tangent2(sin_b, two_r);  // [−π/2, π/2]
+    out.lock_distance = T(half_pi - detail::abs_value(out.angles[1]));
+  }
+
+  // At lock one point has shrunk below rounding and its angle is noise; splitting the
+  // determined one as (first = all of it, third = 0) changes the rotation by less than
+  // that point's size, i.e. by less than an ulp.
+  const T tol = T(eps / T(2));
+  const T tol2 = T(tol * tol * (rp2 + rm2));
+  if (rm2 <= tol2) {
+    out.gimbal_lock = true;
+    out.angles[0] = detail::arc_tangent2(T(T(2) * xp * yp), T(xp * xp - yp * yp));  // 2s
+    out.angles[2] = T(0);
+  } else if (rp2 <= tol2) {
+    out.gimbal_lock = true;
+    out.angles[0] = detail::arc_tangent2(T(T(2) * xm * ym), T(xm * xm - ym * ym));  // 2d
+    out.angles[2] = T(0);
+  } else {
+    out.angles[0] = detail::arc_tangent2(T(yp * xm + xp * ym), T(xp * xm - yp * ym));  // s + d
+    const T diff = detail::arc_tangent2(T(yp * xm - xp * ym), T(xp * xm + yp * ym));  // s − d
+    out.angles[2] = ax.proper ? diff : T(e * diff);
+  }
+  return out;
+}
+
+/// The Euler angles of the rotation matrix R: to_euler(seq, from_rotation_matrix(R)).
+/// Precondition as for from_rotation_matrix (a rotation to rounding).
+template <typename Derived>
+EulerAngles<typename Derived::Scalar> to_euler(EulerSequence seq, const Eigen::MatrixBase<Derived>& R) {
+  return to_euler(seq, from_rotation_matrix(R));
+}
+
+/// The extrinsic reading of the same letters: rotate about the fixed axis of the first
+/// letter by a, then the second by b, then the third by c. For "XYZ" this is
+/// R = R_Z(c) R_Y(b) R_X(a), i.e. intrinsic ZYX with the angles reversed.
+template <typename T>
+Quaternion<T> from_euler_extrinsic(EulerSequence seq, const T& a, const detail::type_identity_t<T>& b,
+                                   const detail::type_identity_t<T>& c) {
+  return from_euler(detail::reversed(seq), T(c), T(b), a);
+}
+
+/// Extrinsic angles (a, b, c) in letter order, the inverse of from_euler_extrinsic. Ranges
+/// as for to_euler; at gimbal lock the *first* extrinsic angle is 0 (it is the third of
+/// the equivalent intrinsic sequence).
+template <typename T>
+EulerAngles<T> to_euler_extrinsic(EulerSequence seq, const Quaternion<T>& q) {
+  EulerAngles<T> r = to_euler(detail::reversed(seq), q);
+  const T first = r.angles[0];
+  r.angles[0] = r.angles[2];
+  r.angles[2] = first;
+  return r;
+}
+
+/// Photogrammetry's omega-phi-kappa: R = R_X(ω) R_Y(φ) R_Z(κ).
+template <typename T>
+Quaternion<T> from_omega_phi_kappa(const T& omega, const detail::type_identity_t<T>& phi,
+                                   const detail::type_identity_t<T>& kappa) {
+  return from_euler(EulerSequence::omega_phi_kappa, omega, phi, kappa);
+}
+
+/// (ω, φ, κ) of q, φ ∈ [−π/2, π/2]; gimbal lock at φ = ±90°, where κ is set to 0.
+template <typename T>
+EulerAngles<T> to_omega_phi_kappa(const Quaternion<T>& q) {
+  return to_euler(EulerSequence::omega_phi_kappa, q);
+}
+
+}  // namespace hamilton

@@ -1,0 +1,197 @@
+// Tests of hamilton/euler.hpp: all twelve sequences, canonical ranges, gimbal lock,
+// against long-double references by independent formulas and against Eigen.
+#include <hamilton/euler.hpp>
+#include <hamilton/rotation.hpp>
+#include <hamilton/rotation_matrix.hpp>
+
+#include "support/euler_reference.hpp"
+
+#include <Eigen/Geometry>
+#include <catch2/catch.hpp>
+
+#include <limits>
+#include <random>
+
+using hamilton::EulerSequence;
+using hamilton::Quaterniond;
+using namespace hamilton_test;
+
+namespace {
+constexpr double eps = std::numeric_limits<double>::epsilon();
+const double pi = 3.141592653589793238462643383279502884;
+const auto& all = all_sequences();
+
+void check_ranges(EulerSequence s, const hamilton::EulerAngles<double>& r) {
+  REQUIRE(std::abs(r[0]) <= pi);
+  REQUIRE(std::abs(r[2]) <= pi);
+  if (proper(s)) {
+    REQUIRE(r[1] >= 0);
+    REQUIRE(r[1] <= pi);
+  } else {
+    REQUIRE(std::abs(r[1]) <= pi / 2);
+  }
+}
+}  // namespace
+
+TEST_CASE("from_euler equals the product of elementary rotations, all 12 sequences", "[euler]") {
+  std::mt19937_64 g(61);
+  std::uniform_real_distribution<double> U(-pi, pi);
+  for (const EulerSequence s : all) {
+    INFO(name(s));
+    for (int n = 0; n < 2000; ++n) {
+      const double a = U(g), b = U(g), c = U(g);
+      const Mat3L ref = product_of_elementary(s, a, b, c);
+      REQUIRE(max_abs_diff(hamilton::to_rotation_matrix(hamilton::from_euler(s, a, b, c)), ref) <= 8 * eps);
+      REQUIRE(max_abs_diff(hamilton::euler_to_rotation_matrix(s, a, b, c), ref) <= 8 * eps);
+    }
+  }
+}
+
+TEST_CASE("to_euler round trips in all 12 sequences, angles in the canonical ranges", "[euler]") {
+  std::mt19937_64 g(62);
+  for (const EulerSequence s : all) {
+    INFO(name(s));
+    for (int n = 0; n < 20000; ++n) {
+      const Quaterniond q = to<double>(haar_quaternion(g));
+      const hamilton::EulerAngles<double> r = hamilton::to_euler(s, q);
+      check_ranges(s, r);
+      REQUIRE(hamilton::is_same_rotation(hamilton::from_euler(s, r[0], r[1], r[2]), q, 16 * eps));
+      // Angles in range come back as they went in.
+      const double a = r[0], b = r[1], c = r[2];
+      const hamilton::EulerAngles<double> back = hamilton::to_euler(s, hamilton::from_euler(s, a, b, c));
+      if (r.lock_distance > 1e-6) {
+        REQUIRE(std::abs(back[0] - a) <= 1e-9);
+        REQUIRE(std::abs(back[1] - b) <= 1e-12);
+        REQUIRE(std::abs(back[2] - c) <= 1e-9);
+      }
+    }
+  }
+}
+
+TEST_CASE("near and at gimbal lock the angles reproduce the rotation to 4 eps", "[euler]") {
+  double worst = 0, worst_matrix_input = 0;
+  int locks = 0;
+  for (const EulerSequence s : all) {
+    for (const Quaterniond& q : near_lock_rotations(s, 400, 63)) {
+      const hamilton::EulerAngles<double> r = hamilton::to_euler(s, q);
+      for (std::size_t i = 0; i < 3; ++i) REQUIRE(std::isfinite(r[i]));
+      check_ranges(s, r);
+      locks += r.gimbal_lock ? 1 : 0;
+      // |R(angles) − R(q)|, both in long double: R(angles) from the elementary rotations.
+      const Mat3L ref = reference_matrix(q);
+      worst = std::max(worst, in_eps<double>(max_abs_diff(product_of_elementary(s, r[0], r[1], r[2]), ref)));
+      // From a matrix: includes the matrix → quaternion step.
+      const Eigen::Matrix3d R = ref.cast<double>();
+      const hamilton::EulerAngles<double> rm = hamilton::to_euler(s, R);
+      worst_matrix_input = std::max(
+          worst_matrix_input, in_eps<double>(max_abs_diff(product_of_elementary(s, rm[0], rm[1], rm[2]), ref)));
+    }
+  }
+  INFO("worst |R(angles) - R| near lock: " << worst << " eps (quaternion input), " << worst_matrix_input
+                                           << " eps (matrix input); locks reported: " << locks);
+  CHECK(worst <= 4);
+  CHECK(worst_matrix_input <= 4);
+  CHECK(locks > 0);
+}
+
+TEST_CASE("away from lock the middle angle is within 2 eps", "[euler]") {
+  std::mt19937_64 g(64);
+  double worst = 0;
+  for (const EulerSequence s : all) {
+    const auto l = letters(s);
+    // ε of (i, j, k): +1 for cyclic letters.
+    const int k = 3 - l[0] - l[1];
+    const LD parity = ((l[1] - l[0] + 3) % 3 == 1) ? 1 : -1;
+    for (int n = 0; n < 20000; ++n) {
+      const Quaterniond q = to<double>(haar_quaternion(g));
+      const hamilton::EulerAngles<double> r = hamilton::to_euler(s, q);
+      if (r.lock_distance < 0.1) continue;
+      // Independent reference from the long-double matrix: sin b = ε R(i, k), or cos b = R(i, i).
+      const Mat3L R = reference_matrix(q);
+      const LD ref = proper(s) ? std::acos(R(l[0], l[0])) : std::asin(parity * R(l[0], k));
+      worst = std::max(worst, in_eps<double>(std::abs(r[1] - ref)));
+    }
+  }
+  INFO("worst middle-angle error: " << worst << " eps");
+  CHECK(worst <= 2);
+}
+
+TEST_CASE("the seed's example: (90, 90, 90) and (180, 90, 0) omega-phi-kappa are one rotation", "[euler]") {
+  using hamilton::degrees;
+  const Quaterniond a = hamilton::from_omega_phi_kappa(degrees(90.0), degrees(90.0), degrees(90.0));
+  const Quaterniond b = hamilton::from_omega_phi_kappa(degrees(180.0), degrees(90.0), degrees(0.0));
+  CHECK(hamilton::is_same_rotation(a, b, 4 * eps));
+  CHECK(hamilton::from_euler(EulerSequence::omega_phi_kappa, 0.1, 0.2, 0.3) ==
+        hamilton::from_euler(EulerSequence::XYZ, 0.1, 0.2, 0.3));
+  const hamilton::EulerAngles<double> r = hamilton::to_omega_phi_kappa(a);
+  CHECK(r.gimbal_lock);
+  CHECK(r[1] == Approx(pi / 2).margin(2 * eps));
+  CHECK(r[2] == 0);             // the split rule: κ = 0
+  CHECK(r[0] == Approx(pi).margin(4 * eps));  // ω carries ω + κ = 180°
+  CHECK(hamilton::is_same_rotation(hamilton::from_omega_phi_kappa(r[0], r[1], r[2]), a, 4 * eps));
+  // At φ = 90°, changing ω and κ by opposite amounts changes nothing.
+  const Quaterniond c = hamilton::from_omega_phi_kappa(degrees(90.0) + 0.3, degrees(90.0), degrees(90.0) - 0.3);
+  CHECK(hamilton::is_same_rotation(a, c, 8 * eps));
+  // Away from lock, no lock is reported.
+  CHECK_FALSE(hamilton::to_omega_phi_kappa(hamilton::from_omega_phi_kappa(0.1, 0.2, 0.3)).gimbal_lock);
+  CHECK(hamilton::to_omega_phi_kappa(hamilton::from_omega_phi_kappa(0.1, 0.2, 0.3)).lock_distance ==
+        Approx(pi / 2 - 0.2).margin(1e-15));
+}
+
+TEST_CASE("extrinsic reading: XYZ extrinsic = R_Z(c) R_Y(b) R_X(a)", "[euler]") {
+  std::mt19937_64 g(65);
+  std::uniform_real_distribution<double> U(-1.5, 1.5);
+  for (const EulerSequence s : all) {
+    const auto l = letters(s);
+    for (int n = 0; n < 1000; ++n) {
+      const double a = U(g), b = U(g) + (proper(s) ? 1.6 : 0.0), c = U(g);
+      const Quaterniond q = hamilton::from_euler_extrinsic(s, a, b, c);
+      const Mat3L ref = elementary(l[2], c) * elementary(l[1], b) * elementary(l[0], a);
+      REQUIRE(max_abs_diff(hamilton::to_rotation_matrix(q), ref) <= 8 * eps);
+      const hamilton::EulerAngles<double> r = hamilton::to_euler_extrinsic(s, q);
+      REQUIRE(r[0] == Approx(a).margin(1e-12));
+      REQUIRE(r[1] == Approx(b).margin(1e-12));
+      REQUIRE(r[2] == Approx(c).margin(1e-12));
+    }
+  }
+}
+
+TEST_CASE("against Eigen's eulerAngles: the same rotation, different ranges", "[euler]") {
+  std::mt19937_64 g(66);
+  int eigen_first_outside_our_range = 0;
+  for (const EulerSequence s : all) {
+    const auto l = letters(s);
+    for (int n = 0; n < 2000; ++n) {
+      const Quaterniond q = to<double>(haar_quaternion(g));
+      const Eigen::Matrix3d R = hamilton::to_rotation_matrix(q);
+      const Eigen::Vector3d e = R.eulerAngles(l[0], l[1], l[2]);  // intrinsic, first angle in [0, π]
+      const hamilton::EulerAngles<double> r = hamilton::to_euler(s, q);
+      const Quaterniond qe = hamilton::from_euler(s, e(0), e(1), e(2));
+      REQUIRE(hamilton::is_same_rotation(qe, q, 1e-12));
+      REQUIRE(hamilton::is_same_rotation(hamilton::from_euler(s, r[0], r[1], r[2]), q, 16 * eps));
+      if (!proper(s) && std::abs(e(1)) > pi / 2) ++eigen_first_outside_our_range;
+    }
+  }
+  // Eigen's Tait–Bryan middle angle leaves [−π/2, π/2] for about half the rotations.
+  CHECK(eigen_first_outside_our_range > 1000);
+}
+
+TEST_CASE("no NaN for slightly non-unit input, degree helpers", "[euler]") {
+  std::mt19937_64 g(67);
+  std::uniform_real_distribution<double> scale(0.999, 1.001);
+  for (const EulerSequence s : all) {
+    for (int n = 0; n < 2000; ++n) {
+      const Quaterniond q = to<double>(haar_quaternion(g)) * scale(g);
+      const hamilton::EulerAngles<double> r = hamilton::to_euler(s, q);
+      for (std::size_t i = 0; i < 3; ++i) REQUIRE(std::isfinite(r[i]));
+      REQUIRE(hamilton::is_same_rotation(hamilton::from_euler(s, r[0], r[1], r[2]), q.normalized(), 16 * eps));
+    }
+    // Exactly at lock, built from exact components: no NaN, lock reported.
+    const Quaterniond locked = hamilton::from_euler(s, 0.7, lock_value(s, true), 0.0);
+    const hamilton::EulerAngles<double> r = hamilton::to_euler(s, locked);
+    for (std::size_t i = 0; i < 3; ++i) REQUIRE(std::isfinite(r[i]));
+  }
+  CHECK(hamilton::degrees(180.0) == Approx(pi).epsilon(1e-16));
+  CHECK(hamilton::degrees(90) == Approx(pi / 2).epsilon(1e-16));
+  CHECK(hamilton::to_degrees(pi / 4) == Approx(45.0).epsilon(1e-15));
+}
