@@ -3,6 +3,10 @@
 // hamilton, Eigen and (when installed) GLM run the same loop on the same data.
 #include "libraries.hpp"
 
+#include <hamilton/batch.hpp>
+
+#include <algorithm>
+
 namespace {
 
 template <typename Lib, typename T>
@@ -27,7 +31,7 @@ template <typename Lib, typename T>
 void product(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const Arrays<Lib, T> d(n);
-  std::vector<typename Lib::template Quat<T>> out(n);
+  auto out = bench::output<typename Lib::template Quat<T>>(n);
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = Lib::mul(d.a[i], d.b[i]);
     benchmark::DoNotOptimize(out.data());
@@ -40,7 +44,7 @@ template <typename Lib, typename T>
 void rotate(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const Arrays<Lib, T> d(n);
-  std::vector<typename Lib::template Vec<T>> out(n);
+  auto out = bench::output<typename Lib::template Vec<T>>(n);
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = Lib::rotate(d.a[i], d.v[i]);
     benchmark::DoNotOptimize(out.data());
@@ -53,7 +57,7 @@ template <typename Lib, typename T>
 void to_matrix(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const Arrays<Lib, T> d(n);
-  std::vector<typename Lib::template Mat<T>> out(n);
+  auto out = bench::output<typename Lib::template Mat<T>>(n);
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = Lib::to_matrix(d.a[i]);
     benchmark::DoNotOptimize(out.data());
@@ -66,7 +70,7 @@ template <typename Lib, typename T>
 void from_matrix(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const Arrays<Lib, T> d(n);
-  std::vector<typename Lib::template Quat<T>> out(n);
+  auto out = bench::output<typename Lib::template Quat<T>>(n);
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = Lib::from_matrix(d.m[i]);
     benchmark::DoNotOptimize(out.data());
@@ -81,7 +85,7 @@ template <typename Lib, typename T>
 void matrix_product(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const Arrays<Lib, T> d(n);
-  std::vector<typename Lib::template Mat<T>> out(n);
+  auto out = bench::output<typename Lib::template Mat<T>>(n);
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = Lib::mat_mul(d.m[i], d.m2[i]);
     benchmark::DoNotOptimize(out.data());
@@ -96,7 +100,7 @@ template <typename Lib, typename T>
 void matrix_rotate(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const Arrays<Lib, T> d(n);
-  std::vector<typename Lib::template Vec<T>> out(n);
+  auto out = bench::output<typename Lib::template Vec<T>>(n);
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = Lib::mat_rotate(d.m[i], d.v[i]);
     benchmark::DoNotOptimize(out.data());
@@ -129,7 +133,119 @@ void rotate_latency(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 64);
 }
 
+// The batch API (hamilton/batch.hpp): the same jobs as whole-array calls.
+template <typename T>
+void batch_product(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Arrays<bench::Hamilton, T> d(n);
+  auto out = bench::output<hamilton::Quaternion<T>>(n);
+  for (auto _ : state) {
+    hamilton::batch::multiply(d.a.data(), d.b.data(), out.data(), n);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.SetBytesProcessed(state.iterations() * state.range(0) * static_cast<int64_t>(3 * sizeof(out[0])));
+}
+
+template <typename T>
+void batch_rotate(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Arrays<bench::Hamilton, T> d(n);
+  auto out = bench::output<Eigen::Matrix<T, 3, 1>>(n);
+  for (auto _ : state) {
+    hamilton::batch::rotate(d.a.data(), d.v.data(), out.data(), n);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.SetBytesProcessed(state.iterations() * state.range(0) *
+                          static_cast<int64_t>(sizeof(d.a[0]) + 2 * sizeof(out[0])));
+}
+
+template <typename T>
+void batch_rotate_one_quaternion(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Arrays<bench::Hamilton, T> d(n);
+  auto out = bench::output<Eigen::Matrix<T, 3, 1>>(n);
+  for (auto _ : state) {
+    hamilton::batch::rotate(d.a[0], d.v.data(), out.data(), n);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.SetBytesProcessed(state.iterations() * state.range(0) * static_cast<int64_t>(2 * sizeof(out[0])));
+}
+
+// Eigen's loop rotating many vectors by one quaternion, for the batch form above.
+template <typename T>
+void rotate_one_quaternion_eigen(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Arrays<bench::EigenLib, T> d(n);
+  auto out = bench::output<Eigen::Matrix<T, 3, 1>>(n);
+  for (auto _ : state) {
+    // Eigen's advice for many points: convert to a matrix once.
+    const Eigen::Matrix<T, 3, 3> R = d.a[0].toRotationMatrix();
+    for (std::size_t i = 0; i < n; ++i) out[i] = R * d.v[i];
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+template <typename T>
+void batch_to_matrix(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Arrays<bench::Hamilton, T> d(n);
+  auto out = bench::output<Eigen::Matrix<T, 3, 3>>(n);
+  for (auto _ : state) {
+    hamilton::batch::to_rotation_matrix(d.a.data(), out.data(), n);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+template <typename T>
+void batch_from_matrix(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Arrays<bench::Hamilton, T> d(n);
+  auto out = bench::output<hamilton::Quaternion<T>>(n);
+  for (auto _ : state) {
+    hamilton::batch::from_rotation_matrix(d.m.data(), out.data(), n);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+// The machine's copy bandwidth in the same binary: bytes read plus bytes written.
+template <typename T>
+void copy_bandwidth(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const Arrays<bench::Hamilton, T> d(n);
+  auto out = bench::output<hamilton::Quaternion<T>>(n);
+  for (auto _ : state) {
+    std::copy(d.a.begin(), d.a.end(), out.begin());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.SetBytesProcessed(state.iterations() * state.range(0) * static_cast<int64_t>(2 * sizeof(out[0])));
+}
+
 }  // namespace
+
+#define HAMILTON_BENCH_BATCH(T)                                                                               \
+  BENCHMARK_TEMPLATE(batch_product, T)->Name("batch_product/" #T "/hamilton")->Apply(bench::sizes);           \
+  BENCHMARK_TEMPLATE(batch_rotate, T)->Name("batch_rotate/" #T "/hamilton")->Apply(bench::sizes);             \
+  BENCHMARK_TEMPLATE(batch_rotate_one_quaternion, T)                                                          \
+      ->Name("rotate_one_quaternion/" #T "/hamilton")                                                         \
+      ->Apply(bench::sizes);                                                                                  \
+  BENCHMARK_TEMPLATE(rotate_one_quaternion_eigen, T)->Name("rotate_one_quaternion/" #T "/Eigen")->Apply(bench::sizes); \
+  BENCHMARK_TEMPLATE(batch_to_matrix, T)->Name("batch_to_matrix/" #T "/hamilton")->Apply(bench::sizes);       \
+  BENCHMARK_TEMPLATE(batch_from_matrix, T)->Name("batch_from_matrix/" #T "/hamilton")->Apply(bench::sizes);   \
+  BENCHMARK_TEMPLATE(copy_bandwidth, T)->Name("copy/" #T "/memcpy")->Apply(bench::sizes)
 
 #define HAMILTON_BENCH_SIZED(fn, Lib, T) \
   BENCHMARK_TEMPLATE(fn, Lib, T)->Name(#fn "/" #T "/" + std::string(Lib::name))->Apply(bench::sizes)
@@ -150,6 +266,8 @@ HAMILTON_BENCH_ALL(bench::Hamilton, double);
 HAMILTON_BENCH_ALL(bench::EigenLib, double);
 HAMILTON_BENCH_ALL(bench::Hamilton, float);
 HAMILTON_BENCH_ALL(bench::EigenLib, float);
+HAMILTON_BENCH_BATCH(double);
+HAMILTON_BENCH_BATCH(float);
 #ifdef HAMILTON_BENCH_HAVE_GLM
 HAMILTON_BENCH_ALL(bench::Glm, double);
 HAMILTON_BENCH_ALL(bench::Glm, float);

@@ -15,6 +15,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstddef>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -66,6 +67,8 @@ struct Hamilton {
   static Mat<T> mat_mul(const Mat<T>& a, const Mat<T>& b) { return a * b; }
   template <typename T>
   static Vec<T> mat_rotate(const Mat<T>& m, const Vec<T>& v) { return m * v; }
+  template <typename T>
+  static Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t) { return hamilton::slerp(a, b, t); }
 };
 
 struct EigenLib {
@@ -125,6 +128,16 @@ struct Glm {
   static Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t) { return glm::slerp(a, b, t); }
 };
 #endif
+
+/// An output array of n elements with every page touched before timing starts (Eigen's
+/// types are left uninitialised by their default constructors, hamilton's are not: without
+/// this the first timed pass would pay page faults for one library and not the other).
+template <typename V>
+std::vector<V> output(std::size_t n) {
+  std::vector<V> v(n);
+  std::memset(static_cast<void*>(v.data()), 0, n * sizeof(V));
+  return v;
+}
 
 /// Sizes: 1024 elements stay in L1/L2; 2^20 elements are memory-resident.
 inline void sizes(benchmark::internal::Benchmark* b) { b->Arg(1024)->Arg(1 << 20); }

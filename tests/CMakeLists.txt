@@ -12,6 +12,8 @@ set(HAMILTON_TEST_SOURCES
   test_slerp.cpp
   test_trajectory.cpp
   test_euler.cpp
+  test_batch.cpp
+  test_fast_trig.cpp
 )
 
 foreach(src IN LISTS HAMILTON_TEST_SOURCES)

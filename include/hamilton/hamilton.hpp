@@ -12,3 +12,4 @@
 #include <hamilton/slerp.hpp>
 #include <hamilton/euler.hpp>
 #include <hamilton/trajectory.hpp>
+#include <hamilton/batch.hpp>

@@ -90,7 +90,7 @@ class Quaternion {
   }
 
   /// |q|, the Euclidean norm of the four coefficients.
-  T norm() const { return detail::square_root(squared_norm()); }
+  HAMILTON_ALWAYS_INLINE T norm() const { return detail::square_root(squared_norm()); }
 
   /// q / |q|.
   /// Precondition: q ≠ 0 (checked by assert; without asserts a zero q gives NaN
@@ -141,7 +141,7 @@ class Quaternion {
 
   /// The same quaternion in another scalar type.
   template <typename U>
-  Quaternion<U> cast() const {
+  HAMILTON_ALWAYS_INLINE Quaternion<U> cast() const {
     return Quaternion<U>(static_cast<U>(c_[0]), static_cast<U>(c_[1]), static_cast<U>(c_[2]),
                          static_cast<U>(c_[3]));
   }

@@ -31,17 +31,21 @@ Eigen::Matrix<T, 3, 3> scaled_rotation_matrix(const Quaternion<T>& q) {
   const T& y = q.y();
   const T& z = q.z();
   const T ww = T(w * w), xx = T(x * x), yy = T(y * y), zz = T(z * z);
-  const T xy = T(x * y), wz = T(w * z), xz = T(x * z), wy = T(w * y), yz = T(y * z), wx = T(w * x);
+  // Off-diagonal 2(xy − wz) etc., with the 2 folded into one factor of each product
+  // (exact, so the results are those of 2·(xy − wz) bit for bit).
+  const T x2 = T(x + x), y2 = T(y + y), z2 = T(z + z);
+  const T xy = T(x2 * y), wz = T(z2 * w), xz = T(x2 * z), wy = T(y2 * w), yz = T(y2 * z), wx = T(x2 * w);
+  const T a = T(ww + xx), b = T(yy + zz), c = T(ww - xx), d = T(yy - zz);
   Eigen::Matrix<T, 3, 3> r;
-  r(0, 0) = T((ww + xx) - (yy + zz));
-  r(0, 1) = T(T(2) * (xy - wz));
-  r(0, 2) = T(T(2) * (xz + wy));
-  r(1, 0) = T(T(2) * (xy + wz));
-  r(1, 1) = T((ww - xx) + (yy - zz));
-  r(1, 2) = T(T(2) * (yz - wx));
-  r(2, 0) = T(T(2) * (xz - wy));
-  r(2, 1) = T(T(2) * (yz + wx));
-  r(2, 2) = T((ww - xx) - (yy - zz));
+  r(0, 0) = T(a - b);
+  r(0, 1) = T(xy - wz);
+  r(0, 2) = T(xz + wy);
+  r(1, 0) = T(xy + wz);
+  r(1, 1) = T(c + d);
+  r(1, 2) = T(yz - wx);
+  r(2, 0) = T(xz - wy);
+  r(2, 1) = T(yz + wx);
+  r(2, 2) = T(c - d);
   return r;
 }
 }  // namespace detail

@@ -7,8 +7,11 @@
 // rotation angle between the two attitudes and the rotation turns at constant rate.
 #pragma once
 
+#include <hamilton/detail/fast_trig.hpp>
 #include <hamilton/detail/scalar.hpp>
 #include <hamilton/quaternion.hpp>
+
+#include <type_traits>
 
 namespace hamilton {
 
@@ -25,26 +28,27 @@ struct GreatCircle {
   T sin_theta;          ///< |p|
   T theta;              ///< atan2(|p|, q1·end) ∈ [0, π/2]
 
-  GreatCircle(const Quaternion<T>& q1, const Quaternion<T>& q2) : start(q1), end(q2) {
-    T d = dot(q1, q2);
-    if (d < T(0)) {
-      end = -q2;
-      d = -d;
-    }
+  HAMILTON_ALWAYS_INLINE GreatCircle(const Quaternion<T>& q1, const Quaternion<T>& q2) : start(q1) {
+    // Written with selects rather than branches, so that loops over slerp vectorise.
+    const T d0 = dot(q1, q2);
+    const T sign = d0 < T(0) ? T(-1) : T(1);
+    const T d = T(sign * d0);
+    end = sign * q2;
     perp = end - d * q1;
     sin_theta = perp.norm();
     // atan2 of |p| and d, not acos(d): accurate for θ near 0, where acos loses half
     // the digits, and near π/2.
-    theta = arc_tangent2(sin_theta, d);
+    theta = atan2_first_quadrant(sin_theta, d);
   }
 
   /// The point at parameter t (t = 0: start, t = 1: end), on the same circle for any t.
-  Quaternion<T> at(const T& t) const {
+  HAMILTON_ALWAYS_INLINE Quaternion<T> at(const T& t) const {
     T s;
     T c;
-    sine_cosine(T(t * theta), s, c);
-    // sin(tθ)/sin θ; where |p| underflows to 0 (θ below 1e-154 in double) its limit t.
-    const T k = sin_theta > T(0) ? T(s / sin_theta) : t;
+    sin_cos(T(t * theta), s, c);
+    // sin(tθ)/sin θ. Where |p| underflows to 0 (θ below 1e-154 in double) θ = 0 and
+    // sin(tθ) = 0, so dividing by 1 instead keeps k·p = 0, the right answer to rounding.
+    const T k = T(s / (sin_theta > T(0) ? sin_theta : T(1)));
     return c * start + k * perp;
   }
 };
@@ -61,11 +65,18 @@ struct GreatCircle {
 ///   angular rate (extrapolation).
 /// Precondition: q1 and q2 are unit (the result is then unit to rounding).
 template <typename T>
-Quaternion<T> slerp(const Quaternion<T>& q1, const Quaternion<T>& q2, const detail::type_identity_t<T>& t) {
-  if (t == T(0)) return q1;
-  const detail::GreatCircle<T> arc(q1, q2);
-  if (t == T(1)) return arc.end;
-  return arc.at(t);
+HAMILTON_ALWAYS_INLINE Quaternion<T> slerp(const Quaternion<T>& q1, const Quaternion<T>& q2, const detail::type_identity_t<T>& t) {
+  // float is computed in double and rounded once: more accurate, and a loop over it still
+  // vectorises (the conversions stay outside the arithmetic).
+  using W = std::conditional_t<std::is_same_v<T, float>, double, T>;
+  const detail::GreatCircle<W> arc(q1.template cast<W>(), q2.template cast<W>());
+  const Quaternion<T> q = arc.at(static_cast<W>(t)).template cast<T>();
+  const Quaternion<T> end = arc.end.template cast<T>();  // ±q2 exactly
+  // t = 0 needs no select: sin(0) = 0 and cos(0) = 1 exactly, so q = q1 exactly.
+  const bool at_end = t == T(1);
+  Quaternion<T> out;
+  for (int i = 0; i < 4; ++i) out[i] = at_end ? end[i] : q[i];
+  return out;
 }
 
 }  // namespace hamilton

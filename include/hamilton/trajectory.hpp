@@ -7,6 +7,7 @@
 // forward pass.
 #pragma once
 
+#include <hamilton/detail/fast_trig.hpp>
 #include <hamilton/detail/scalar.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
@@ -16,6 +17,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -103,16 +105,27 @@ class AttitudeTrajectory {
       for (std::size_t i = 0; i < n; ++i) out[i] = at(query_times[i]);
       return;
     }
+    // Sorted: one forward pass finds each query's segment (a few compares per query),
+    // in chunks; a second, branch-free loop evaluates the chunk, and vectorises.
+    constexpr std::size_t chunk = 256;
+    std::uint32_t segment[chunk];
     std::size_t k = 0;
     const std::size_t last = segments_.size() - 1;
-    for (std::size_t i = 0; i < n; ++i) {
-      const T& t = query_times[i];
-      if (!(t >= start_time() && t <= end_time())) {
-        out[i] = outside(t);
-        continue;
+    for (std::size_t begin = 0; begin < n; begin += chunk) {
+      const std::size_t m = std::min(chunk, n - begin);
+      const T* t = query_times + begin;
+      Quaternion<T>* o = out + begin;
+      for (std::size_t i = 0; i < m; ++i) {
+        while (k < last && t[i] >= segments_[k].t1) ++k;
+        segment[i] = static_cast<std::uint32_t>(k);
       }
-      while (k < last && t >= segments_[k].t1) ++k;
-      out[i] = segments_[k].at(t);
+      for (std::size_t i = 0; i < m; ++i) o[i] = segments_[segment[i]].evaluate(t[i]);
+      // The last time of the span (exact end) and times outside it, if any.
+      if (!(t[0] >= start_time() && t[m - 1] < end_time())) {
+        for (std::size_t i = 0; i < m; ++i) {
+          if (!(t[i] >= start_time() && t[i] < end_time())) o[i] = at_or_outside(t[i]);
+        }
+      }
     }
   }
 
@@ -161,15 +174,18 @@ class AttitudeTrajectory {
       unit_perp = arc.sin_theta > T(0) ? Quaternion<T>(arc.perp / arc.sin_theta) : Quaternion<T>(T(0), T(0), T(0), T(0));
     }
 
-    Quaternion<T> at(const T& t) const {
-      if (t == t0) return start;
-      if (t == t1) return end;
+    /// q(τ) for t in the segment, branch-free so that a loop over queries vectorises.
+    /// Exact at t = t0 (τ = 0 gives cos = 1, sin = 0 exactly); at t = t1 use at().
+    HAMILTON_ALWAYS_INLINE Quaternion<T> evaluate(const T& t) const {
       const T tau = T((t - t0) * inverse_duration);
       T s;
       T c;
-      detail::sine_cosine(T(tau * theta), s, c);
+      detail::sin_cos(T(tau * theta), s, c);
       return c * start + s * unit_perp;
     }
+
+    /// q(τ), exact at both ends.
+    Quaternion<T> at(const T& t) const { return t == t1 ? end : evaluate(t); }
   };
 
   static TrajectoryOptions<T> options_with(Extrapolation e) {
@@ -239,6 +255,10 @@ class AttitudeTrajectory {
       q = q / n;
       if (i > 0 && dot(attitudes_[i - 1], q) < T(0)) q = -q;
     }
+  }
+
+  Quaternion<T> at_or_outside(const T& t) const {
+    return t >= start_time() && t <= end_time() ? segments_[segment_index(t)].at(t) : outside(t);
   }
 
   Quaternion<T> outside(const T& t) const {

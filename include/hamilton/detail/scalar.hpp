@@ -10,6 +10,16 @@
 #include <limits>
 #include <type_traits>
 
+/// Forces inlining of the small hot-path functions, so that loops over them vectorise
+/// (GCC otherwise stops inlining slerp's ~100 operations into a caller's loop).
+#if defined(__GNUC__) || defined(__clang__)
+#define HAMILTON_ALWAYS_INLINE inline __attribute__((always_inline))
+#elif defined(_MSC_VER)
+#define HAMILTON_ALWAYS_INLINE __forceinline
+#else
+#define HAMILTON_ALWAYS_INLINE inline
+#endif
+
 namespace hamilton {
 namespace detail {
 
@@ -54,7 +64,7 @@ inline T abs_value(const T& x) {
 
 /// √x through ADL.
 template <typename T>
-inline T square_root(const T& x) {
+HAMILTON_ALWAYS_INLINE T square_root(const T& x) {
   using std::sqrt;
   return T(sqrt(x));
 }

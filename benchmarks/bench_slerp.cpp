@@ -1,0 +1,175 @@
+// SLERP per element (hamilton, Eigen, GLM on the same pairs), Euler-angle extraction
+// beside Eigen's eulerAngles, and the seed's LiDAR job: 10^6 sorted query times on a
+// 200 Hz trajectory, hamilton's batch sampling beside the same job written with Eigen
+// (binary search for the segment, then Eigen's slerp).
+#include "libraries.hpp"
+
+#include <hamilton/batch.hpp>
+
+#include <algorithm>
+
+namespace {
+
+template <typename Lib, typename T>
+void slerp(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto qa = bench::random_quaternions<T>(n, 1);
+  std::vector<typename Lib::template Quat<T>> a, b;
+  std::vector<T> t(n);
+  std::mt19937_64 g(4);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    // The second end a random turn of up to ~1 rad away, either sign.
+    const Eigen::Matrix<T, 3, 1> w = (bench::random_vectors<double>(1, static_cast<unsigned>(i))[0]).cast<T>();
+    hamilton::Quaternion<T> q2 = qa[i] * hamilton::from_rotation_vector(w);
+    if (i % 2) q2 = -q2;
+    a.push_back(Lib::quat(qa[i]));
+    b.push_back(Lib::quat(q2));
+    t[i] = static_cast<T>(u(g));
+  }
+  auto out = bench::output<typename Lib::template Quat<T>>(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = Lib::slerp(a[i], b[i], t[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+template <typename T>
+void batch_slerp(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto qa = bench::random_quaternions<T>(n, 1);
+  std::vector<hamilton::Quaternion<T>> b;
+  std::vector<T> t(n);
+  std::mt19937_64 g(4);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Matrix<T, 3, 1> w = (bench::random_vectors<double>(1, static_cast<unsigned>(i))[0]).cast<T>();
+    hamilton::Quaternion<T> q2 = qa[i] * hamilton::from_rotation_vector(w);
+    b.push_back(i % 2 ? -q2 : q2);
+    t[i] = static_cast<T>(u(g));
+  }
+  auto out = bench::output<hamilton::Quaternion<T>>(n);
+  for (auto _ : state) {
+    hamilton::batch::slerp(qa.data(), b.data(), t.data(), out.data(), n);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+template <typename T>
+void to_euler_hamilton(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto q = bench::random_quaternions<T>(n, 5);
+  auto out = bench::output<hamilton::EulerAngles<T>>(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = hamilton::to_euler(hamilton::EulerSequence::ZYX, q[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+// Eigen has no quaternion → Euler: its users go through the matrix.
+template <typename T>
+void to_euler_eigen(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto qh = bench::random_quaternions<T>(n, 5);
+  std::vector<Eigen::Quaternion<T>> q;
+  for (const auto& p : qh) q.emplace_back(p.w(), p.x(), p.y(), p.z());
+  auto out = bench::output<Eigen::Matrix<T, 3, 1>>(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = q[i].toRotationMatrix().eulerAngles(2, 1, 0);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+// A 200 Hz INS trajectory over 5 s (smooth random motion) and 10^6 sorted LiDAR times.
+template <typename T>
+struct LidarJob {
+  std::vector<T> key_t, query_t;
+  std::vector<hamilton::Quaternion<T>> key_q;
+  LidarJob() {
+    std::mt19937_64 g(6);
+    std::normal_distribution<double> d(0, 1);
+    hamilton::Quaternion<double> q = hamilton::Quaternion<double>::identity();
+    Eigen::Vector3d rate(0.2, -0.1, 0.5);
+    for (int i = 0; i <= 1000; ++i) {
+      key_t.push_back(static_cast<T>(i / 200.0));
+      key_q.push_back(q.cast<T>());
+      rate += 0.05 * Eigen::Vector3d(d(g), d(g), d(g));
+      q = (q * hamilton::from_rotation_vector(Eigen::Vector3d(rate / 200.0))).normalized();
+    }
+    std::uniform_real_distribution<double> u(0, 5);
+    query_t.resize(1000000);
+    for (T& t : query_t) t = static_cast<T>(u(g));
+    std::sort(query_t.begin(), query_t.end());
+  }
+};
+
+template <typename T>
+void lidar_hamilton(benchmark::State& state) {
+  const LidarJob<T> job;
+  const hamilton::AttitudeTrajectory<T> traj(job.key_t, job.key_q);
+  auto out = bench::output<hamilton::Quaternion<T>>(job.query_t.size());
+  for (auto _ : state) {
+    traj.sample(job.query_t.data(), job.query_t.size(), out.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(job.query_t.size()));
+}
+
+template <typename T>
+void lidar_eigen(benchmark::State& state) {
+  const LidarJob<T> job;
+  std::vector<Eigen::Quaternion<T>> keys;
+  for (const auto& q : job.key_q) keys.emplace_back(q.w(), q.x(), q.y(), q.z());
+  auto out = bench::output<Eigen::Quaternion<T>>(job.query_t.size());
+  for (auto _ : state) {
+    for (std::size_t n = 0; n < job.query_t.size(); ++n) {
+      const T t = job.query_t[n];
+      const auto it = std::upper_bound(job.key_t.begin(), job.key_t.end(), t);
+      std::size_t i = it == job.key_t.begin() ? 0 : static_cast<std::size_t>(it - job.key_t.begin()) - 1;
+      i = std::min(i, job.key_t.size() - 2);
+      const T s = (t - job.key_t[i]) / (job.key_t[i + 1] - job.key_t[i]);
+      out[n] = keys[i].slerp(s, keys[i + 1]);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(job.query_t.size()));
+}
+
+}  // namespace
+
+#define HAMILTON_BENCH_SLERP(Lib, T) \
+  BENCHMARK_TEMPLATE(slerp, Lib, T)->Name("slerp/" #T "/" + std::string(Lib::name))->Apply(bench::sizes)
+
+HAMILTON_BENCH_SLERP(bench::Hamilton, double);
+HAMILTON_BENCH_SLERP(bench::EigenLib, double);
+HAMILTON_BENCH_SLERP(bench::Hamilton, float);
+HAMILTON_BENCH_SLERP(bench::EigenLib, float);
+#ifdef HAMILTON_BENCH_HAVE_GLM
+HAMILTON_BENCH_SLERP(bench::Glm, double);
+HAMILTON_BENCH_SLERP(bench::Glm, float);
+#endif
+
+BENCHMARK_TEMPLATE(batch_slerp, double)->Name("batch_slerp/double/hamilton")->Apply(bench::sizes);
+BENCHMARK_TEMPLATE(batch_slerp, float)->Name("batch_slerp/float/hamilton")->Apply(bench::sizes);
+
+BENCHMARK_TEMPLATE(to_euler_hamilton, double)->Name("to_euler/double/hamilton")->Apply(bench::sizes);
+BENCHMARK_TEMPLATE(to_euler_eigen, double)->Name("to_euler/double/Eigen")->Apply(bench::sizes);
+BENCHMARK_TEMPLATE(to_euler_hamilton, float)->Name("to_euler/float/hamilton")->Apply(bench::sizes);
+BENCHMARK_TEMPLATE(to_euler_eigen, float)->Name("to_euler/float/Eigen")->Apply(bench::sizes);
+
+BENCHMARK_TEMPLATE(lidar_hamilton, double)->Name("trajectory_sample/double/hamilton")->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(lidar_eigen, double)->Name("trajectory_sample/double/Eigen")->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(lidar_hamilton, float)->Name("trajectory_sample/float/hamilton")->Unit(benchmark::kMillisecond);
+BENCHMARK_TEMPLATE(lidar_eigen, float)->Name("trajectory_sample/float/Eigen")->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();

@@ -1,0 +1,104 @@
+// hamilton/batch.hpp — the hot operations over contiguous arrays.
+//
+// Each function is a plain loop over non-aliasing arrays (n elements, pointers to the
+// first), written so that GCC and Clang vectorise across elements at -O3 with the target's
+// widest vectors (AVX2, AVX-512 under -march=native): no calls, no branches, only
+// arithmetic, square roots, divisions and selects. Results equal the scalar functions'
+// (the same formulas, element by element; ≤ 1 eps apart where the compiler contracts
+// multiplies and adds into FMAs differently). Square roots and divisions vectorise only
+// when the compiler may drop errno and trap semantics for them (-fno-math-errno
+// -fno-trapping-math, which change no result); without them these loops run scalar.
+//
+// Preconditions, as for the scalar functions (unit quaternions, rotation matrices), are
+// not checked here. Output arrays must not overlap the inputs.
+#pragma once
+
+#include <hamilton/detail/scalar.hpp>
+#include <hamilton/quaternion.hpp>
+#include <hamilton/rotation.hpp>
+#include <hamilton/rotation_matrix.hpp>
+#include <hamilton/slerp.hpp>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+
+#if defined(__GNUC__) || defined(__clang__)
+#define HAMILTON_RESTRICT __restrict__
+#elif defined(_MSC_VER)
+#define HAMILTON_RESTRICT __restrict
+#else
+#define HAMILTON_RESTRICT
+#endif
+
+namespace hamilton {
+namespace batch {
+
+/// out[i] = a[i] b[i], the Hamilton product.
+template <typename T>
+void multiply(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILTON_RESTRICT b,
+              Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
+}
+
+/// out[i] = q v[i] q*, one unit quaternion and many vectors: through R(q) once, 9
+/// multiplications and 6 additions a vector.
+template <typename T>
+void rotate(const Quaternion<T>& q, const Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT v,
+            Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT out, std::size_t n) {
+  const Eigen::Matrix<T, 3, 3> R = to_rotation_matrix(q);
+  const T r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2);
+  const T r10 = R(1, 0), r11 = R(1, 1), r12 = R(1, 2);
+  const T r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2);
+  for (std::size_t i = 0; i < n; ++i) {
+    const T x = v[i](0), y = v[i](1), z = v[i](2);
+    out[i](0) = T(r00 * x + r01 * y + r02 * z);
+    out[i](1) = T(r10 * x + r11 * y + r12 * z);
+    out[i](2) = T(r20 * x + r21 * y + r22 * z);
+  }
+}
+
+/// out[i] = q[i] v[i] q[i]*, many unit quaternions and as many vectors (rotate()).
+template <typename T>
+void rotate(const Quaternion<T>* HAMILTON_RESTRICT q, const Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT v,
+            Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT out, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = hamilton::rotate(q[i], v[i]);
+}
+
+/// out[i] = R(q[i]) for unit quaternions (to_rotation_matrix()).
+template <typename T>
+void to_rotation_matrix(const Quaternion<T>* HAMILTON_RESTRICT q, Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT out,
+                        std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = detail::scaled_rotation_matrix(q[i]);
+}
+
+/// out[i] = the quaternion of rotation matrix R[i] (from_rotation_matrix(), w ≥ 0).
+template <typename T>
+void from_rotation_matrix(const Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT R, Quaternion<T>* HAMILTON_RESTRICT out,
+                          std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = hamilton::from_rotation_matrix(R[i]);
+}
+
+/// out[i] = slerp(a[i], b[i], t[i]).
+template <typename T>
+void slerp(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILTON_RESTRICT b,
+           const T* HAMILTON_RESTRICT t, Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) out[i] = hamilton::slerp(a[i], b[i], t[i]);
+}
+
+/// out[i] = slerp(a, b, t[i]): one pair of ends, many parameters; the great circle is set
+/// up once.
+template <typename T>
+void slerp(const Quaternion<T>& a, const Quaternion<T>& b, const T* HAMILTON_RESTRICT t,
+           Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
+  const detail::GreatCircle<T> arc(a, b);
+  const Quaternion<T> end = arc.end;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Quaternion<T> q = arc.at(t[i]);
+    const bool at_end = t[i] == T(1);
+    for (int c = 0; c < 4; ++c) out[i][c] = at_end ? end[c] : q[c];
+  }
+}
+
+}  // namespace batch
+}  // namespace hamilton

@@ -1,0 +1,136 @@
+// hamilton/detail/fast_trig.hpp — branch-free sin/cos and first-quadrant atan2 for
+// float and double, written so that loops over them vectorise (no calls, no branches:
+// only arithmetic, sqrt, division and selects). Other scalars use their own functions.
+//
+// Accuracy (measured by tests/test_fast_trig.cpp against long double): ≤ 1 ulp.
+// Coefficients: sin and cos use their Taylor coefficients 1/n! on |y| ≤ π/4, where the
+// first neglected term is below 2^-60; atan uses a degree-10 polynomial in u² on
+// |u| ≤ tan(π/8), a Chebyshev fit computed for hamilton with mpmath (error < 6e-18).
+// float arguments are evaluated in double and rounded once.
+#pragma once
+
+#include <hamilton/detail/scalar.hpp>
+
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+
+namespace hamilton {
+namespace detail {
+
+/// sin y and cos y for |y| ≤ π/4 (a little beyond is fine), double.
+HAMILTON_ALWAYS_INLINE void sin_cos_kernel(double y, double& s, double& c) {
+  const double z = y * y;
+  // sin y = y + y z P(z)
+  double p = 1.0 / 355687428096000.0;
+  p = p * z - 1.0 / 1307674368000.0;
+  p = p * z + 1.0 / 6227020800.0;
+  p = p * z - 1.0 / 39916800.0;
+  p = p * z + 1.0 / 362880.0;
+  p = p * z - 1.0 / 5040.0;
+  p = p * z + 1.0 / 120.0;
+  p = p * z - 1.0 / 6.0;
+  s = y + (y * z) * p;
+  // cos y = 1 − z/2 + z² Q(z), with the 1 − z/2 step carried exactly: w = 1 − z/2
+  // rounded, and its rounding error ((1 − w) − z/2) added back with the tail.
+  double q = 1.0 / 20922789888000.0;
+  q = q * z - 1.0 / 87178291200.0;
+  q = q * z + 1.0 / 479001600.0;
+  q = q * z - 1.0 / 3628800.0;
+  q = q * z + 1.0 / 40320.0;
+  q = q * z - 1.0 / 720.0;
+  q = q * z + 1.0 / 24.0;
+  const double hz = 0.5 * z;
+  const double w = 1.0 - hz;
+  c = w + (((1.0 - w) - hz) + (z * z) * q);
+}
+
+/// sin x and cos x for |x| up to about 10^6, double, branch-free: x = k·π/2 + y with
+/// π/2 in three parts (Cody–Waite), then the quadrant k mod 4 selects signs and roles.
+HAMILTON_ALWAYS_INLINE void fast_sin_cos(double x, double& s, double& c) {
+  constexpr double two_over_pi = 0.6366197723675814;
+  constexpr double pio2_1 = 1.5707963267341256;      // π/2, first 33 bits
+  constexpr double pio2_2 = 6.077100506303966e-11;   // next 33 bits
+  constexpr double pio2_3 = 2.0222662487959506e-21;  // the rest
+  constexpr double shifter = 6755399441055744.0;     // 1.5·2^52: adding it rounds to an integer
+  const double shifted = x * two_over_pi + shifter;
+  const double kf = shifted - shifter;
+  const double y = ((x - kf * pio2_1) - kf * pio2_2) - kf * pio2_3;
+  // The low bits of `shifted` hold k in two's complement: read them without a
+  // float-to-integer conversion, which would be undefined for NaN or huge x.
+  std::int64_t k;
+  std::memcpy(&k, &shifted, sizeof k);
+  double sy, cy;
+  sin_cos_kernel(y, sy, cy);
+  // Quadrant k mod 4: sin x = (sy, cy, −sy, −cy)[k], cos x = (cy, −sy, −cy, sy)[k]. The
+  // signs are selects between constants, not branches.
+  const bool odd = (k & 1) != 0;
+  const double sin_sign = (k & 2) != 0 ? -1.0 : 1.0;
+  const double cos_sign = ((k + 1) & 2) != 0 ? -1.0 : 1.0;
+  s = sin_sign * (odd ? cy : sy);
+  c = cos_sign * (odd ? sy : cy);
+}
+
+/// atan2(y, x) for y ≥ 0, x ≥ 0 (the first quadrant, result in [0, π/2]), double,
+/// branch-free. atan2(0, 0) = 0.
+HAMILTON_ALWAYS_INLINE double fast_atan2_first_quadrant(double y, double x) {
+  constexpr double pio4_hi = 0.7853981633974483, pio4_lo = 3.061616997868383e-17;
+  constexpr double pio2_hi = 1.5707963267948966, pio2_lo = 6.123233995736766e-17;
+  constexpr double tan_pi_8 = 0.41421356237309503;
+  const bool swap = y > x;  // then atan2(y, x) = π/2 − atan(x/y)
+  const double mn = swap ? x : y;
+  const double mx = swap ? y : x;
+  // r = mn/mx ∈ [0, 1]; above tan(π/8) use atan r = π/4 + atan((r − 1)/(r + 1)).
+  const bool shift = mn > tan_pi_8 * mx;
+  const double num = shift ? mn - mx : mn;
+  const double den = shift ? mn + mx : mx;
+  const double u = num / (den > 0.0 ? den : 1.0);  // den = 0 only when num = 0
+  const double z = u * u;
+  double p = -0.01917688711906226;
+  p = p * z + 0.03923165829558719;
+  p = p * z - 0.0508544973794026;
+  p = p * z + 0.0585814891280221;
+  p = p * z - 0.06664511447381948;
+  p = p * z + 0.07692183190826087;
+  p = p * z - 0.09090904578123903;
+  p = p * z + 0.11111111015256361;
+  p = p * z - 0.14285714284666542;
+  p = p * z + 0.1999999999999552;
+  p = p * z - 0.3333333333333333;
+  const double tail = (u * z) * p;  // atan u = u + tail
+  // The four cases, each an offset (hi + lo) ± (u + tail), summed small parts first.
+  const double off_hi = swap ? (shift ? pio4_hi : pio2_hi) : (shift ? pio4_hi : 0.0);
+  const double off_lo = swap ? (shift ? pio4_lo : pio2_lo) : (shift ? pio4_lo : 0.0);
+  const double sign = swap ? -1.0 : 1.0;
+  return off_hi + (off_lo + sign * (u + tail));
+}
+
+/// sin and cos through the fast kernels for float and double, ADL math otherwise.
+template <typename T>
+HAMILTON_ALWAYS_INLINE void sin_cos(const T& x, T& s, T& c) {
+  if constexpr (std::is_same_v<T, double>) {
+    fast_sin_cos(x, s, c);
+  } else if constexpr (std::is_same_v<T, float>) {
+    double sd, cd;
+    fast_sin_cos(static_cast<double>(x), sd, cd);
+    s = static_cast<float>(sd);
+    c = static_cast<float>(cd);
+  } else {
+    sine_cosine(x, s, c);
+  }
+}
+
+/// atan2(y, x) for y, x ≥ 0 through the fast kernel for float and double.
+template <typename T>
+HAMILTON_ALWAYS_INLINE T atan2_first_quadrant(const T& y, const T& x) {
+  if constexpr (std::is_same_v<T, double>) {
+    return fast_atan2_first_quadrant(y, x);
+  } else if constexpr (std::is_same_v<T, float>) {
+    return static_cast<float>(fast_atan2_first_quadrant(static_cast<double>(y), static_cast<double>(x)));
+  } else {
+    return arc_tangent2(y, x);
+  }
+}
+
+}  // namespace detail
+}  // namespace hamilton
