@@ -5,6 +5,7 @@
 
 #include "support/accuracy.hpp"
 #include "support/euler_reference.hpp"
+#include "support/slerp_reference.hpp"
 
 #include <Eigen/Geometry>
 
@@ -72,6 +73,29 @@ void euler_rows() {
               h_rand, e_rand);
 }
 
+// SLERP: worst ‖q − q_ref‖∞ over the pairs (t uniform in [0, 1], exact endpoints), and the
+// norm error; Eigen's Quaternion::slerp on the same pairs.
+template <typename T>
+void slerp_rows(const char* type) {
+  const std::vector<Pair> ps = slerp_pairs(100000, 41);
+  std::mt19937_64 g(42);
+  std::uniform_real_distribution<double> U(0, 1);
+  LD h = 0, e = 0, hn = 0, en = 0;
+  for (std::size_t n = 0; n < ps.size(); ++n) {
+    const hamilton::Quaternion<T> a = to<T>(ps[n].a), b = to<T>(ps[n].b);
+    const T t = n % 64 == 0 ? T(0) : (n % 64 == 1 ? T(1) : static_cast<T>(U(g)));
+    const QuatL ref = reference_slerp(a.template cast<LD>(), b.template cast<LD>(), t);
+    const hamilton::Quaternion<T> qh = hamilton::slerp(a, b, t);
+    const hamilton::Quaternion<T> qe = ham(eig(a).slerp(t, eig(b)));
+    h = std::max(h, quaternion_error(qh, ref));
+    e = std::max(e, quaternion_error(qe, ref));
+    hn = std::max(hn, norm_error(qh));
+    en = std::max(en, norm_error(qe));
+  }
+  std::printf("| slerp, ‖q − q_ref‖∞, angles 1e-12 … π (%s) | %.2f | %.2f | 2 |\n", type, in_eps<T>(h), in_eps<T>(e));
+  std::printf("| slerp, abs(‖q‖ − 1) (%s) | %.2f | %.2f | 2 |\n", type, in_eps<T>(hn), in_eps<T>(en));
+}
+
 }  // namespace
 
 int main() {
@@ -80,6 +104,8 @@ int main() {
               EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION);
   rows<double>("double", cases);
   rows<float>("float", cases);
+  slerp_rows<double>("double");
+  slerp_rows<float>("float");
   euler_rows();
   std::printf("\n%zu rotations.\n", cases.size());
   return 0;

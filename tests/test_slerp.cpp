@@ -3,7 +3,7 @@
 #include <hamilton/rotation.hpp>
 #include <hamilton/slerp.hpp>
 
-#include "support/reference.hpp"
+#include "support/slerp_reference.hpp"
 
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
@@ -17,57 +17,9 @@ using namespace hamilton_test;
 
 namespace {
 
-// q1 (q1* q2)^t on the shorter arc, the power through axis and angle; inputs normalised
-// in long double.
-QuatL reference_slerp(QuatL a, QuatL b, LD t) {
-  a = a / a.norm();
-  b = b / b.norm();
-  QuatL r = a.conjugate() * b;
-  if (r.w() < 0) r = -r;
-  const Vec3L v(r.x(), r.y(), r.z());
-  const LD s = v.norm();
-  const LD phi = 2 * std::atan2(s, r.w());
-  const Vec3L axis = s > 0 ? Vec3L(v / s) : Vec3L(1, 0, 0);
-  const LD h = t * phi / 2;
-  return a * QuatL(std::cos(h), std::sin(h) * axis(0), std::sin(h) * axis(1), std::sin(h) * axis(2));
-}
-
-struct Pair {
-  QuatL a, b;
-};
-
-// q1 Haar-random; q2 = ±q1 · (rotation by 10^u, u uniform in [−12, log10 π]) about a random axis.
-std::vector<Pair> pairs(std::size_t n, std::uint64_t seed) {
-  std::mt19937_64 g(seed);
-  std::uniform_real_distribution<double> expo(-12, std::log10(3.141592653589793));
-  std::uniform_real_distribution<double> coin(0, 1);
-  std::vector<Pair> out;
-  for (std::size_t i = 0; i < n; ++i) {
-    const QuatL a = haar_quaternion(g);
-    const LD angle = std::pow(10.0L, static_cast<LD>(expo(g)));
-    const Vec3L u = random_unit_vector(g);
-    QuatL b = a * QuatL(std::cos(angle / 2), std::sin(angle / 2) * u(0), std::sin(angle / 2) * u(1),
-                        std::sin(angle / 2) * u(2));
-    if (coin(g) < 0.5) b = -b;  // both hemispheres
-    out.push_back({a, b});
-  }
-  // Nearly antipodal quaternions are nearly the same rotation: q2 = −q1 · tiny turn.
-  for (int k = 1; k <= 17; ++k) {
-    const LD e = std::pow(10.0L, -static_cast<LD>(k));
-    const QuatL a = haar_quaternion(g);
-    out.push_back({a, -(a * QuatL(std::cos(e), std::sin(e), 0, 0))});
-    out.push_back({a, a});   // identical
-    out.push_back({a, -a});  // exactly antipodal: the same rotation
-  }
-  // The largest rotation between the two: a half turn (θ = π/2).
-  const QuatL a = haar_quaternion(g);
-  out.push_back({a, a * QuatL(0, 0, 1, 0)});
-  return out;
-}
-
 template <typename T>
 void check_accuracy() {
-  const std::vector<Pair> ps = pairs(100000, 41);
+  const std::vector<Pair> ps = slerp_pairs(100000, 41);
   std::mt19937_64 g(42);
   std::uniform_real_distribution<double> U(0, 1);
   LD worst = 0, worst_norm = 0, worst_extra = 0;

@@ -84,13 +84,17 @@ TEST_CASE("trajectory: batch sampling equals at(), sorted or not", "[trajectory]
   std::vector<double> sorted_times = times;
   std::sort(sorted_times.begin(), sorted_times.end());
   const std::vector<Quaterniond> sorted = traj.sample(sorted_times);
+  // The batch loop may be vectorised and contract multiply-adds differently: 1 eps.
   for (std::size_t i = 0; i < times.size(); ++i) {
-    REQUIRE(unsorted[i] == traj.at(times[i]));
-    REQUIRE(sorted[i] == traj.at(sorted_times[i]));
+    REQUIRE(hamilton::is_approx(unsorted[i], traj.at(times[i]), eps));
+    REQUIRE(hamilton::is_approx(sorted[i], traj.at(sorted_times[i]), eps));
   }
+  // Exact where exactness is promised: at the keys, first and last included.
+  const std::vector<Quaterniond> at_keys = traj.sample(r.t);
+  for (std::size_t i = 0; i < r.t.size(); ++i) REQUIRE(at_keys[i] == traj.attitudes()[i]);
   // Repeated times, and an empty batch.
   const std::vector<double> same(5, 2.5);
-  for (const Quaterniond& q : traj.sample(same)) REQUIRE(q == traj.at(2.5));
+  for (const Quaterniond& q : traj.sample(same)) REQUIRE(hamilton::is_approx(q, traj.at(2.5), eps));
   CHECK(traj.sample(std::vector<double>{}).empty());
 }
 

@@ -23,14 +23,6 @@
 
 #include <cstddef>
 
-#if defined(__GNUC__) || defined(__clang__)
-#define HAMILTON_RESTRICT __restrict__
-#elif defined(_MSC_VER)
-#define HAMILTON_RESTRICT __restrict
-#else
-#define HAMILTON_RESTRICT
-#endif
-
 namespace hamilton {
 namespace batch {
 

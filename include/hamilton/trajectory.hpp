@@ -17,7 +17,6 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -105,28 +104,22 @@ class AttitudeTrajectory {
       for (std::size_t i = 0; i < n; ++i) out[i] = at(query_times[i]);
       return;
     }
-    // Sorted: one forward pass finds each query's segment (a few compares per query),
-    // in chunks; a second, branch-free loop evaluates the chunk, and vectorises.
-    constexpr std::size_t chunk = 256;
-    std::uint32_t segment[chunk];
-    std::size_t k = 0;
-    const std::size_t last = segments_.size() - 1;
-    for (std::size_t begin = 0; begin < n; begin += chunk) {
-      const std::size_t m = std::min(chunk, n - begin);
-      const T* t = query_times + begin;
-      Quaternion<T>* o = out + begin;
-      for (std::size_t i = 0; i < m; ++i) {
-        while (k < last && t[i] >= segments_[k].t1) ++k;
-        segment[i] = static_cast<std::uint32_t>(k);
-      }
-      for (std::size_t i = 0; i < m; ++i) o[i] = segments_[segment[i]].evaluate(t[i]);
-      // The last time of the span (exact end) and times outside it, if any.
-      if (!(t[0] >= start_time() && t[m - 1] < end_time())) {
-        for (std::size_t i = 0; i < m; ++i) {
-          if (!(t[i] >= start_time() && t[i] < end_time())) o[i] = at_or_outside(t[i]);
-        }
-      }
+    // Sorted: one forward pass over the segments. Each run of queries inside one segment
+    // is evaluated by a tight loop with that segment's constants hoisted, which
+    // vectorises (no gathers, no branches).
+    std::size_t i = 0;
+    while (i < n && !(query_times[i] >= start_time())) {  // before the span: extrapolate
+      out[i] = outside(query_times[i]);
+      ++i;
     }
+    for (std::size_t k = 0; k < segments_.size() && i < n; ++k) {
+      const Segment& seg = segments_[k];
+      std::size_t j = i;
+      while (j < n && query_times[j] < seg.t1) ++j;
+      seg.evaluate(query_times + i, out + i, j - i);
+      i = j;
+    }
+    for (; i < n; ++i) out[i] = at_or_outside(query_times[i]);  // the end time, and after it
   }
 
   /// Samples at every time of `query_times`; see the pointer form.
@@ -182,6 +175,18 @@ class AttitudeTrajectory {
       T c;
       detail::sin_cos(T(tau * theta), s, c);
       return c * start + s * unit_perp;
+    }
+
+    /// evaluate() for m times in [t0, t1), into out: the loop the batch sampling runs.
+    void evaluate(const T* HAMILTON_RESTRICT t, Quaternion<T>* HAMILTON_RESTRICT out, std::size_t m) const {
+      const T a = t0, inv = inverse_duration, th = theta;
+      const Quaternion<T> q0 = start, e = unit_perp;
+      for (std::size_t i = 0; i < m; ++i) {
+        T s;
+        T c;
+        detail::sin_cos(T(T((t[i] - a) * inv) * th), s, c);
+        out[i] = c * q0 + s * e;
+      }
     }
 
     /// q(τ), exact at both ends.

@@ -20,6 +20,15 @@
 #define HAMILTON_ALWAYS_INLINE inline
 #endif
 
+/// Marks the arrays of hamilton's batch loops as not overlapping.
+#if defined(__GNUC__) || defined(__clang__)
+#define HAMILTON_RESTRICT __restrict__
+#elif defined(_MSC_VER)
+#define HAMILTON_RESTRICT __restrict
+#else
+#define HAMILTON_RESTRICT
+#endif
+
 namespace hamilton {
 namespace detail {
 
