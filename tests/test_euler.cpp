@@ -158,7 +158,7 @@ TEST_CASE("extrinsic reading: XYZ extrinsic = R_Z(c) R_Y(b) R_X(a)", "[euler]") 
 
 TEST_CASE("against Eigen's eulerAngles: the same rotation, different ranges", "[euler]") {
   std::mt19937_64 g(66);
-  int eigen_first_outside_our_range = 0;
+  int eigen_first_outside_our_range = 0, tait_bryan_cases = 0;
   for (const EulerSequence s : all) {
     const auto l = letters(s);
     for (int n = 0; n < 2000; ++n) {
@@ -170,9 +170,11 @@ TEST_CASE("against Eigen's eulerAngles: the same rotation, different ranges", "[
       REQUIRE(hamilton::is_same_rotation(qe, q, 1e-12));
       REQUIRE(hamilton::is_same_rotation(hamilton::from_euler(s, r[0], r[1], r[2]), q, 16 * eps));
       if (!proper(s) && std::abs(e(1)) > pi / 2) ++eigen_first_outside_our_range;
+      if (!proper(s)) ++tait_bryan_cases;
     }
   }
   // Eigen's Tait–Bryan middle angle leaves [−π/2, π/2] for about half the rotations.
+  INFO("Eigen middle angle outside [-pi/2, pi/2]: " << eigen_first_outside_our_range << " of " << tait_bryan_cases);
   CHECK(eigen_first_outside_our_range > 1000);
 }
 

@@ -65,10 +65,27 @@ void to_rotation_matrix(const Quaternion<T>* HAMILTON_RESTRICT q, Eigen::Matrix<
 }
 
 /// out[i] = the quaternion of rotation matrix R[i] (from_rotation_matrix(), w ≥ 0).
+/// Blocks of 16 matrices are first transposed into nine arrays (compilers do not vectorise
+/// loads with the matrices' stride of nine), then converted in one vectorisable loop.
 template <typename T>
 void from_rotation_matrix(const Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT R, Quaternion<T>* HAMILTON_RESTRICT out,
                           std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) out[i] = hamilton::from_rotation_matrix(R[i]);
+  constexpr std::size_t block = 16;
+  std::size_t i = 0;
+  for (; i + block <= n; i += block) {
+    T e[9][block];
+    for (std::size_t j = 0; j < block; ++j) {
+      const T* m = R[i + j].data();  // column-major: m[3c + r] = R(r, c)
+      for (int k = 0; k < 9; ++k) e[k][j] = m[k];
+    }
+    T w[block], x[block], y[block], z[block];
+    for (std::size_t j = 0; j < block; ++j) {
+      detail::quaternion_from_entries<T>(e[0][j], e[3][j], e[6][j], e[1][j], e[4][j], e[7][j], e[2][j], e[5][j],
+                                         e[8][j], w[j], x[j], y[j], z[j]);
+    }
+    for (std::size_t j = 0; j < block; ++j) out[i + j] = Quaternion<T>(w[j], x[j], y[j], z[j]);
+  }
+  for (; i < n; ++i) out[i] = hamilton::from_rotation_matrix(R[i]);
 }
 
 /// out[i] = slerp(a[i], b[i], t[i]).

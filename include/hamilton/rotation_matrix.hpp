@@ -82,26 +82,27 @@ Eigen::Matrix<T, 3, 3> to_rotation_matrix_nonunit(const Quaternion<T>& q) {
 /// Precondition: R is a rotation matrix to rounding (orthonormal, det +1). Nothing is
 /// checked: for data that may not be a rotation use checked_from_rotation_matrix(),
 /// and for noisy measured matrices nearest_rotation().
-template <typename Derived>
-Quaternion<typename Derived::Scalar> from_rotation_matrix(const Eigen::MatrixBase<Derived>& R) {
-  EIGEN_STATIC_ASSERT_MATRIX_SPECIFIC_SIZE(Derived, 3, 3)
-  using T = typename Derived::Scalar;
-  const T r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2);
-  const T r10 = R(1, 0), r11 = R(1, 1), r12 = R(1, 2);
-  const T r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2);
-
+namespace detail {
+/// The four-branch extraction on the nine entries r_ij (0-based), writing (w, x, y, z).
+/// Branch-free: the option is chosen by selects, so loops over it vectorise.
+template <typename T>
+HAMILTON_ALWAYS_INLINE void quaternion_from_entries(const T& r00, const T& r01, const T& r02, const T& r10,
+                                                    const T& r11, const T& r12, const T& r20, const T& r21,
+                                                    const T& r22, T& w, T& x, T& y, T& z) {
   // t_i = 4 q_i² − 1 for q_i = w, x, y, z.
   const T t0 = T(r00 + r11 + r22);
   const T t1 = T(r00 - r11 - r22);
   const T t2 = T(r11 - r00 - r22);
   const T t3 = T(r22 - r00 - r11);
-  int k = 0;
-  T tk = t0;
-  if (t1 > tk) { k = 1; tk = t1; }
-  if (t2 > tk) { k = 2; tk = t2; }
-  if (t3 > tk) { k = 3; tk = t3; }
+  const bool b01 = t1 > t0;
+  const T t01 = b01 ? t1 : t0;
+  const bool b23 = t3 > t2;
+  const T t23 = b23 ? t3 : t2;
+  const bool hi = t23 > t01;
+  const int k = hi ? (b23 ? 3 : 2) : (b01 ? 1 : 0);
+  const T tk = hi ? t23 : t01;
 
-  const T root = detail::square_root(T(T(1) + tk));  // 2 |q_k|, in [1, 2]
+  const T root = square_root(T(T(1) + tk));  // 2 |q_k|, in [1, 2]
   const T qk = T(root / T(2));
   const T f = T(T(1) / (T(2) * root));  // 1 / (4 q_k)
 
@@ -109,11 +110,37 @@ Quaternion<typename Derived::Scalar> from_rotation_matrix(const Eigen::MatrixBas
   const T wx4 = T(r21 - r12), wy4 = T(r02 - r20), wz4 = T(r10 - r01);
   const T xy4 = T(r01 + r10), xz4 = T(r02 + r20), yz4 = T(r12 + r21);
 
-  const T w = k == 0 ? qk : T(f * (k == 1 ? wx4 : k == 2 ? wy4 : wz4));
-  const T x = k == 1 ? qk : T(f * (k == 0 ? wx4 : k == 2 ? xy4 : xz4));
-  const T y = k == 2 ? qk : T(f * (k == 0 ? wy4 : k == 1 ? xy4 : yz4));
-  const T z = k == 3 ? qk : T(f * (k == 0 ? wz4 : k == 1 ? xz4 : yz4));
-  return w < T(0) ? Quaternion<T>(T(-w), T(-x), T(-y), T(-z)) : Quaternion<T>(w, x, y, z);
+  const T w0 = k == 0 ? qk : T(f * (k == 1 ? wx4 : k == 2 ? wy4 : wz4));
+  const T x0 = k == 1 ? qk : T(f * (k == 0 ? wx4 : k == 2 ? xy4 : xz4));
+  const T y0 = k == 2 ? qk : T(f * (k == 0 ? wy4 : k == 1 ? xy4 : yz4));
+  const T z0 = k == 3 ? qk : T(f * (k == 0 ? wz4 : k == 1 ? xz4 : yz4));
+  const T sign = w0 < T(0) ? T(-1) : T(1);  // the sign rule: w ≥ 0
+  w = T(sign * w0);
+  x = T(sign * x0);
+  y = T(sign * y0);
+  z = T(sign * z0);
+}
+}  // namespace detail
+
+/// The unit quaternion of the rotation matrix R, by the seed's four options with the
+/// errata corrected: the option i with the largest t_i (t_i = 4 q_i² − 1, see the file
+/// comment) gives q_i = ½√(1 + t_i) ≥ ½, and the other three come from sums and
+/// differences of opposite off-diagonal entries divided by 4 q_i. The choice is made
+/// without branches (selects), so random input costs no mispredictions.
+///
+/// Sign rule: the result has w ≥ 0. (At an exact half turn, w = 0, the chosen
+/// option's component is positive.)
+/// Precondition: R is a rotation matrix to rounding (orthonormal, det +1). Nothing is
+/// checked: for data that may not be a rotation use checked_from_rotation_matrix(),
+/// and for noisy measured matrices nearest_rotation().
+template <typename Derived>
+Quaternion<typename Derived::Scalar> from_rotation_matrix(const Eigen::MatrixBase<Derived>& R) {
+  EIGEN_STATIC_ASSERT_MATRIX_SPECIFIC_SIZE(Derived, 3, 3)
+  using T = typename Derived::Scalar;
+  Quaternion<T> q;
+  detail::quaternion_from_entries<T>(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
+                                     R(2, 2), q.w(), q.x(), q.y(), q.z());
+  return q;
 }
 
 /// max |RᵀR − I|, entrywise: how far R is from orthonormal.
