@@ -84,11 +84,11 @@ void slerp_rows(const char* type) {
   for (std::size_t n = 0; n < ps.size(); ++n) {
     const hamilton::Quaternion<T> a = to<T>(ps[n].a), b = to<T>(ps[n].b);
     const T t = n % 64 == 0 ? T(0) : (n % 64 == 1 ? T(1) : static_cast<T>(U(g)));
-    const QuatL ref = reference_slerp(a.template cast<LD>(), b.template cast<LD>(), t);
     const hamilton::Quaternion<T> qh = hamilton::slerp(a, b, t);
     const hamilton::Quaternion<T> qe = ham(eig(a).slerp(t, eig(b)));
-    h = std::max(h, quaternion_error(qh, ref));
-    e = std::max(e, quaternion_error(qe, ref));
+    const QuatL A = a.template cast<LD>(), B = b.template cast<LD>();
+    h = std::max(h, quaternion_error(qh, reference_slerp(A, B, t, qh.template cast<LD>())));
+    e = std::max(e, quaternion_error(qe, reference_slerp(A, B, t, qe.template cast<LD>())));
     hn = std::max(hn, norm_error(qh));
     en = std::max(en, norm_error(qe));
   }

@@ -29,12 +29,13 @@ void check_accuracy() {
     if (n % 64 == 0) t = 0;
     if (n % 64 == 1) t = 1;
     const hamilton::Quaternion<T> r = hamilton::slerp(a, b, t);
-    worst = std::max(worst, quaternion_error(r, reference_slerp(a.template cast<LD>(), b.template cast<LD>(), t)));
+    worst = std::max(worst, quaternion_error(r, reference_slerp(a.template cast<LD>(), b.template cast<LD>(), t,
+                                                                r.template cast<LD>())));
     worst_norm = std::max(worst_norm, norm_error(r));
     const T tx = static_cast<T>(4 * U(g) - 2);  // |t| ≤ 2
     const hamilton::Quaternion<T> x = hamilton::slerp(a, b, tx);
-    worst_extra =
-        std::max(worst_extra, quaternion_error(x, reference_slerp(a.template cast<LD>(), b.template cast<LD>(), tx)));
+    worst_extra = std::max(worst_extra, quaternion_error(x, reference_slerp(a.template cast<LD>(), b.template cast<LD>(),
+                                                                            tx, x.template cast<LD>())));
   }
   INFO("slerp: worst " << in_eps<T>(worst) << " eps, norm " << in_eps<T>(worst_norm) << " eps, |t| <= 2: "
                        << in_eps<T>(worst_extra) << " eps");

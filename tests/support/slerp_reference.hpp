@@ -12,17 +12,34 @@ namespace hamilton_test {
 
 // q1 (q1* q2)^t on the shorter arc, the power through axis and angle; inputs normalised
 // in long double.
-inline QuatL reference_slerp(QuatL a, QuatL b, LD t) {
+inline QuatL reference_slerp_unambiguous(QuatL a, QuatL b, LD t, bool other_arc = false) {
   a = a / a.norm();
   b = b / b.norm();
   QuatL r = a.conjugate() * b;
-  if (r.w() < 0) r = -r;
+  if ((r.w() < 0) != other_arc) r = -r;
   const Vec3L v(r.x(), r.y(), r.z());
   const LD s = v.norm();
   const LD phi = 2 * std::atan2(s, r.w());
   const Vec3L axis = s > 0 ? Vec3L(v / s) : Vec3L(1, 0, 0);
   const LD h = t * phi / 2;
   return a * QuatL(std::cos(h), std::sin(h) * axis(0), std::sin(h) * axis(1), std::sin(h) * axis(2));
+}
+
+/// The reference, with the one ambiguity of "the shorter arc" handled: ends a half turn apart
+/// (a·b = 0, up to rounding) have two arcs of equal length, and which one the code under
+/// test takes depends on the sign rounding gives a·b. `candidate` picks the nearer of the two.
+inline QuatL reference_slerp(const QuatL& a, const QuatL& b, LD t, const QuatL& candidate) {
+  const QuatL r1 = reference_slerp_unambiguous(a, b, t);
+  const LD d = a.w() * b.w() + a.x() * b.x() + a.y() * b.y() + a.z() * b.z();
+  if (std::abs(d) > 1e-12L * a.norm() * b.norm()) return r1;
+  // The other arc: the reference's own shorter-arc choice, made the other way.
+  const QuatL r2 = reference_slerp_unambiguous(a, b, t, true);
+  auto dist = [&](const QuatL& r) {
+    LD m = 0;
+    for (int i = 0; i < 4; ++i) m = std::max(m, std::min(std::abs(candidate[i] - r[i]), std::abs(candidate[i] + r[i])));
+    return m;
+  };
+  return dist(r1) <= dist(r2) ? r1 : r2;
 }
 
 struct Pair {
