@@ -2,6 +2,7 @@ set(HAMILTON_EXAMPLES
   algebra
   lidar_attitude
   gimbal_lock
+  rotations
 )
 foreach(name IN LISTS HAMILTON_EXAMPLES)
   add_executable(example_${name} ${name}.cpp)

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <limits>
+#include <vector>
 
 using boost::multiprecision::cpp_bin_float_50;
 
@@ -79,6 +80,29 @@ void check_everything() {
   CHECK(hamilton::is_same_rotation(hamilton::from_rotation_vector(rv), q, tol));
   CHECK(hamilton::angular_distance(q, Q::identity()) >= third - tol);
   CHECK(hamilton::orthonormality_error(R) <= tol);
+
+  // SLERP: halfway through a third of a turn is a sixth of a turn.
+  const Q half = hamilton::slerp(Q::identity(), q, T(1) / T(2));
+  CHECK(hamilton::is_same_rotation(half, hamilton::from_axis_angle(V3(T(1), T(1), T(1)), T(third / T(2))), tol));
+  CHECK(hamilton::slerp(Q::identity(), q, T(1)) == q);
+
+  // Euler angles: a round trip in a Tait–Bryan and a proper sequence, and the seed's lock.
+  for (const hamilton::EulerSequence seq : {hamilton::EulerSequence::ZYX, hamilton::EulerSequence::ZXZ}) {
+    const Q e = hamilton::from_euler(seq, T(T(3) / T(10)), T(T(1) / T(5)), T(T(-7) / T(10)));
+    const hamilton::EulerAngles<T> r = hamilton::to_euler(seq, e);
+    CHECK(hamilton::is_same_rotation(hamilton::from_euler(seq, r[0], r[1], r[2]), e, T(8) * tol));
+    CHECK_FALSE(r.gimbal_lock);
+  }
+  const T right = T(hamilton::detail::pi<T>() / T(2));
+  const hamilton::EulerAngles<T> lock = hamilton::to_omega_phi_kappa(hamilton::from_omega_phi_kappa(right, right, right));
+  CHECK(lock.gimbal_lock);
+  CHECK(lock[2] == T(0));
+  CHECK(abs(T(abs(lock[0]) - hamilton::detail::pi<T>())) <= T(8) * tol);  // ±π: one angle
+
+  // Trajectory.
+  const hamilton::AttitudeTrajectory<T> traj(std::vector<T>{T(0), T(1)}, std::vector<Q>{Q::identity(), q});
+  CHECK(hamilton::is_same_rotation(traj.at(T(1) / T(2)), half, tol));
+  CHECK(traj.sample(std::vector<T>{T(0), T(1)})[1] == traj.attitudes()[1]);
 }
 
 }  // namespace
