@@ -55,9 +55,10 @@ def main():
                 "bytes": b.get("bytes_per_second"),
             }
 
-    print(f"CPU: {cpu_name()}, {context.get('num_cpus')} cores; "
-          f"Google Benchmark {context.get('library_version', '?')}; "
-          f"built {context.get('library_build_type', '?')} library")
+    caches = ", ".join(f"L{c['level']} {c['size'] // 1024} KiB" for c in context.get("caches", [])
+                       if c.get("type") in ("Data", "Unified"))
+    print(f"CPU: {cpu_name()}, {context.get('num_cpus')} cores at {context.get('mhz_per_cpu')} MHz ({caches}); "
+          f"run {context.get('date', '')}")
     print()
     print("| operation | scalar | elements | Eigen ns/elem | hamilton / Eigen | GLM / Eigen |")
     print("|---|---|---|---|---|---|")
