@@ -92,6 +92,13 @@ TEST_CASE("trajectory: batch sampling equals at(), sorted or not", "[trajectory]
   // Exact where exactness is promised: at the keys, first and last included.
   const std::vector<Quaterniond> at_keys = traj.sample(r.t);
   for (std::size_t i = 0; i < r.t.size(); ++i) REQUIRE(at_keys[i] == traj.attitudes()[i]);
+  // Sparse queries on a long trajectory, and queries in the last segment only.
+  const std::vector<double> sparse = {0.0125, 1.5, 4.99, 5.0};
+  const std::vector<Quaterniond> ss = traj.sample(sparse);
+  for (std::size_t i = 0; i < sparse.size(); ++i) REQUIRE(hamilton::is_approx(ss[i], traj.at(sparse[i]), eps));
+  const std::vector<double> tail = {4.996, 4.998, 5.0};
+  const std::vector<Quaterniond> st = traj.sample(tail);
+  for (std::size_t i = 0; i < tail.size(); ++i) REQUIRE(hamilton::is_approx(st[i], traj.at(tail[i]), eps));
   // Repeated times, and an empty batch.
   const std::vector<double> same(5, 2.5);
   for (const Quaterniond& q : traj.sample(same)) REQUIRE(hamilton::is_approx(q, traj.at(2.5), eps));

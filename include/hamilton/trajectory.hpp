@@ -87,9 +87,11 @@ class AttitudeTrajectory {
   }
 
   /// Samples the trajectory at n times into out[0 … n−1]. Sorted (non-decreasing) times
-  /// take one forward pass over the segments; unsorted ones are still answered correctly,
-  /// by a binary search each. Same results, element by element, as at(). Throws as at()
-  /// does, for the first offending time, before writing anything.
+  /// take one forward pass over the segments (jumping by binary search over segments with
+  /// no query); unsorted ones are still answered correctly, by a binary search each. The
+  /// results are at()'s, element by element, to within 1 eps (a vectorised loop may contract
+  /// multiply-adds differently), and exact at the sample times. Throws as at() does, for the
+  /// first offending time, before writing anything.
   void sample(const T* query_times, std::size_t n, Quaternion<T>* out) const {
     if (n == 0) return;
     bool sorted = true;
@@ -112,8 +114,12 @@ class AttitudeTrajectory {
       out[i] = outside(query_times[i]);
       ++i;
     }
-    for (std::size_t k = 0; k < segments_.size() && i < n; ++k) {
+    for (std::size_t k = i < n ? segment_index(query_times[i]) : 0; k < segments_.size() && i < n; ++k) {
       const Segment& seg = segments_[k];
+      if (query_times[i] >= seg.t1 && k + 1 < segments_.size()) {
+        k = segment_index(query_times[i]) - 1;  // no query in this segment: jump ahead
+        continue;
+      }
       std::size_t j = i;
       while (j < n && query_times[j] < seg.t1) ++j;
       seg.evaluate(query_times + i, out + i, j - i);
