@@ -1,5 +1,7 @@
 // The libraries under comparison, behind one small interface each, so that every
-// benchmark runs the same loop over each library's own types on the same data.
+// benchmark runs the same loop over each library's own types on the same data. The
+// wrappers are force-inlined (all three libraries alike), so that the loop the compiler
+// sees is the one a user writes calling the library directly.
 #pragma once
 
 #include <hamilton/hamilton.hpp>
@@ -52,23 +54,23 @@ struct Hamilton {
   template <typename T>
   using Mat = Eigen::Matrix<T, 3, 3>;
   template <typename T>
-  static Quat<T> quat(const hamilton::Quaternion<T>& q) { return q; }
+  HAMILTON_ALWAYS_INLINE static Quat<T> quat(const hamilton::Quaternion<T>& q) { return q; }
   template <typename T>
-  static Vec<T> vec(const Eigen::Matrix<T, 3, 1>& v) { return v; }
+  HAMILTON_ALWAYS_INLINE static Vec<T> vec(const Eigen::Matrix<T, 3, 1>& v) { return v; }
   template <typename T>
-  static Quat<T> mul(const Quat<T>& a, const Quat<T>& b) { return a * b; }
+  HAMILTON_ALWAYS_INLINE static Quat<T> mul(const Quat<T>& a, const Quat<T>& b) { return a * b; }
   template <typename T>
-  static Vec<T> rotate(const Quat<T>& q, const Vec<T>& v) { return hamilton::rotate(q, v); }
+  HAMILTON_ALWAYS_INLINE static Vec<T> rotate(const Quat<T>& q, const Vec<T>& v) { return hamilton::rotate(q, v); }
   template <typename T>
-  static Mat<T> to_matrix(const Quat<T>& q) { return hamilton::to_rotation_matrix(q); }
+  HAMILTON_ALWAYS_INLINE static Mat<T> to_matrix(const Quat<T>& q) { return hamilton::to_rotation_matrix(q); }
   template <typename T>
-  static Quat<T> from_matrix(const Mat<T>& m) { return hamilton::from_rotation_matrix(m); }
+  HAMILTON_ALWAYS_INLINE static Quat<T> from_matrix(const Mat<T>& m) { return hamilton::from_rotation_matrix(m); }
   template <typename T>
-  static Mat<T> mat_mul(const Mat<T>& a, const Mat<T>& b) { return a * b; }
+  HAMILTON_ALWAYS_INLINE static Mat<T> mat_mul(const Mat<T>& a, const Mat<T>& b) { return a * b; }
   template <typename T>
-  static Vec<T> mat_rotate(const Mat<T>& m, const Vec<T>& v) { return m * v; }
+  HAMILTON_ALWAYS_INLINE static Vec<T> mat_rotate(const Mat<T>& m, const Vec<T>& v) { return m * v; }
   template <typename T>
-  static Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t) { return hamilton::slerp(a, b, t); }
+  HAMILTON_ALWAYS_INLINE static Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t) { return hamilton::slerp(a, b, t); }
 };
 
 struct EigenLib {
@@ -80,23 +82,23 @@ struct EigenLib {
   template <typename T>
   using Mat = Eigen::Matrix<T, 3, 3>;
   template <typename T>
-  static Quat<T> quat(const hamilton::Quaternion<T>& q) { return Quat<T>(q.w(), q.x(), q.y(), q.z()); }
+  HAMILTON_ALWAYS_INLINE static Quat<T> quat(const hamilton::Quaternion<T>& q) { return Quat<T>(q.w(), q.x(), q.y(), q.z()); }
   template <typename T>
-  static Vec<T> vec(const Eigen::Matrix<T, 3, 1>& v) { return v; }
+  HAMILTON_ALWAYS_INLINE static Vec<T> vec(const Eigen::Matrix<T, 3, 1>& v) { return v; }
   template <typename T>
-  static Quat<T> mul(const Quat<T>& a, const Quat<T>& b) { return a * b; }
+  HAMILTON_ALWAYS_INLINE static Quat<T> mul(const Quat<T>& a, const Quat<T>& b) { return a * b; }
   template <typename T>
-  static Vec<T> rotate(const Quat<T>& q, const Vec<T>& v) { return q * v; }
+  HAMILTON_ALWAYS_INLINE static Vec<T> rotate(const Quat<T>& q, const Vec<T>& v) { return q * v; }
   template <typename T>
-  static Mat<T> to_matrix(const Quat<T>& q) { return q.toRotationMatrix(); }
+  HAMILTON_ALWAYS_INLINE static Mat<T> to_matrix(const Quat<T>& q) { return q.toRotationMatrix(); }
   template <typename T>
-  static Quat<T> from_matrix(const Mat<T>& m) { return Quat<T>(m); }
+  HAMILTON_ALWAYS_INLINE static Quat<T> from_matrix(const Mat<T>& m) { return Quat<T>(m); }
   template <typename T>
-  static Mat<T> mat_mul(const Mat<T>& a, const Mat<T>& b) { return a * b; }
+  HAMILTON_ALWAYS_INLINE static Mat<T> mat_mul(const Mat<T>& a, const Mat<T>& b) { return a * b; }
   template <typename T>
-  static Vec<T> mat_rotate(const Mat<T>& m, const Vec<T>& v) { return m * v; }
+  HAMILTON_ALWAYS_INLINE static Vec<T> mat_rotate(const Mat<T>& m, const Vec<T>& v) { return m * v; }
   template <typename T>
-  static Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t) { return a.slerp(t, b); }
+  HAMILTON_ALWAYS_INLINE static Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t) { return a.slerp(t, b); }
 };
 
 #ifdef HAMILTON_BENCH_HAVE_GLM
@@ -109,23 +111,23 @@ struct Glm {
   template <typename T>
   using Mat = glm::mat<3, 3, T, glm::defaultp>;
   template <typename T>
-  static Quat<T> quat(const hamilton::Quaternion<T>& q) { return Quat<T>(q.w(), q.x(), q.y(), q.z()); }
+  HAMILTON_ALWAYS_INLINE static Quat<T> quat(const hamilton::Quaternion<T>& q) { return Quat<T>(q.w(), q.x(), q.y(), q.z()); }
   template <typename T>
-  static Vec<T> vec(const Eigen::Matrix<T, 3, 1>& v) { return Vec<T>(v(0), v(1), v(2)); }
+  HAMILTON_ALWAYS_INLINE static Vec<T> vec(const Eigen::Matrix<T, 3, 1>& v) { return Vec<T>(v(0), v(1), v(2)); }
   template <typename T>
-  static Quat<T> mul(const Quat<T>& a, const Quat<T>& b) { return a * b; }
+  HAMILTON_ALWAYS_INLINE static Quat<T> mul(const Quat<T>& a, const Quat<T>& b) { return a * b; }
   template <typename T>
-  static Vec<T> rotate(const Quat<T>& q, const Vec<T>& v) { return q * v; }
+  HAMILTON_ALWAYS_INLINE static Vec<T> rotate(const Quat<T>& q, const Vec<T>& v) { return q * v; }
   template <typename T>
-  static Mat<T> to_matrix(const Quat<T>& q) { return glm::mat3_cast(q); }
+  HAMILTON_ALWAYS_INLINE static Mat<T> to_matrix(const Quat<T>& q) { return glm::mat3_cast(q); }
   template <typename T>
-  static Quat<T> from_matrix(const Mat<T>& m) { return glm::quat_cast(m); }
+  HAMILTON_ALWAYS_INLINE static Quat<T> from_matrix(const Mat<T>& m) { return glm::quat_cast(m); }
   template <typename T>
-  static Mat<T> mat_mul(const Mat<T>& a, const Mat<T>& b) { return a * b; }
+  HAMILTON_ALWAYS_INLINE static Mat<T> mat_mul(const Mat<T>& a, const Mat<T>& b) { return a * b; }
   template <typename T>
-  static Vec<T> mat_rotate(const Mat<T>& m, const Vec<T>& v) { return m * v; }
+  HAMILTON_ALWAYS_INLINE static Vec<T> mat_rotate(const Mat<T>& m, const Vec<T>& v) { return m * v; }
   template <typename T>
-  static Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t) { return glm::slerp(a, b, t); }
+  HAMILTON_ALWAYS_INLINE static Quat<T> slerp(const Quat<T>& a, const Quat<T>& b, T t) { return glm::slerp(a, b, t); }
 };
 #endif
 

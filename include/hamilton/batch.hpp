@@ -1,9 +1,11 @@
 // hamilton/batch.hpp — the hot operations over contiguous arrays.
 //
 // Each function is a plain loop over non-aliasing arrays (n elements, pointers to the
-// first), written so that GCC and Clang vectorise across elements at -O3 with the target's
-// widest vectors (AVX2, AVX-512 under -march=native): no calls, no branches, only
-// arithmetic, square roots, divisions and selects. Results equal the scalar functions'
+// first), written so that the compiler can vectorise across elements at -O3 with the
+// target's widest vectors (AVX2, AVX-512 under -march=native): no calls, no branches, only
+// arithmetic, square roots, divisions and selects. Checked with GCC 12 (-fopt-info-vec):
+// multiply, both rotates, slerp and the conversion step of from_rotation_matrix vectorise;
+// to_rotation_matrix does not (nine-strided stores). Clang 14 vectorises fewer of them. Results equal the scalar functions'
 // (the same formulas, element by element; ≤ 1 eps apart where the compiler contracts
 // multiplies and adds into FMAs differently). Square roots and divisions vectorise only
 // when the compiler may drop errno and trap semantics for them (-fno-math-errno

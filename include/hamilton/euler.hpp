@@ -152,9 +152,10 @@ Eigen::Matrix<T, 3, 3> euler_to_rotation_matrix(EulerSequence seq, const T& a, c
 ///   (w, q_i, q_j, ε q_k) = (cos B cos(A+C), cos B sin(A+C), sin B cos(A−C), sin B sin(A−C)),
 /// for a Tait–Bryan sequence (i, j, k)
 ///   (w ± q_j, q_i ± ε q_k) = (cos B ± sin B)·(cos(A ± εC), sin(A ± εC)),
-/// with A, B, C half the angles; every angle is then an atan2 of such pairs, accurate
-/// everywhere (no asin or acos), never NaN, and q need not be unit. At gimbal lock (the
-/// vanishing pair below rounding) the third angle is set to 0 and the first takes the sum.
+/// with A, B, C half the angles. Every angle is then a single atan2 of products of these
+/// pairs (angle-sum formulas), so: accurate everywhere (no asin or acos, no 2π added after
+/// rounding), never NaN, and q need not be unit. At gimbal lock (one pair vanished below
+/// rounding) the third angle is set to 0 and the first takes the determined combination.
 /// Precondition: q ≠ 0 (for q = 0 the angles are finite but meaningless).
 template <typename T>
 EulerAngles<T> to_euler(EulerSequence seq, const Quaternion<T>& q) {

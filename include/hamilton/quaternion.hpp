@@ -12,9 +12,11 @@
 #include <Eigen/Core>
 
 #include <cassert>
+#include <cstddef>
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace hamilton {
 
@@ -24,8 +26,18 @@ namespace hamilton {
 /// found by argument-dependent lookup (Boost.Multiprecision, autodiff).
 /// Everything that needs no square root is constexpr.
 /// A default-constructed quaternion is the identity 1 + 0i + 0j + 0k.
+namespace detail {
+/// float and double quaternions are aligned to their size (16 and 32 bytes), so that one
+/// never straddles a cache line and vector loads of arrays of them are aligned; other
+/// scalars keep their own alignment.
 template <typename T>
-class Quaternion {
+constexpr std::size_t quaternion_alignment() {
+  return (std::is_same_v<T, float> || std::is_same_v<T, double>) ? 4 * sizeof(T) : alignof(T);
+}
+}  // namespace detail
+
+template <typename T>
+class alignas(detail::quaternion_alignment<T>()) Quaternion {
  public:
   using Scalar = T;
   using Vector3 = Eigen::Matrix<T, 3, 1>;
