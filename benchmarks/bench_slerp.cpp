@@ -10,26 +10,35 @@
 
 namespace {
 
+// n pairs of ends a random turn of up to ~1 rad apart, either sign, and t uniform in [0, 1].
+template <typename T>
+struct SlerpInputs {
+  std::vector<hamilton::Quaternion<T>> a, b;
+  std::vector<T> t;
+  explicit SlerpInputs(std::size_t n) : a(bench::random_quaternions<T>(n, 1)), t(n) {
+    std::mt19937_64 g(4);
+    std::uniform_real_distribution<double> u(0, 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Matrix<T, 3, 1> w = (bench::random_vectors<double>(1, static_cast<unsigned>(i))[0]).cast<T>();
+      const hamilton::Quaternion<T> q2 = a[i] * hamilton::from_rotation_vector(w);
+      b.push_back(i % 2 ? -q2 : q2);
+      t[i] = static_cast<T>(u(g));
+    }
+  }
+};
+
 template <typename Lib, typename T>
 void slerp(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const auto qa = bench::random_quaternions<T>(n, 1);
+  const SlerpInputs<T> in(n);
   std::vector<typename Lib::template Quat<T>> a, b;
-  std::vector<T> t(n);
-  std::mt19937_64 g(4);
-  std::uniform_real_distribution<double> u(0, 1);
   for (std::size_t i = 0; i < n; ++i) {
-    // The second end a random turn of up to ~1 rad away, either sign.
-    const Eigen::Matrix<T, 3, 1> w = (bench::random_vectors<double>(1, static_cast<unsigned>(i))[0]).cast<T>();
-    hamilton::Quaternion<T> q2 = qa[i] * hamilton::from_rotation_vector(w);
-    if (i % 2) q2 = -q2;
-    a.push_back(Lib::quat(qa[i]));
-    b.push_back(Lib::quat(q2));
-    t[i] = static_cast<T>(u(g));
+    a.push_back(Lib::quat(in.a[i]));
+    b.push_back(Lib::quat(in.b[i]));
   }
   auto out = bench::output<typename Lib::template Quat<T>>(n);
   for (auto _ : state) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = Lib::slerp(a[i], b[i], t[i]);
+    for (std::size_t i = 0; i < n; ++i) out[i] = Lib::slerp(a[i], b[i], in.t[i]);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
@@ -39,20 +48,10 @@ void slerp(benchmark::State& state) {
 template <typename T>
 void batch_slerp(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const auto qa = bench::random_quaternions<T>(n, 1);
-  std::vector<hamilton::Quaternion<T>> b;
-  std::vector<T> t(n);
-  std::mt19937_64 g(4);
-  std::uniform_real_distribution<double> u(0, 1);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Matrix<T, 3, 1> w = (bench::random_vectors<double>(1, static_cast<unsigned>(i))[0]).cast<T>();
-    hamilton::Quaternion<T> q2 = qa[i] * hamilton::from_rotation_vector(w);
-    b.push_back(i % 2 ? -q2 : q2);
-    t[i] = static_cast<T>(u(g));
-  }
+  const SlerpInputs<T> in(n);
   auto out = bench::output<hamilton::Quaternion<T>>(n);
   for (auto _ : state) {
-    hamilton::batch::slerp(qa.data(), b.data(), t.data(), out.data(), n);
+    hamilton::batch::slerp(in.a.data(), in.b.data(), in.t.data(), out.data(), n);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
