@@ -11,9 +11,9 @@ namespace {
 
 template <typename Lib, typename T>
 struct Arrays {
-  std::vector<typename Lib::template Quat<T>> a, b;
-  std::vector<typename Lib::template Vec<T>> v;
-  std::vector<typename Lib::template Mat<T>> m, m2;
+  bench::Array<typename Lib::template Quat<T>> a, b;
+  bench::Array<typename Lib::template Vec<T>> v;
+  bench::Array<typename Lib::template Mat<T>> m, m2;
   explicit Arrays(std::size_t n) {
     const auto qa = bench::random_quaternions<T>(n, 1), qb = bench::random_quaternions<T>(n, 2);
     const auto vv = bench::random_vectors<T>(n, 3);
@@ -30,7 +30,7 @@ struct Arrays {
 template <typename Lib, typename T>
 void product(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const Arrays<Lib, T> d(n);
+  const auto& d = bench::cached<Arrays<Lib, T>>(n);
   auto out = bench::output<typename Lib::template Quat<T>>(n);
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = Lib::mul(d.a[i], d.b[i]);
@@ -40,10 +40,29 @@ void product(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
+// The product loop on arrays that start one element past a cache line (16 bytes for
+// float, 32 for double: where glibc's malloc puts a large block), to show what the
+// cache-line splits of misaligned 512-bit loads and stores cost each library.
+template <typename Lib, typename T>
+void product_offset(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto& d = bench::cached<Arrays<Lib, T>>(n + 1);
+  auto out = bench::output<typename Lib::template Quat<T>>(n + 1);
+  const auto* a = d.a.data() + 1;
+  const auto* b = d.b.data() + 1;
+  auto* o = out.data() + 1;
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) o[i] = Lib::mul(a[i], b[i]);
+    benchmark::DoNotOptimize(o);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
 template <typename Lib, typename T>
 void rotate(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const Arrays<Lib, T> d(n);
+  const auto& d = bench::cached<Arrays<Lib, T>>(n);
   auto out = bench::output<typename Lib::template Vec<T>>(n);
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = Lib::rotate(d.a[i], d.v[i]);
@@ -56,7 +75,7 @@ void rotate(benchmark::State& state) {
 template <typename Lib, typename T>
 void to_matrix(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const Arrays<Lib, T> d(n);
+  const auto& d = bench::cached<Arrays<Lib, T>>(n);
   auto out = bench::output<typename Lib::template Mat<T>>(n);
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = Lib::to_matrix(d.a[i]);
@@ -69,7 +88,7 @@ void to_matrix(benchmark::State& state) {
 template <typename Lib, typename T>
 void from_matrix(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const Arrays<Lib, T> d(n);
+  const auto& d = bench::cached<Arrays<Lib, T>>(n);
   auto out = bench::output<typename Lib::template Quat<T>>(n);
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = Lib::from_matrix(d.m[i]);
@@ -84,7 +103,7 @@ void from_matrix(benchmark::State& state) {
 template <typename Lib, typename T>
 void matrix_product(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const Arrays<Lib, T> d(n);
+  const auto& d = bench::cached<Arrays<Lib, T>>(n);
   auto out = bench::output<typename Lib::template Mat<T>>(n);
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = Lib::mat_mul(d.m[i], d.m2[i]);
@@ -99,7 +118,7 @@ void matrix_product(benchmark::State& state) {
 template <typename Lib, typename T>
 void matrix_rotate(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const Arrays<Lib, T> d(n);
+  const auto& d = bench::cached<Arrays<Lib, T>>(n);
   auto out = bench::output<typename Lib::template Vec<T>>(n);
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = Lib::mat_rotate(d.m[i], d.v[i]);
@@ -112,7 +131,7 @@ void matrix_rotate(benchmark::State& state) {
 // Latency: each product depends on the previous one.
 template <typename Lib, typename T>
 void product_latency(benchmark::State& state) {
-  const Arrays<Lib, T> d(64);
+  const auto& d = bench::cached<Arrays<Lib, T>>(64);
   auto q = d.a[0];
   for (auto _ : state) {
     for (std::size_t i = 0; i < 64; ++i) q = Lib::mul(q, d.b[i]);
@@ -124,7 +143,7 @@ void product_latency(benchmark::State& state) {
 // Latency: each rotation takes the previous result.
 template <typename Lib, typename T>
 void rotate_latency(benchmark::State& state) {
-  const Arrays<Lib, T> d(64);
+  const auto& d = bench::cached<Arrays<Lib, T>>(64);
   auto v = d.v[0];
   for (auto _ : state) {
     for (std::size_t i = 0; i < 64; ++i) v = Lib::rotate(d.a[i], v);
@@ -137,7 +156,7 @@ void rotate_latency(benchmark::State& state) {
 template <typename T>
 void batch_product(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const Arrays<bench::Hamilton, T> d(n);
+  const auto& d = bench::cached<Arrays<bench::Hamilton, T>>(n);
   auto out = bench::output<hamilton::Quaternion<T>>(n);
   for (auto _ : state) {
     hamilton::batch::multiply(d.a.data(), d.b.data(), out.data(), n);
@@ -151,7 +170,7 @@ void batch_product(benchmark::State& state) {
 template <typename T>
 void batch_rotate(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const Arrays<bench::Hamilton, T> d(n);
+  const auto& d = bench::cached<Arrays<bench::Hamilton, T>>(n);
   auto out = bench::output<Eigen::Matrix<T, 3, 1>>(n);
   for (auto _ : state) {
     hamilton::batch::rotate(d.a.data(), d.v.data(), out.data(), n);
@@ -166,7 +185,7 @@ void batch_rotate(benchmark::State& state) {
 template <typename T>
 void batch_rotate_one_quaternion(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const Arrays<bench::Hamilton, T> d(n);
+  const auto& d = bench::cached<Arrays<bench::Hamilton, T>>(n);
   auto out = bench::output<Eigen::Matrix<T, 3, 1>>(n);
   for (auto _ : state) {
     hamilton::batch::rotate(d.a[0], d.v.data(), out.data(), n);
@@ -181,7 +200,7 @@ void batch_rotate_one_quaternion(benchmark::State& state) {
 template <typename T>
 void rotate_one_quaternion_eigen(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const Arrays<bench::EigenLib, T> d(n);
+  const auto& d = bench::cached<Arrays<bench::EigenLib, T>>(n);
   auto out = bench::output<Eigen::Matrix<T, 3, 1>>(n);
   for (auto _ : state) {
     // Eigen's advice for many points: convert to a matrix once.
@@ -196,7 +215,7 @@ void rotate_one_quaternion_eigen(benchmark::State& state) {
 template <typename T>
 void batch_to_matrix(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const Arrays<bench::Hamilton, T> d(n);
+  const auto& d = bench::cached<Arrays<bench::Hamilton, T>>(n);
   auto out = bench::output<Eigen::Matrix<T, 3, 3>>(n);
   for (auto _ : state) {
     hamilton::batch::to_rotation_matrix(d.a.data(), out.data(), n);
@@ -209,7 +228,7 @@ void batch_to_matrix(benchmark::State& state) {
 template <typename T>
 void batch_from_matrix(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const Arrays<bench::Hamilton, T> d(n);
+  const auto& d = bench::cached<Arrays<bench::Hamilton, T>>(n);
   auto out = bench::output<hamilton::Quaternion<T>>(n);
   for (auto _ : state) {
     hamilton::batch::from_rotation_matrix(d.m.data(), out.data(), n);
@@ -223,7 +242,7 @@ void batch_from_matrix(benchmark::State& state) {
 template <typename T>
 void copy_bandwidth(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const Arrays<bench::Hamilton, T> d(n);
+  const auto& d = bench::cached<Arrays<bench::Hamilton, T>>(n);
   auto out = bench::output<hamilton::Quaternion<T>>(n);
   for (auto _ : state) {
     std::copy(d.a.begin(), d.a.end(), out.begin());
@@ -254,6 +273,7 @@ void copy_bandwidth(benchmark::State& state) {
 
 #define HAMILTON_BENCH_ALL(Lib, T)                 \
   HAMILTON_BENCH_SIZED(product, Lib, T);           \
+  HAMILTON_BENCH_SIZED(product_offset, Lib, T);    \
   HAMILTON_BENCH_SIZED(rotate, Lib, T);            \
   HAMILTON_BENCH_SIZED(to_matrix, Lib, T);         \
   HAMILTON_BENCH_SIZED(from_matrix, Lib, T);       \

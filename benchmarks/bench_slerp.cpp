@@ -13,8 +13,8 @@ namespace {
 // n pairs of ends a random turn of up to ~1 rad apart, either sign, and t uniform in [0, 1].
 template <typename T>
 struct SlerpInputs {
-  std::vector<hamilton::Quaternion<T>> a, b;
-  std::vector<T> t;
+  bench::Array<hamilton::Quaternion<T>> a, b;
+  bench::Array<T> t;
   explicit SlerpInputs(std::size_t n) : a(bench::random_quaternions<T>(n, 1)), t(n) {
     std::mt19937_64 g(4);
     std::uniform_real_distribution<double> u(0, 1);
@@ -30,8 +30,8 @@ struct SlerpInputs {
 template <typename Lib, typename T>
 void slerp(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const SlerpInputs<T> in(n);
-  std::vector<typename Lib::template Quat<T>> a, b;
+  const auto& in = bench::cached<SlerpInputs<T>>(n);
+  bench::Array<typename Lib::template Quat<T>> a, b;
   for (std::size_t i = 0; i < n; ++i) {
     a.push_back(Lib::quat(in.a[i]));
     b.push_back(Lib::quat(in.b[i]));
@@ -48,7 +48,7 @@ void slerp(benchmark::State& state) {
 template <typename T>
 void batch_slerp(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const SlerpInputs<T> in(n);
+  const auto& in = bench::cached<SlerpInputs<T>>(n);
   auto out = bench::output<hamilton::Quaternion<T>>(n);
   for (auto _ : state) {
     hamilton::batch::slerp(in.a.data(), in.b.data(), in.t.data(), out.data(), n);
@@ -59,9 +59,15 @@ void batch_slerp(benchmark::State& state) {
 }
 
 template <typename T>
+struct EulerInputs {
+  bench::Array<hamilton::Quaternion<T>> q;
+  explicit EulerInputs(std::size_t n) : q(bench::random_quaternions<T>(n, 5)) {}
+};
+
+template <typename T>
 void to_euler_hamilton(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const auto q = bench::random_quaternions<T>(n, 5);
+  const auto& q = bench::cached<EulerInputs<T>>(n).q;
   auto out = bench::output<hamilton::EulerAngles<T>>(n);
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = hamilton::to_euler(hamilton::EulerSequence::ZYX, q[i]);
@@ -75,8 +81,8 @@ void to_euler_hamilton(benchmark::State& state) {
 template <typename T>
 void to_euler_eigen(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const auto qh = bench::random_quaternions<T>(n, 5);
-  std::vector<Eigen::Quaternion<T>> q;
+  const auto& qh = bench::cached<EulerInputs<T>>(n).q;
+  bench::Array<Eigen::Quaternion<T>> q;
   for (const auto& p : qh) q.emplace_back(p.w(), p.x(), p.y(), p.z());
   auto out = bench::output<Eigen::Matrix<T, 3, 1>>(n);
   for (auto _ : state) {
@@ -90,9 +96,10 @@ void to_euler_eigen(benchmark::State& state) {
 // A 200 Hz INS trajectory over 5 s (smooth random motion) and 10^6 sorted LiDAR times.
 template <typename T>
 struct LidarJob {
-  std::vector<T> key_t, query_t;
+  std::vector<T> key_t;
   std::vector<hamilton::Quaternion<T>> key_q;
-  LidarJob() {
+  bench::Array<T> query_t;
+  explicit LidarJob(std::size_t queries) {
     std::mt19937_64 g(6);
     std::normal_distribution<double> d(0, 1);
     hamilton::Quaternion<double> q = hamilton::Quaternion<double>::identity();
@@ -104,7 +111,7 @@ struct LidarJob {
       q = (q * hamilton::from_rotation_vector(Eigen::Vector3d(rate / 200.0))).normalized();
     }
     std::uniform_real_distribution<double> u(0, 5);
-    query_t.resize(1000000);
+    query_t.resize(queries);
     for (T& t : query_t) t = static_cast<T>(u(g));
     std::sort(query_t.begin(), query_t.end());
   }
@@ -112,7 +119,7 @@ struct LidarJob {
 
 template <typename T>
 void lidar_hamilton(benchmark::State& state) {
-  const LidarJob<T> job;
+  const auto& job = bench::cached<LidarJob<T>>(1000000);
   const hamilton::AttitudeTrajectory<T> traj(job.key_t, job.key_q);
   auto out = bench::output<hamilton::Quaternion<T>>(job.query_t.size());
   for (auto _ : state) {
@@ -125,8 +132,8 @@ void lidar_hamilton(benchmark::State& state) {
 
 template <typename T>
 void lidar_eigen(benchmark::State& state) {
-  const LidarJob<T> job;
-  std::vector<Eigen::Quaternion<T>> keys;
+  const auto& job = bench::cached<LidarJob<T>>(1000000);
+  bench::Array<Eigen::Quaternion<T>> keys;
   for (const auto& q : job.key_q) keys.emplace_back(q.w(), q.x(), q.y(), q.z());
   auto out = bench::output<Eigen::Quaternion<T>>(job.query_t.size());
   for (auto _ : state) {

@@ -18,17 +18,49 @@
 
 #include <cstddef>
 #include <cstring>
+#include <map>
+#include <memory>
+#include <new>
 #include <random>
 #include <vector>
 
 namespace bench {
 
+/// Allocates on cache-line (64-byte) boundaries. Every array in the benchmarks, for every
+/// library, is allocated so: with 512-bit vectors a loop over 16-byte-aligned data (what
+/// glibc's malloc returns) splits every other load and store across two cache lines,
+/// which moves results by up to 1.6x depending on where the allocator put the arrays.
+/// The `product_offset` rows show that cost.
+template <typename V>
+struct CacheLineAllocator {
+  using value_type = V;
+  static constexpr std::size_t alignment = 64;
+  CacheLineAllocator() = default;
+  template <typename U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}
+  V* allocate(std::size_t n) {
+    return static_cast<V*>(::operator new(n * sizeof(V), std::align_val_t(alignment)));
+  }
+  void deallocate(V* p, std::size_t) { ::operator delete(p, std::align_val_t(alignment)); }
+  template <typename U>
+  bool operator==(const CacheLineAllocator<U>&) const {
+    return true;
+  }
+  template <typename U>
+  bool operator!=(const CacheLineAllocator<U>&) const {
+    return false;
+  }
+};
+
+template <typename V>
+using Array = std::vector<V, CacheLineAllocator<V>>;
+
 /// Haar-random unit quaternions (w, x, y, z), reproducible.
 template <typename T>
-std::vector<hamilton::Quaternion<T>> random_quaternions(std::size_t n, unsigned seed) {
+Array<hamilton::Quaternion<T>> random_quaternions(std::size_t n, unsigned seed) {
   std::mt19937_64 g(seed);
   std::normal_distribution<double> d(0, 1);
-  std::vector<hamilton::Quaternion<T>> out(n);
+  Array<hamilton::Quaternion<T>> out(n);
   for (auto& q : out) {
     hamilton::Quaternion<double> p(d(g), d(g), d(g), d(g));
     q = p.normalized().cast<T>();
@@ -37,10 +69,10 @@ std::vector<hamilton::Quaternion<T>> random_quaternions(std::size_t n, unsigned 
 }
 
 template <typename T>
-std::vector<Eigen::Matrix<T, 3, 1>> random_vectors(std::size_t n, unsigned seed) {
+Array<Eigen::Matrix<T, 3, 1>> random_vectors(std::size_t n, unsigned seed) {
   std::mt19937_64 g(seed);
   std::uniform_real_distribution<double> d(-1, 1);
-  std::vector<Eigen::Matrix<T, 3, 1>> out(n);
+  Array<Eigen::Matrix<T, 3, 1>> out(n);
   for (auto& v : out) v = Eigen::Vector3d(d(g), d(g), d(g)).cast<T>();
   return out;
 }
@@ -135,10 +167,21 @@ struct Glm {
 /// types are left uninitialised by their default constructors, hamilton's are not: without
 /// this the first timed pass would pay page faults for one library and not the other).
 template <typename V>
-std::vector<V> output(std::size_t n) {
-  std::vector<V> v(n);
+Array<V> output(std::size_t n) {
+  Array<V> v(n);
   std::memset(static_cast<void*>(v.data()), 0, n * sizeof(V));
   return v;
+}
+
+/// The input data of one kind and size, built once and shared by every run of every
+/// benchmark that asks for it: compare.py repeats each benchmark and interleaves the runs,
+/// and rebuilding 10^6-element inputs for each run would dominate the wall time.
+template <typename Data>
+const Data& cached(std::size_t n) {
+  static std::map<std::size_t, std::unique_ptr<Data>> store;
+  auto& slot = store[n];
+  if (!slot) slot = std::make_unique<Data>(n);
+  return *slot;
 }
 
 /// Sizes: 1024 elements stay in L1/L2; 2^20 elements are memory-resident.

@@ -25,6 +25,14 @@ foreach(src IN LISTS HAMILTON_TEST_SOURCES)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endforeach()
 
+# The batch tests again, with every output large enough for non-temporal stores.
+add_executable(test_batch_streaming test_batch.cpp)
+target_include_directories(test_batch_streaming PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_batch_streaming PRIVATE hamilton::hamilton Catch2::Catch2WithMain Boost::headers)
+target_compile_definitions(test_batch_streaming PRIVATE HAMILTON_BATCH_STREAMING_BYTES=0)
+hamilton_set_warnings(test_batch_streaming)
+catch_discover_tests(test_batch_streaming TEST_PREFIX "test_batch_streaming: ")
+
 # Not a test: prints hamilton's and Eigen's worst errors on the tests' inputs (README table).
 add_executable(accuracy_report accuracy_report.cpp)
 target_include_directories(accuracy_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,12 +1,15 @@
 // Tests of hamilton/batch.hpp: every batch function gives the scalar function's result
 // element by element, to within 1 eps (the compiler may contract multiplies and adds into
-// FMAs differently in a vectorised loop).
+// FMAs differently in a vectorised loop). Built twice: as test_batch, and as
+// test_batch_streaming with HAMILTON_BATCH_STREAMING_BYTES = 0, so that every size takes
+// the non-temporal-store path as well.
 #include <hamilton/batch.hpp>
 
 #include "support/reference.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <initializer_list>
 #include <limits>
 #include <random>
 #include <vector>
@@ -34,42 +37,75 @@ struct Data {
   }
 };
 
+// Every batch function on n elements, the output starting `out_offset` elements and the
+// inputs `in_offset` elements into their arrays: so that the loops' parts (the elements
+// before the output's first cache line, the blocks, the tail) all run, aligned or not.
 template <typename T>
-void check_batches() {
+void check_batches(const Data<T>& d, std::size_t n, std::size_t in_offset, std::size_t out_offset) {
   const T tol = std::numeric_limits<T>::epsilon();
-  const std::size_t n = 1003;  // not a multiple of any vector width
-  const Data<T> d(n);
-  std::vector<hamilton::Quaternion<T>> q(n);
-  std::vector<Eigen::Matrix<T, 3, 1>> v(n);
-  std::vector<Eigen::Matrix<T, 3, 3>> m(n);
+  REQUIRE(d.a.size() >= n + in_offset);
+  const hamilton::Quaternion<T>* a = d.a.data() + in_offset;
+  const hamilton::Quaternion<T>* b = d.b.data() + in_offset;
+  const Eigen::Matrix<T, 3, 1>* u = d.v.data() + in_offset;
+  const Eigen::Matrix<T, 3, 3>* r = d.m.data() + in_offset;
+  const T* t = d.t.data() + in_offset;
+  std::vector<hamilton::Quaternion<T>> q_store(n + out_offset + 1, hamilton::Quaternion<T>(7, 7, 7, 7));
+  std::vector<Eigen::Matrix<T, 3, 1>> v_store(n + out_offset + 1, Eigen::Matrix<T, 3, 1>::Constant(7));
+  std::vector<Eigen::Matrix<T, 3, 3>> m_store(n + out_offset + 1, Eigen::Matrix<T, 3, 3>::Constant(7));
+  hamilton::Quaternion<T>* q = q_store.data() + out_offset;
+  Eigen::Matrix<T, 3, 1>* v = v_store.data() + out_offset;
+  Eigen::Matrix<T, 3, 3>* m = m_store.data() + out_offset;
+  // Nothing is written outside [0, n) of the output.
+  const auto untouched = [&] {
+    for (std::size_t i = 0; i < out_offset; ++i) {
+      REQUIRE(q_store[i] == hamilton::Quaternion<T>(7, 7, 7, 7));
+      REQUIRE(v_store[i] == Eigen::Matrix<T, 3, 1>::Constant(7));
+      REQUIRE(m_store[i] == Eigen::Matrix<T, 3, 3>::Constant(7));
+    }
+    REQUIRE(q_store.back() == hamilton::Quaternion<T>(7, 7, 7, 7));
+    REQUIRE(v_store.back() == Eigen::Matrix<T, 3, 1>::Constant(7));
+    REQUIRE(m_store.back() == Eigen::Matrix<T, 3, 3>::Constant(7));
+  };
 
-  hamilton::batch::multiply(d.a.data(), d.b.data(), q.data(), n);
-  for (std::size_t i = 0; i < n; ++i) REQUIRE(hamilton::is_approx(q[i], d.a[i] * d.b[i], tol));
+  hamilton::batch::multiply(a, b, q, n);
+  for (std::size_t i = 0; i < n; ++i) REQUIRE(hamilton::is_approx(q[i], a[i] * b[i], tol));
 
-  hamilton::batch::rotate(d.a.data(), d.v.data(), v.data(), n);
-  for (std::size_t i = 0; i < n; ++i)
-    REQUIRE((v[i] - hamilton::rotate(d.a[i], d.v[i])).cwiseAbs().maxCoeff() <= 2 * tol);
+  hamilton::batch::rotate(a, u, v, n);
+  for (std::size_t i = 0; i < n; ++i) REQUIRE((v[i] - hamilton::rotate(a[i], u[i])).cwiseAbs().maxCoeff() <= 2 * tol);
 
-  hamilton::batch::rotate(d.a[5], d.v.data(), v.data(), n);
+  hamilton::batch::rotate(d.a[5], u, v, n);
   for (std::size_t i = 0; i < n; ++i)  // through R(q): within rotate's own 4 eps of it
-    REQUIRE((v[i] - hamilton::rotate(d.a[5], d.v[i])).cwiseAbs().maxCoeff() <= 8 * tol);
+    REQUIRE((v[i] - hamilton::rotate(d.a[5], u[i])).cwiseAbs().maxCoeff() <= 8 * tol);
 
-  hamilton::batch::to_rotation_matrix(d.a.data(), m.data(), n);
-  for (std::size_t i = 0; i < n; ++i)
-    REQUIRE((m[i] - hamilton::to_rotation_matrix(d.a[i])).cwiseAbs().maxCoeff() <= tol);
+  hamilton::batch::to_rotation_matrix(a, m, n);
+  for (std::size_t i = 0; i < n; ++i) REQUIRE((m[i] - hamilton::to_rotation_matrix(a[i])).cwiseAbs().maxCoeff() <= tol);
 
-  hamilton::batch::from_rotation_matrix(d.m.data(), q.data(), n);
-  for (std::size_t i = 0; i < n; ++i) REQUIRE(hamilton::is_approx(q[i], hamilton::from_rotation_matrix(d.m[i]), tol));
+  hamilton::batch::from_rotation_matrix(r, q, n);
+  for (std::size_t i = 0; i < n; ++i) REQUIRE(hamilton::is_approx(q[i], hamilton::from_rotation_matrix(r[i]), tol));
 
-  hamilton::batch::slerp(d.a.data(), d.b.data(), d.t.data(), q.data(), n);
+  hamilton::batch::slerp(a, b, t, q, n);
   for (std::size_t i = 0; i < n; ++i) {
-    REQUIRE(hamilton::is_approx(q[i], hamilton::slerp(d.a[i], d.b[i], d.t[i]), tol));
-    if (d.t[i] == T(0)) REQUIRE(q[i] == d.a[i]);
-    if (d.t[i] == T(1)) REQUIRE((q[i] == d.b[i] || q[i] == -d.b[i]));
+    REQUIRE(hamilton::is_approx(q[i], hamilton::slerp(a[i], b[i], t[i]), tol));
+    if (t[i] == T(0)) REQUIRE(q[i] == a[i]);
+    if (t[i] == T(1)) REQUIRE((q[i] == b[i] || q[i] == -b[i]));
   }
 
-  hamilton::batch::slerp(d.a[3], d.b[3], d.t.data(), q.data(), n);
-  for (std::size_t i = 0; i < n; ++i) REQUIRE(hamilton::is_approx(q[i], hamilton::slerp(d.a[3], d.b[3], d.t[i]), 2 * tol));
+  hamilton::batch::slerp(d.a[3], d.b[3], t, q, n);
+  for (std::size_t i = 0; i < n; ++i) REQUIRE(hamilton::is_approx(q[i], hamilton::slerp(d.a[3], d.b[3], t[i]), 2 * tol));
+  untouched();
+}
+
+template <typename T>
+void check_batches() {
+  const Data<T> d(1003 + 4);
+  for (const std::size_t n : std::initializer_list<std::size_t>{0, 1, 2, 3, 5, 16, 17, 127, 128, 129, 257, 1003}) {
+    for (std::size_t out_offset = 0; out_offset < 4; ++out_offset) {
+      for (const std::size_t in_offset : {out_offset, std::size_t{3} - out_offset}) {
+        INFO("n = " << n << ", output offset " << out_offset << ", input offset " << in_offset);
+        check_batches<T>(d, n, in_offset, out_offset);
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -11,10 +11,15 @@
 // when the compiler may drop errno and trap semantics for them (-fno-math-errno
 // -fno-trapping-math, which change no result); without them these loops run scalar.
 //
+// Every loop runs under detail::batch_loop (hamilton/detail/batch_loop.hpp): the few
+// elements before the output's first 64-byte boundary first, so that vector stores do not
+// straddle cache lines, and outputs larger than 8 MiB written with non-temporal stores.
+//
 // Preconditions, as for the scalar functions (unit quaternions, rotation matrices), are
 // not checked here. Output arrays must not overlap the inputs.
 #pragma once
 
+#include <hamilton/detail/batch_loop.hpp>
 #include <hamilton/detail/scalar.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
@@ -26,13 +31,16 @@
 #include <cstddef>
 
 namespace hamilton {
+
 namespace batch {
 
 /// out[i] = a[i] b[i], the Hamilton product.
 template <typename T>
 void multiply(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILTON_RESTRICT b,
               Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
+  detail::batch_loop(out, n, [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
+    for (std::size_t j = 0; j < count; ++j) dst[j] = a[first + j] * b[first + j];
+  });
 }
 
 /// out[i] = q v[i] q*, one unit quaternion and many vectors: through R(q) once, 9
@@ -44,26 +52,32 @@ void rotate(const Quaternion<T>& q, const Eigen::Matrix<T, 3, 1>* HAMILTON_RESTR
   const T r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2);
   const T r10 = R(1, 0), r11 = R(1, 1), r12 = R(1, 2);
   const T r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2);
-  for (std::size_t i = 0; i < n; ++i) {
-    const T x = v[i](0), y = v[i](1), z = v[i](2);
-    out[i](0) = T(r00 * x + r01 * y + r02 * z);
-    out[i](1) = T(r10 * x + r11 * y + r12 * z);
-    out[i](2) = T(r20 * x + r21 * y + r22 * z);
-  }
+  detail::batch_loop(out, n, [&](Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
+    for (std::size_t j = 0; j < count; ++j) {
+      const T x = v[first + j](0), y = v[first + j](1), z = v[first + j](2);
+      dst[j](0) = T(r00 * x + r01 * y + r02 * z);
+      dst[j](1) = T(r10 * x + r11 * y + r12 * z);
+      dst[j](2) = T(r20 * x + r21 * y + r22 * z);
+    }
+  });
 }
 
 /// out[i] = q[i] v[i] q[i]*, many unit quaternions and as many vectors (rotate()).
 template <typename T>
 void rotate(const Quaternion<T>* HAMILTON_RESTRICT q, const Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT v,
             Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT out, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) out[i] = hamilton::rotate(q[i], v[i]);
+  detail::batch_loop(out, n, [&](Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
+    for (std::size_t j = 0; j < count; ++j) dst[j] = hamilton::rotate(q[first + j], v[first + j]);
+  });
 }
 
 /// out[i] = R(q[i]) for unit quaternions (to_rotation_matrix()).
 template <typename T>
 void to_rotation_matrix(const Quaternion<T>* HAMILTON_RESTRICT q, Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT out,
                         std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) out[i] = detail::scaled_rotation_matrix(q[i]);
+  detail::batch_loop(out, n, [&](Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
+    for (std::size_t j = 0; j < count; ++j) dst[j] = detail::scaled_rotation_matrix(q[first + j]);
+  });
 }
 
 /// out[i] = the quaternion of rotation matrix R[i] (from_rotation_matrix(), w ≥ 0).
@@ -72,29 +86,33 @@ void to_rotation_matrix(const Quaternion<T>* HAMILTON_RESTRICT q, Eigen::Matrix<
 template <typename T>
 void from_rotation_matrix(const Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT R, Quaternion<T>* HAMILTON_RESTRICT out,
                           std::size_t n) {
-  constexpr std::size_t block = 16;
-  std::size_t i = 0;
-  for (; i + block <= n; i += block) {
-    T e[9][block];
-    for (std::size_t j = 0; j < block; ++j) {
-      const T* m = R[i + j].data();  // column-major: m[3c + r] = R(r, c)
-      for (int k = 0; k < 9; ++k) e[k][j] = m[k];
+  detail::batch_loop(out, n, [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
+    constexpr std::size_t block = 16;
+    const std::size_t blocked = count - count % block;
+    for (std::size_t j0 = 0; j0 < blocked; j0 += block) {
+      T e[9][block];
+      for (std::size_t j = 0; j < block; ++j) {
+        const T* m = R[first + j0 + j].data();  // column-major: m[3c + r] = R(r, c)
+        for (int k = 0; k < 9; ++k) e[k][j] = m[k];
+      }
+      T w[block], x[block], y[block], z[block];
+      for (std::size_t j = 0; j < block; ++j) {
+        detail::quaternion_from_entries<T>(e[0][j], e[3][j], e[6][j], e[1][j], e[4][j], e[7][j], e[2][j], e[5][j],
+                                           e[8][j], w[j], x[j], y[j], z[j]);
+      }
+      for (std::size_t j = 0; j < block; ++j) dst[j0 + j] = Quaternion<T>(w[j], x[j], y[j], z[j]);
     }
-    T w[block], x[block], y[block], z[block];
-    for (std::size_t j = 0; j < block; ++j) {
-      detail::quaternion_from_entries<T>(e[0][j], e[3][j], e[6][j], e[1][j], e[4][j], e[7][j], e[2][j], e[5][j],
-                                         e[8][j], w[j], x[j], y[j], z[j]);
-    }
-    for (std::size_t j = 0; j < block; ++j) out[i + j] = Quaternion<T>(w[j], x[j], y[j], z[j]);
-  }
-  for (; i < n; ++i) out[i] = hamilton::from_rotation_matrix(R[i]);
+    for (std::size_t j = blocked; j < count; ++j) dst[j] = hamilton::from_rotation_matrix(R[first + j]);
+  });
 }
 
 /// out[i] = slerp(a[i], b[i], t[i]).
 template <typename T>
 void slerp(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILTON_RESTRICT b,
            const T* HAMILTON_RESTRICT t, Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) out[i] = hamilton::slerp(a[i], b[i], t[i]);
+  detail::batch_loop(out, n, [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
+    for (std::size_t j = 0; j < count; ++j) dst[j] = hamilton::slerp(a[first + j], b[first + j], t[first + j]);
+  });
 }
 
 /// out[i] = slerp(a, b, t[i]): one pair of ends, many parameters; the great circle is set
@@ -104,11 +122,13 @@ void slerp(const Quaternion<T>& a, const Quaternion<T>& b, const T* HAMILTON_RES
            Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
   const detail::GreatCircle<T> arc(a, b);
   const Quaternion<T> end = arc.end;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Quaternion<T> q = arc.at(t[i]);
-    const bool at_end = t[i] == T(1);
-    for (int c = 0; c < 4; ++c) out[i][c] = at_end ? end[c] : q[c];
-  }
+  detail::batch_loop(out, n, [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
+    for (std::size_t j = 0; j < count; ++j) {
+      const Quaternion<T> q = arc.at(t[first + j]);
+      const bool at_end = t[first + j] == T(1);
+      for (int c = 0; c < 4; ++c) dst[j][c] = at_end ? end[c] : q[c];
+    }
+  });
 }
 
 }  // namespace batch

@@ -178,7 +178,7 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
 
   /// The Hamilton product a b = (a0 b0 − a·b; a0 b + b0 a + a × b), the seed's
   /// "Quaternion Multiplication" slide. Not commutative.
-  friend constexpr Quaternion operator*(const Quaternion& a, const Quaternion& b) {
+  HAMILTON_ALWAYS_INLINE friend constexpr Quaternion operator*(const Quaternion& a, const Quaternion& b) {
     return Quaternion(T(a.c_[0] * b.c_[0] - a.c_[1] * b.c_[1] - a.c_[2] * b.c_[2] - a.c_[3] * b.c_[3]),
                       T(a.c_[0] * b.c_[1] + a.c_[1] * b.c_[0] + a.c_[2] * b.c_[3] - a.c_[3] * b.c_[2]),
                       T(a.c_[0] * b.c_[2] - a.c_[1] * b.c_[3] + a.c_[2] * b.c_[0] + a.c_[3] * b.c_[1]),

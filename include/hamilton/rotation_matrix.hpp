@@ -25,7 +25,7 @@ namespace detail {
 /// 1 − 2(y² + z²) (1.4 eps worst against 2.4 eps on the test suite's inputs), since it
 /// inherits the rounding of |q|² ≈ 1 instead of adding to it.
 template <typename T>
-Eigen::Matrix<T, 3, 3> scaled_rotation_matrix(const Quaternion<T>& q) {
+HAMILTON_ALWAYS_INLINE Eigen::Matrix<T, 3, 3> scaled_rotation_matrix(const Quaternion<T>& q) {
   const T& w = q.w();
   const T& x = q.x();
   const T& y = q.y();
