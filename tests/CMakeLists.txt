@@ -33,6 +33,20 @@ target_compile_definitions(test_batch_streaming PRIVATE HAMILTON_BATCH_STREAMING
 hamilton_set_warnings(test_batch_streaming)
 catch_discover_tests(test_batch_streaming TEST_PREFIX "test_batch_streaming: ")
 
+# And once more for this machine's widest vectors (-march=native: the AVX-512 kernels and
+# streaming stores where the CPU has them), the machine that builds being the one that runs.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native HAMILTON_HAVE_MARCH_NATIVE)
+if(HAMILTON_HAVE_MARCH_NATIVE)
+  add_executable(test_batch_native test_batch.cpp)
+  target_include_directories(test_batch_native PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_batch_native PRIVATE hamilton::hamilton Catch2::Catch2WithMain Boost::headers)
+  target_compile_definitions(test_batch_native PRIVATE HAMILTON_BATCH_STREAMING_BYTES=0)
+  target_compile_options(test_batch_native PRIVATE -march=native)
+  hamilton_set_warnings(test_batch_native)
+  catch_discover_tests(test_batch_native TEST_PREFIX "test_batch_native: ")
+endif()
+
 # Not a test: prints hamilton's and Eigen's worst errors on the tests' inputs (README table).
 add_executable(accuracy_report accuracy_report.cpp)
 target_include_directories(accuracy_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,8 +1,9 @@
 // Tests of hamilton/batch.hpp: every batch function gives the scalar function's result
 // element by element, to within 1 eps (the compiler may contract multiplies and adds into
-// FMAs differently in a vectorised loop). Built twice: as test_batch, and as
+// FMAs differently in a vectorised loop). Built three times: as test_batch; as
 // test_batch_streaming with HAMILTON_BATCH_STREAMING_BYTES = 0, so that every size takes
-// the non-temporal-store path as well.
+// the non-temporal-store path as well; and as test_batch_native, the same with
+// -march=native, for the AVX-512 kernels where the machine has them.
 #include <hamilton/batch.hpp>
 
 #include "support/reference.hpp"

@@ -14,11 +14,14 @@
 // Every loop runs under detail::batch_loop (hamilton/detail/batch_loop.hpp): the few
 // elements before the output's first 64-byte boundary first, so that vector stores do not
 // straddle cache lines, and outputs larger than 8 MiB written with non-temporal stores.
+// On AVX-512F targets the double product runs a hand-vectorised kernel
+// (hamilton/detail/batch_kernels_avx512.hpp).
 //
 // Preconditions, as for the scalar functions (unit quaternions, rotation matrices), are
 // not checked here. Output arrays must not overlap the inputs.
 #pragma once
 
+#include <hamilton/detail/batch_kernels_avx512.hpp>
 #include <hamilton/detail/batch_loop.hpp>
 #include <hamilton/detail/scalar.hpp>
 #include <hamilton/quaternion.hpp>
@@ -29,9 +32,9 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <type_traits>
 
 namespace hamilton {
-
 namespace batch {
 
 /// out[i] = a[i] b[i], the Hamilton product.
@@ -39,7 +42,19 @@ template <typename T>
 void multiply(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILTON_RESTRICT b,
               Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
   detail::batch_loop(out, n, [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
-    for (std::size_t j = 0; j < count; ++j) dst[j] = a[first + j] * b[first + j];
+    std::size_t done = 0;
+#if HAMILTON_HAVE_AVX512_KERNELS
+    // Double: GCC's own vectorisation of the loop below shuffles the interleaved
+    // components of each pair of quaternions (0.55-0.6x Eigen's loop); eight at a time in
+    // separate w, x, y, z registers reaches the FMA units' limit (0.45-0.5x).
+    if constexpr (std::is_same_v<T, double>) {
+      done = count - count % 8;
+      for (std::size_t j = 0; j < done; j += 8) {
+        detail::avx512::multiply8(a[first + j].data(), b[first + j].data(), dst[j].data());
+      }
+    }
+#endif
+    for (std::size_t j = done; j < count; ++j) dst[j] = a[first + j] * b[first + j];
   });
 }
 
