@@ -5,17 +5,18 @@
 // target's widest vectors (AVX2, AVX-512 under -march=native): no calls, no branches, only
 // arithmetic, square roots, divisions and selects. Checked with GCC 12 (-fopt-info-vec):
 // multiply, both rotates, slerp and the conversion step of from_rotation_matrix vectorise;
-// to_rotation_matrix does not (nine-strided stores). Clang 14 vectorises fewer of them. Results equal the scalar functions'
-// (the same formulas, element by element; ≤ 1 eps apart where the compiler contracts
-// multiplies and adds into FMAs differently). Square roots and divisions vectorise only
-// when the compiler may drop errno and trap semantics for them (-fno-math-errno
-// -fno-trapping-math, which change no result); without them these loops run scalar.
+// to_rotation_matrix does not (nine-strided stores). Clang 14 vectorises fewer of them.
+// Results equal the scalar functions' (the same formulas, element by element; ≤ 1 eps
+// apart where the compiler contracts multiplies and adds into FMAs differently). Square
+// roots and divisions vectorise only when the compiler may drop errno and trap semantics
+// for them (-fno-math-errno -fno-trapping-math, which change no result); without them
+// these loops run scalar.
 //
 // Every loop runs under detail::batch_loop (hamilton/detail/batch_loop.hpp): the few
 // elements before the output's first 64-byte boundary first, so that vector stores do not
-// straddle cache lines, and outputs larger than 8 MiB written with non-temporal stores.
-// On AVX-512F targets the double product runs a hand-vectorised kernel
-// (hamilton/detail/batch_kernels_avx512.hpp).
+// straddle cache lines; for the product and the rotations, outputs larger than 8 MiB
+// written with non-temporal stores. On AVX-512F targets the double product runs a
+// hand-vectorised kernel (hamilton/detail/batch_kernels_avx512.hpp).
 //
 // Preconditions, as for the scalar functions (unit quaternions, rotation matrices), are
 // not checked here. Output arrays must not overlap the inputs.
@@ -41,7 +42,7 @@ namespace batch {
 template <typename T>
 void multiply(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILTON_RESTRICT b,
               Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
-  detail::batch_loop(out, n, [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
+  const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
     std::size_t done = 0;
 #if HAMILTON_HAVE_AVX512_KERNELS
     // Double: GCC's own vectorisation of the loop below shuffles the interleaved
@@ -55,7 +56,8 @@ void multiply(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAM
     }
 #endif
     for (std::size_t j = done; j < count; ++j) dst[j] = a[first + j] * b[first + j];
-  });
+  };
+  detail::batch_loop<detail::stream_large_outputs>(out, n, fill);
 }
 
 /// out[i] = q v[i] q*, one unit quaternion and many vectors: through R(q) once, 9
@@ -67,32 +69,35 @@ void rotate(const Quaternion<T>& q, const Eigen::Matrix<T, 3, 1>* HAMILTON_RESTR
   const T r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2);
   const T r10 = R(1, 0), r11 = R(1, 1), r12 = R(1, 2);
   const T r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2);
-  detail::batch_loop(out, n, [&](Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
+  const auto fill = [&](Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
     for (std::size_t j = 0; j < count; ++j) {
       const T x = v[first + j](0), y = v[first + j](1), z = v[first + j](2);
       dst[j](0) = T(r00 * x + r01 * y + r02 * z);
       dst[j](1) = T(r10 * x + r11 * y + r12 * z);
       dst[j](2) = T(r20 * x + r21 * y + r22 * z);
     }
-  });
+  };
+  detail::batch_loop<detail::stream_large_outputs>(out, n, fill);
 }
 
 /// out[i] = q[i] v[i] q[i]*, many unit quaternions and as many vectors (rotate()).
 template <typename T>
 void rotate(const Quaternion<T>* HAMILTON_RESTRICT q, const Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT v,
             Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT out, std::size_t n) {
-  detail::batch_loop(out, n, [&](Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
+  const auto fill = [&](Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
     for (std::size_t j = 0; j < count; ++j) dst[j] = hamilton::rotate(q[first + j], v[first + j]);
-  });
+  };
+  detail::batch_loop<detail::stream_large_outputs>(out, n, fill);
 }
 
 /// out[i] = R(q[i]) for unit quaternions (to_rotation_matrix()).
 template <typename T>
 void to_rotation_matrix(const Quaternion<T>* HAMILTON_RESTRICT q, Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT out,
                         std::size_t n) {
-  detail::batch_loop(out, n, [&](Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
+  const auto fill = [&](Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
     for (std::size_t j = 0; j < count; ++j) dst[j] = detail::scaled_rotation_matrix(q[first + j]);
-  });
+  };
+  detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
 }
 
 /// out[i] = the quaternion of rotation matrix R[i] (from_rotation_matrix(), w ≥ 0).
@@ -101,7 +106,7 @@ void to_rotation_matrix(const Quaternion<T>* HAMILTON_RESTRICT q, Eigen::Matrix<
 template <typename T>
 void from_rotation_matrix(const Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT R, Quaternion<T>* HAMILTON_RESTRICT out,
                           std::size_t n) {
-  detail::batch_loop(out, n, [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
+  const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
     constexpr std::size_t block = 16;
     const std::size_t blocked = count - count % block;
     for (std::size_t j0 = 0; j0 < blocked; j0 += block) {
@@ -118,16 +123,18 @@ void from_rotation_matrix(const Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT R, Qua
       for (std::size_t j = 0; j < block; ++j) dst[j0 + j] = Quaternion<T>(w[j], x[j], y[j], z[j]);
     }
     for (std::size_t j = blocked; j < count; ++j) dst[j] = hamilton::from_rotation_matrix(R[first + j]);
-  });
+  };
+  detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
 }
 
 /// out[i] = slerp(a[i], b[i], t[i]).
 template <typename T>
 void slerp(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILTON_RESTRICT b,
            const T* HAMILTON_RESTRICT t, Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
-  detail::batch_loop(out, n, [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
+  const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
     for (std::size_t j = 0; j < count; ++j) dst[j] = hamilton::slerp(a[first + j], b[first + j], t[first + j]);
-  });
+  };
+  detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
 }
 
 /// out[i] = slerp(a, b, t[i]): one pair of ends, many parameters; the great circle is set
@@ -137,13 +144,14 @@ void slerp(const Quaternion<T>& a, const Quaternion<T>& b, const T* HAMILTON_RES
            Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
   const detail::GreatCircle<T> arc(a, b);
   const Quaternion<T> end = arc.end;
-  detail::batch_loop(out, n, [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
+  const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
     for (std::size_t j = 0; j < count; ++j) {
       const Quaternion<T> q = arc.at(t[first + j]);
       const bool at_end = t[first + j] == T(1);
       for (int c = 0; c < 4; ++c) dst[j][c] = at_end ? end[c] : q[c];
     }
-  });
+  };
+  detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
 }
 
 }  // namespace batch

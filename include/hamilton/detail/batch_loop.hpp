@@ -1,17 +1,19 @@
 // hamilton/detail/batch_loop.hpp — the loop under every function of hamilton/batch.hpp.
 //
-// batch_loop(out, n, fill) has fill(dst, first, count) write the results of elements
-// [first, first + count) to dst[0 .. count), in three parts:
+// batch_loop<Streaming>(out, n, fill) has fill(dst, first, count) write the results of
+// elements [first, first + count) to dst[0 .. count), in three parts:
 //  1. the few elements before out's first 64-byte boundary, straight into out, so that
 //     the vectorised stores of the rest (and the loads of inputs laid out alike, the usual
 //     case) do not straddle cache lines: with 512-bit vectors on 16-byte-aligned arrays,
 //     as malloc returns them, every other access would, costing up to 1.6x from memory;
-//  2. when the output is larger than HAMILTON_BATCH_STREAMING_BYTES (default 8 MiB, far
-//     beyond the L2 cache, so it would not stay cached anyway) and the target has
-//     non-temporal stores: blocks of 128 elements computed into a buffer in L1, then
-//     written to out with non-temporal (streaming) stores, which skip reading each output
-//     cache line from memory before overwriting it — a quarter to a third of the memory
-//     traffic of a batch;
+//  2. when Streaming is set, the output is larger than HAMILTON_BATCH_STREAMING_BYTES
+//     (default 8 MiB, far beyond the L2 cache, so it would not stay cached anyway) and the
+//     target has non-temporal stores: blocks of 128 elements computed into a buffer in
+//     L1, then written to out with non-temporal (streaming) stores, which skip reading
+//     each output cache line from memory before overwriting it — a quarter to a third of
+//     the memory traffic of a batch. Set for the product and both rotations (1.2x faster
+//     from memory, measured A/B); not for the matrix conversions, whose loops are bound by
+//     their stores already and lose 1.2-1.6x to the extra pass through the buffer;
 //  3. otherwise, and for the tail, straight into out.
 // Define HAMILTON_BATCH_STREAMING_BYTES before including hamilton to move the threshold
 // (a very large value turns streaming off).
@@ -69,24 +71,30 @@ inline void stream_copy(void* dst, const void* src, std::size_t bytes) {
 }
 #endif
 
+/// batch_loop's Streaming argument: write large outputs with non-temporal stores, or not.
+inline constexpr bool stream_large_outputs = true;
+inline constexpr bool keep_outputs_cached = false;
+
 /// See the file comment. Out is an array of scalars in memory (a quaternion, an Eigen
 /// vector or matrix), so writing its bytes is writing its scalars.
-template <typename Out, typename Fill>
+template <bool Streaming, typename Out, typename Fill>
 HAMILTON_ALWAYS_INLINE void batch_loop(Out* out, std::size_t n, Fill&& fill) {
   const std::size_t head = elements_before_cache_line(out, n);
   fill(out, 0, head);
   std::size_t i = head;
 #if HAMILTON_HAVE_STREAMING_STORES
-  constexpr std::size_t block = 128;  // 128 elements: a whole number of cache lines
-  static_assert(block * sizeof(Out) % 64 == 0, "hamilton: a block must fill whole cache lines");
-  const bool aligned = reinterpret_cast<std::uintptr_t>(out + head) % 64 == 0;
-  if (aligned && n * sizeof(Out) > HAMILTON_BATCH_STREAMING_BYTES) {
-    alignas(64) Out buffer[block];
-    for (; i + block <= n; i += block) {
-      fill(buffer, i, block);
-      stream_copy(out + i, buffer, sizeof(buffer));
+  if constexpr (Streaming) {
+    constexpr std::size_t block = 128;  // 128 elements: a whole number of cache lines
+    static_assert(block * sizeof(Out) % 64 == 0, "hamilton: a block must fill whole cache lines");
+    const bool aligned = reinterpret_cast<std::uintptr_t>(out + head) % 64 == 0;
+    if (aligned && n * sizeof(Out) > HAMILTON_BATCH_STREAMING_BYTES) {
+      alignas(64) Out buffer[block];
+      for (; i + block <= n; i += block) {
+        fill(buffer, i, block);
+        stream_copy(out + i, buffer, sizeof(buffer));
+      }
+      _mm_sfence();  // the streaming stores are ordered before whatever the caller does next
     }
-    _mm_sfence();  // the streaming stores are ordered before whatever the caller does next
   }
 #endif
   fill(out + i, i, n - i);
