@@ -34,17 +34,21 @@ hamilton_set_warnings(test_batch_streaming)
 catch_discover_tests(test_batch_streaming TEST_PREFIX "test_batch_streaming: ")
 
 # And once more for this machine's widest vectors (-march=native: the AVX-512 kernels and
-# streaming stores where the CPU has them), the machine that builds being the one that runs.
+# streaming stores where the CPU has them), the machine that builds being the one that runs:
+# the batch tests (streaming on) and the rotation-matrix tests (accuracy and adversarial
+# inputs for the branch-free R -> q kernel).
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native HAMILTON_HAVE_MARCH_NATIVE)
 if(HAMILTON_HAVE_MARCH_NATIVE)
-  add_executable(test_batch_native test_batch.cpp)
-  target_include_directories(test_batch_native PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(test_batch_native PRIVATE hamilton::hamilton Catch2::Catch2WithMain Boost::headers)
+  foreach(name IN ITEMS test_batch test_rotation_matrix)
+    add_executable(${name}_native ${name}.cpp)
+    target_include_directories(${name}_native PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${name}_native PRIVATE hamilton::hamilton Catch2::Catch2WithMain Boost::headers)
+    target_compile_options(${name}_native PRIVATE -march=native)
+    hamilton_set_warnings(${name}_native)
+    catch_discover_tests(${name}_native TEST_PREFIX "${name}_native: ")
+  endforeach()
   target_compile_definitions(test_batch_native PRIVATE HAMILTON_BATCH_STREAMING_BYTES=0)
-  target_compile_options(test_batch_native PRIVATE -march=native)
-  hamilton_set_warnings(test_batch_native)
-  catch_discover_tests(test_batch_native TEST_PREFIX "test_batch_native: ")
 endif()
 
 # Not a test: prints hamilton's and Eigen's worst errors on the tests' inputs (README table).

@@ -16,13 +16,13 @@
 // elements before the output's first 64-byte boundary first, so that vector stores do not
 // straddle cache lines; for the product and the rotations, outputs larger than 8 MiB
 // written with non-temporal stores. On AVX-512F targets the double product runs a
-// hand-vectorised kernel (hamilton/detail/batch_kernels_avx512.hpp).
+// hand-vectorised kernel (hamilton/detail/avx512_kernels.hpp).
 //
 // Preconditions, as for the scalar functions (unit quaternions, rotation matrices), are
 // not checked here. Output arrays must not overlap the inputs.
 #pragma once
 
-#include <hamilton/detail/batch_kernels_avx512.hpp>
+#include <hamilton/detail/avx512_kernels.hpp>
 #include <hamilton/detail/batch_loop.hpp>
 #include <hamilton/detail/scalar.hpp>
 #include <hamilton/quaternion.hpp>

@@ -7,6 +7,7 @@
 // largest t_i of t0 = r11+r22+r33, t1 = r11−r22−r33, t2 = r22−r11−r33, t3 = r33−r11−r22.
 #pragma once
 
+#include <hamilton/detail/avx512_kernels.hpp>
 #include <hamilton/detail/symmetric_eigen.hpp>
 #include <hamilton/quaternion.hpp>
 
@@ -16,6 +17,7 @@
 #include <cassert>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace hamilton {
 
@@ -138,8 +140,21 @@ Quaternion<typename Derived::Scalar> from_rotation_matrix(const Eigen::MatrixBas
   EIGEN_STATIC_ASSERT_MATRIX_SPECIFIC_SIZE(Derived, 3, 3)
   using T = typename Derived::Scalar;
   Quaternion<T> q;
-  detail::quaternion_from_entries<T>(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
-                                     R(2, 2), q.w(), q.x(), q.y(), q.z());
+#if HAMILTON_HAVE_AVX512VL_KERNELS
+  // A plain column-major 3×3 of double or float: the branch-free AVX-512 kernel
+  // (detail/avx512_kernels.hpp). GCC compiles the selects below into branches, which
+  // mispredict on rotations in no particular order.
+  constexpr bool contiguous = (int(Derived::Flags) & Eigen::DirectAccessBit) &&
+                              !(int(Derived::Flags) & Eigen::RowMajorBit) && Derived::InnerStrideAtCompileTime == 1 &&
+                              Derived::OuterStrideAtCompileTime == 3;
+  if constexpr (contiguous && (std::is_same_v<T, double> || std::is_same_v<T, float>)) {
+    detail::avx512::quaternion_from_matrix(R.derived().data(), q.data());
+  } else
+#endif
+  {
+    detail::quaternion_from_entries<T>(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
+                                       R(2, 2), q.w(), q.x(), q.y(), q.z());
+  }
   return q;
 }
 
