@@ -56,6 +56,14 @@ add_executable(accuracy_report accuracy_report.cpp)
 target_include_directories(accuracy_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(accuracy_report PRIVATE hamilton::hamilton)
 hamilton_set_warnings(accuracy_report)
+if(HAMILTON_HAVE_MARCH_NATIVE)
+  # The same table for this machine's kernels (the AVX-512 R -> q where the CPU has it).
+  add_executable(accuracy_report_native accuracy_report.cpp)
+  target_include_directories(accuracy_report_native PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(accuracy_report_native PRIVATE hamilton::hamilton)
+  target_compile_options(accuracy_report_native PRIVATE -march=native)
+  hamilton_set_warnings(accuracy_report_native)
+endif()
 
 # Every public header compiles on its own, under the project's warnings.
 file(GLOB HAMILTON_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include
