@@ -6,6 +6,7 @@
 #include <hamilton/batch.hpp>
 
 #include <algorithm>
+#include <type_traits>
 
 namespace {
 
@@ -92,6 +93,30 @@ void from_matrix(benchmark::State& state) {
   auto out = bench::output<typename Lib::template Quat<T>>(n);
   for (auto _ : state) {
     for (std::size_t i = 0; i < n; ++i) out[i] = Lib::from_matrix(d.m[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+// hamilton's plain-C++ R → q (the four-option choice, which GCC compiles into branches),
+// beside Eigen's: what from_rotation_matrix runs where the AVX-512VL kernel is not built.
+template <typename Lib, typename T>
+void from_matrix_portable(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto& d = bench::cached<Arrays<Lib, T>>(n);
+  auto out = bench::output<typename Lib::template Quat<T>>(n);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if constexpr (std::is_same_v<Lib, bench::Hamilton>) {
+        const auto& m = d.m[i];
+        hamilton::detail::quaternion_from_entries<T>(m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0),
+                                                     m(2, 1), m(2, 2), out[i].w(), out[i].x(), out[i].y(),
+                                                     out[i].z());
+      } else {
+        out[i] = Lib::from_matrix(d.m[i]);
+      }
+    }
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
@@ -276,7 +301,9 @@ void copy_bandwidth(benchmark::State& state) {
   HAMILTON_BENCH_SIZED(product_offset, Lib, T);    \
   HAMILTON_BENCH_SIZED(rotate, Lib, T);            \
   HAMILTON_BENCH_SIZED(to_matrix, Lib, T);         \
-  HAMILTON_BENCH_SIZED(from_matrix, Lib, T);       \
+  BENCHMARK_TEMPLATE(from_matrix, Lib, T)                                                                \
+      ->Name("from_matrix/" #T "/" + std::string(Lib::name))                                            \
+      ->Apply(bench::sizes_with_unlearnt);                                                              \
   HAMILTON_BENCH_SIZED(matrix_product, Lib, T);    \
   HAMILTON_BENCH_SIZED(matrix_rotate, Lib, T);     \
   HAMILTON_BENCH_LATENCY(product_latency, Lib, T); \
@@ -286,6 +313,14 @@ HAMILTON_BENCH_ALL(bench::Hamilton, double);
 HAMILTON_BENCH_ALL(bench::EigenLib, double);
 HAMILTON_BENCH_ALL(bench::Hamilton, float);
 HAMILTON_BENCH_ALL(bench::EigenLib, float);
+#define HAMILTON_BENCH_PORTABLE(Lib, T)                                                                        \
+  BENCHMARK_TEMPLATE(from_matrix_portable, Lib, T)                                                           \
+      ->Name("from_matrix_portable/" #T "/" + std::string(Lib::name))                                        \
+      ->Apply(bench::sizes_with_unlearnt)
+HAMILTON_BENCH_PORTABLE(bench::Hamilton, double);
+HAMILTON_BENCH_PORTABLE(bench::EigenLib, double);
+HAMILTON_BENCH_PORTABLE(bench::Hamilton, float);
+HAMILTON_BENCH_PORTABLE(bench::EigenLib, float);
 HAMILTON_BENCH_BATCH(double);
 HAMILTON_BENCH_BATCH(float);
 #ifdef HAMILTON_BENCH_HAVE_GLM

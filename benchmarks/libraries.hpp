@@ -187,4 +187,9 @@ const Data& cached(std::size_t n) {
 /// Sizes: 1024 elements stay in L1/L2; 2^20 elements are memory-resident.
 inline void sizes(benchmark::internal::Benchmark* b) { b->Arg(1024)->Arg(1 << 20); }
 
+/// For conversions that may branch on the data: also 65536 elements, still in cache but more
+/// than the branch predictor learns when the same inputs come round again (it learns the
+/// 1024-element rows' branches, which flatters branching code there).
+inline void sizes_with_unlearnt(benchmark::internal::Benchmark* b) { b->Arg(1024)->Arg(1 << 16)->Arg(1 << 20); }
+
 }  // namespace bench
