@@ -73,20 +73,10 @@ Eigen::Matrix<T, 3, 3> to_rotation_matrix_nonunit(const Quaternion<T>& q) {
   return detail::scaled_rotation_matrix(q) * s;
 }
 
-/// The unit quaternion of the rotation matrix R, by the seed's four options with the
-/// errata corrected: the option i with the largest t_i (t_i = 4 q_i² − 1, see the file
-/// comment) gives q_i = ½√(1 + t_i) ≥ ½, and the other three come from sums and
-/// differences of opposite off-diagonal entries divided by 4 q_i. The choice is made
-/// without branches (selects), so random input costs no mispredictions.
-///
-/// Sign rule: the result has w ≥ 0. (At an exact half turn, w = 0, the chosen
-/// option's component is positive.)
-/// Precondition: R is a rotation matrix to rounding (orthonormal, det +1). Nothing is
-/// checked: for data that may not be a rotation use checked_from_rotation_matrix(),
-/// and for noisy measured matrices nearest_rotation().
 namespace detail {
 /// The four-branch extraction on the nine entries r_ij (0-based), writing (w, x, y, z).
-/// Branch-free: the option is chosen by selects, so loops over it vectorise.
+/// The option is chosen by selects, so loops over it vectorise (the selects become
+/// blends); in scalar code GCC turns them into branches.
 template <typename T>
 HAMILTON_ALWAYS_INLINE void quaternion_from_entries(const T& r00, const T& r01, const T& r02, const T& r10,
                                                     const T& r11, const T& r12, const T& r20, const T& r21,
@@ -127,8 +117,12 @@ HAMILTON_ALWAYS_INLINE void quaternion_from_entries(const T& r00, const T& r01, 
 /// The unit quaternion of the rotation matrix R, by the seed's four options with the
 /// errata corrected: the option i with the largest t_i (t_i = 4 q_i² − 1, see the file
 /// comment) gives q_i = ½√(1 + t_i) ≥ ½, and the other three come from sums and
-/// differences of opposite off-diagonal entries divided by 4 q_i. The choice is made
-/// without branches (selects), so random input costs no mispredictions.
+/// differences of opposite off-diagonal entries divided by 4 q_i. On AVX-512VL targets
+/// (-march=native on such a CPU) plain double and float matrices go through a branch-free
+/// kernel, 4 ns whatever the order of the inputs; elsewhere the choice is written as
+/// selects, which GCC compiles into branches (fast on smoothly varying attitudes, slow to
+/// mispredict on rotations in no particular order; batch::from_rotation_matrix's
+/// vectorised loop has no branches).
 ///
 /// Sign rule: the result has w ≥ 0. (At an exact half turn, w = 0, the chosen
 /// option's component is positive.)

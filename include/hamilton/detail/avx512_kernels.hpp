@@ -9,7 +9,7 @@
 //    extraction without branches, in one vector register.
 #pragma once
 
-#if defined(__AVX512F__)
+#if defined(__AVX512F__) && (defined(__GNUC__) || defined(__clang__))  // GCC and Clang builtins below
 #include <immintrin.h>
 
 #include <cstdint>

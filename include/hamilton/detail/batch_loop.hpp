@@ -64,7 +64,8 @@ inline void stream_copy(void* dst, const void* src, std::size_t bytes) {
                         _mm256_load_si256(reinterpret_cast<const __m256i*>(s + i + 32)));
 #else
     for (std::size_t k = 0; k < 64; k += 16) {
-      _mm_stream_si128(reinterpret_cast<__m128i*>(d + i + k), _mm_load_si128(reinterpret_cast<const __m128i*>(s + i + k)));
+      _mm_stream_si128(reinterpret_cast<__m128i*>(d + i + k),
+                       _mm_load_si128(reinterpret_cast<const __m128i*>(s + i + k)));
     }
 #endif
   }
