@@ -9,6 +9,7 @@
 #include <Eigen/SVD>
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <limits>
 #include <random>
 
@@ -115,6 +116,55 @@ TEST_CASE("from_rotation_matrix: option chosen by the largest of the four traces
   const Quaterniond q = hamilton::from_rotation_matrix(hamilton::to_rotation_matrix(
       hamilton::from_axis_angle(Vector3d(0.3, -0.2, 0.9), 0.7)));
   CHECK(std::abs(q.norm() - 1) <= 2 * eps);
+}
+
+// On AVX-512VL builds (test_rotation_matrix_native) a plain column-major Matrix3d/3f takes the
+// branch-free kernel, and a row-major copy or a block of a larger matrix the plain code.
+TEST_CASE("from_rotation_matrix: the same quaternion whatever the matrix's storage", "[rotation_matrix]") {
+  using RowMajor3d = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+  double worst = 0, worst_f = 0;
+  for (const RotationCase& c : cases()) {
+    const Matrix3d R = rodrigues(c).cast<double>();
+    Eigen::Matrix4d big = Eigen::Matrix4d::Constant(9);
+    big.topLeftCorner<3, 3>() = R;
+    const Quaterniond a = hamilton::from_rotation_matrix(R);
+    const Quaterniond b = hamilton::from_rotation_matrix(RowMajor3d(R));
+    const Quaterniond d = hamilton::from_rotation_matrix(big.topLeftCorner<3, 3>());
+    REQUIRE(a.w() >= 0);
+    worst = std::max({worst, (a.coeffs() - b.coeffs()).cwiseAbs().maxCoeff(),
+                      (a.coeffs() - d.coeffs()).cwiseAbs().maxCoeff()});
+    const Matrix3f Rf = R.cast<float>();
+    const Eigen::Matrix<float, 3, 3, Eigen::RowMajor> Rf_rows = Rf;
+    const Quaternionf af = hamilton::from_rotation_matrix(Rf), bf = hamilton::from_rotation_matrix(Rf_rows);
+    REQUIRE(af.w() >= 0);
+    worst_f = std::max(worst_f, double((af.coeffs() - bf.coeffs()).cwiseAbs().maxCoeff()));
+  }
+  INFO("largest difference " << worst / eps << " eps (double), "
+                             << worst_f / std::numeric_limits<float>::epsilon() << " eps (float)");
+  CHECK(worst <= eps);
+  CHECK(worst_f <= std::numeric_limits<float>::epsilon());
+}
+
+TEST_CASE("from_rotation_matrix: ties between the four options", "[rotation_matrix]") {
+  // 120° about (1, 1, 1)/√3: a permutation matrix, all four options tie; the first (w)
+  // is taken and every value is exact.
+  Matrix3d P;
+  P << 0, 0, 1, 1, 0, 0, 0, 1, 0;
+  CHECK(hamilton::from_rotation_matrix(P) == Quaterniond(0.5, 0.5, 0.5, 0.5));
+  CHECK(hamilton::from_rotation_matrix(Matrix3f(P.cast<float>())) == Quaternionf(0.5f, 0.5f, 0.5f, 0.5f));
+  // Half turns about axes with equal |components|: options x, y (and z) tie, and the
+  // components' relative signs must survive the choice.
+  for (const Vector3d& axis : {Vector3d(1, -1, 0), Vector3d(1, 1, 0), Vector3d(1, -1, 1), Vector3d(-1, 1, 1),
+                              Vector3d(0, 1, -1)}) {
+    const Quaterniond q = hamilton::from_axis_angle(axis.normalized(), pi);
+    const Quaterniond back = hamilton::from_rotation_matrix(hamilton::to_rotation_matrix(q));
+    INFO("axis " << axis.transpose() << ": " << back);
+    CHECK(back.w() >= 0);
+    CHECK(hamilton::is_same_rotation(back, q, 4 * eps));
+    const Quaternionf qf = q.cast<float>();
+    const Quaternionf back_f = hamilton::from_rotation_matrix(hamilton::to_rotation_matrix(qf));
+    CHECK(hamilton::is_same_rotation(back_f, qf, 4 * std::numeric_limits<float>::epsilon()));
+  }
 }
 
 TEST_CASE("checked_from_rotation_matrix rejects what is not a rotation", "[rotation_matrix]") {
