@@ -51,6 +51,22 @@ if(HAMILTON_HAVE_MARCH_NATIVE)
   target_compile_definitions(test_batch_native PRIVATE HAMILTON_BATCH_STREAMING_BYTES=0)
 endif()
 
+# The rotation-matrix tests built for AVX2 + FMA without AVX-512 (the AVX2 R -> q kernel),
+# when the compiler takes the flags and the machine that builds runs AVX2 and FMA.
+include(CheckCXXSourceRuns)
+set(CMAKE_REQUIRED_FLAGS "-mavx2 -mfma")
+check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") && __builtin_cpu_supports(\"fma\") ? 0 : 1; }"
+                      HAMILTON_CAN_RUN_AVX2)
+unset(CMAKE_REQUIRED_FLAGS)
+if(HAMILTON_CAN_RUN_AVX2)
+  add_executable(test_rotation_matrix_avx2 test_rotation_matrix.cpp)
+  target_include_directories(test_rotation_matrix_avx2 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_rotation_matrix_avx2 PRIVATE hamilton::hamilton Catch2::Catch2WithMain Boost::headers)
+  target_compile_options(test_rotation_matrix_avx2 PRIVATE -mavx2 -mfma -mno-avx512f)
+  hamilton_set_warnings(test_rotation_matrix_avx2)
+  catch_discover_tests(test_rotation_matrix_avx2 TEST_PREFIX "test_rotation_matrix_avx2: ")
+endif()
+
 # Not a test: prints hamilton's and Eigen's worst errors on the tests' inputs (README table).
 add_executable(accuracy_report accuracy_report.cpp)
 target_include_directories(accuracy_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 // largest t_i of t0 = r11+r22+r33, t1 = r11−r22−r33, t2 = r22−r11−r33, t3 = r33−r11−r22.
 #pragma once
 
+#include <hamilton/detail/avx2_kernels.hpp>
 #include <hamilton/detail/avx512_kernels.hpp>
 #include <hamilton/detail/symmetric_eigen.hpp>
 #include <hamilton/quaternion.hpp>
@@ -117,9 +118,9 @@ HAMILTON_ALWAYS_INLINE void quaternion_from_entries(const T& r00, const T& r01, 
 /// The unit quaternion of the rotation matrix R, by the seed's four options with the
 /// errata corrected: the option i with the largest t_i (t_i = 4 q_i² − 1, see the file
 /// comment) gives q_i = ½√(1 + t_i) ≥ ½, and the other three come from sums and
-/// differences of opposite off-diagonal entries divided by 4 q_i. On AVX-512VL targets
-/// (-march=native on such a CPU) plain double and float matrices go through a branch-free
-/// kernel, 4 ns whatever the order of the inputs; elsewhere the choice is written as
+/// differences of opposite off-diagonal entries divided by 4 q_i. On AVX-512VL or AVX2+FMA
+/// targets (-march=native on such a CPU) plain double and float matrices go through a
+/// branch-free kernel, 4 ns whatever the order of the inputs; elsewhere the choice is written as
 /// selects, which GCC compiles into branches (fast on smoothly varying attitudes, slow to
 /// mispredict on rotations in no particular order; batch::from_rotation_matrix's
 /// vectorised loop has no branches).
@@ -134,15 +135,19 @@ Quaternion<typename Derived::Scalar> from_rotation_matrix(const Eigen::MatrixBas
   EIGEN_STATIC_ASSERT_MATRIX_SPECIFIC_SIZE(Derived, 3, 3)
   using T = typename Derived::Scalar;
   Quaternion<T> q;
-#if HAMILTON_HAVE_AVX512VL_KERNELS
-  // A plain column-major 3×3 of double or float: the branch-free AVX-512 kernel
-  // (detail/avx512_kernels.hpp). GCC compiles the selects below into branches, which
-  // mispredict on rotations in no particular order.
+#if HAMILTON_HAVE_AVX512VL_KERNELS || HAMILTON_HAVE_AVX2_KERNELS
+  // A plain column-major 3×3 of double or float: the branch-free kernel
+  // (detail/avx512_kernels.hpp, or detail/avx2_kernels.hpp without AVX-512VL). GCC compiles
+  // the selects below into branches, which mispredict on rotations in no particular order.
   constexpr bool contiguous = (int(Derived::Flags) & Eigen::DirectAccessBit) &&
                               !(int(Derived::Flags) & Eigen::RowMajorBit) && Derived::InnerStrideAtCompileTime == 1 &&
                               Derived::OuterStrideAtCompileTime == 3;
   if constexpr (contiguous && (std::is_same_v<T, double> || std::is_same_v<T, float>)) {
+#if HAMILTON_HAVE_AVX512VL_KERNELS
     detail::avx512::quaternion_from_matrix(R.derived().data(), q.data());
+#else
+    detail::avx2::quaternion_from_matrix(R.derived().data(), q.data());
+#endif
   } else
 #endif
   {

@@ -1,0 +1,98 @@
+// hamilton/detail/avx2_kernels.hpp — the branch-free from_rotation_matrix kernel of
+// detail/avx512_kernels.hpp for AVX2 + FMA targets without AVX-512VL (-march=native on
+// Haswell … Zen 3, or -mavx2 -mfma). The same method and results; AVX2 has no two-source
+// permute, so each lane choice takes two one-source permutes and a blend instead of one
+// vpermt2pd. GCC and Clang only.
+#pragma once
+
+#if defined(__AVX2__) && defined(__FMA__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+
+#include <cstdint>
+
+#define HAMILTON_HAVE_AVX2_KERNELS 1
+
+namespace hamilton {
+namespace detail {
+namespace avx2 {
+
+// For option k (the pivot: 0 w, 1 x, 2 y, 3 z), lane by lane: the element of
+// D = (wx, wy, wz, 0) or of S = (yz, xz, xy, ·) that goes there (see avx512_kernels.hpp), as
+// a one-source permute of D, one of S, and a mask taking S. 32-bit indices, two per double.
+alignas(32) inline constexpr std::int32_t from_d_index_d[4][8] = {
+    {6, 7, 0, 1, 2, 3, 4, 5}, {0, 1, 6, 7, 0, 1, 0, 1}, {2, 3, 0, 1, 6, 7, 0, 1}, {4, 5, 0, 1, 0, 1, 6, 7}};
+alignas(32) inline constexpr std::int32_t from_s_index_d[4][8] = {
+    {0, 1, 0, 1, 0, 1, 0, 1}, {0, 1, 0, 1, 4, 5, 2, 3}, {0, 1, 4, 5, 0, 1, 0, 1}, {0, 1, 2, 3, 0, 1, 0, 1}};
+alignas(32) inline constexpr std::int64_t take_s_d[4][4] = {{0, 0, 0, 0}, {0, 0, -1, -1}, {0, -1, 0, -1}, {0, -1, -1, 0}};
+alignas(16) inline constexpr std::int32_t from_d_index_f[4][4] = {{3, 0, 1, 2}, {0, 3, 0, 0}, {1, 0, 3, 0}, {2, 0, 0, 3}};
+alignas(16) inline constexpr std::int32_t from_s_index_f[4][4] = {{0, 0, 0, 0}, {0, 0, 2, 1}, {0, 2, 0, 0}, {0, 1, 0, 0}};
+alignas(16) inline constexpr std::int32_t take_s_f[4][4] = {{0, 0, 0, 0}, {0, 0, -1, -1}, {0, -1, 0, -1}, {0, -1, -1, 0}};
+alignas(32) inline constexpr std::int64_t pivot_lane_d[4][4] = {
+    {-1, 0, 0, 0}, {0, -1, 0, 0}, {0, 0, -1, 0}, {0, 0, 0, -1}};
+alignas(16) inline constexpr std::int32_t pivot_lane_f[4][4] = {
+    {-1, 0, 0, 0}, {0, -1, 0, 0}, {0, 0, -1, 0}, {0, 0, 0, -1}};
+
+/// The index of the first set bit of a 4-bit lane mask; 0 for an empty mask (NaN input).
+inline unsigned first_lane(int mask) {
+  return static_cast<unsigned>(__builtin_ctz(static_cast<unsigned>(mask) | 16u)) & 3u;
+}
+
+inline void quaternion_from_matrix(const double* m, double* out) {
+  // X = (m1 m2 m3 m4), Y = (m5 m6 m7 m8); U = (m5 m6 m1 m4), V = (m7 m2 m3 m4).
+  const __m256d X = _mm256_loadu_pd(m + 1), Y = _mm256_loadu_pd(m + 5);
+  const __m256d U = _mm256_blend_pd(Y, _mm256_permute4x64_pd(X, 0xC0), 0xC);  // X lanes (0, 0, 0, 3)
+  const __m256d V = _mm256_blend_pd(X, _mm256_permute4x64_pd(Y, 0x02), 0x1);  // Y lane 2 first
+  const __m256d D = _mm256_sub_pd(U, V), S = _mm256_add_pd(U, V);
+  __m256d A = _mm256_fmadd_pd(_mm256_broadcast_sd(m), _mm256_setr_pd(1, 1, -1, -1), _mm256_set1_pd(1));
+  A = _mm256_fmadd_pd(_mm256_broadcast_sd(m + 4), _mm256_setr_pd(1, -1, 1, -1), A);
+  A = _mm256_fmadd_pd(_mm256_broadcast_sd(m + 8), _mm256_setr_pd(1, -1, -1, 1), A);
+  __m256d top = _mm256_max_pd(A, _mm256_permute_pd(A, 0x5));
+  top = _mm256_max_pd(top, _mm256_permute2f128_pd(top, top, 0x1));
+  const unsigned k = first_lane(_mm256_movemask_pd(_mm256_cmp_pd(A, top, _CMP_EQ_OQ)));
+  const auto load = [](const void* p) { return _mm256_load_si256(static_cast<const __m256i*>(p)); };
+  const __m256d from_d = _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(D), load(from_d_index_d[k])));
+  const __m256d from_s = _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(S), load(from_s_index_d[k])));
+  const __m256d raw = _mm256_blendv_pd(from_d, from_s, _mm256_castsi256_pd(load(take_s_d[k])));
+  const __m256d pivot = _mm256_castsi256_pd(load(pivot_lane_d[k]));
+  const __m256d flip = _mm256_permute4x64_pd(
+      _mm256_and_pd(_mm256_cmp_pd(raw, _mm256_setzero_pd(), _CMP_LT_OQ), _mm256_set1_pd(-0.0)), 0);
+  const __m128d a = _mm256_castpd256_pd128(top);
+  const __m128d root = _mm_sqrt_sd(a, a);                              // 2 |q_k|
+  const __m128d f = _mm_div_sd(_mm_set_sd(1), _mm_add_sd(root, root));  // 1 / (4 q_k)
+  const __m256d fs = _mm256_xor_pd(_mm256_broadcastsd_pd(f), flip);
+  const __m256d qk = _mm256_xor_pd(_mm256_broadcastsd_pd(_mm_mul_sd(root, _mm_set_sd(0.5))), flip);
+  _mm256_storeu_pd(out, _mm256_blendv_pd(_mm256_mul_pd(raw, fs), qk, pivot));
+}
+
+inline void quaternion_from_matrix(const float* m, float* out) {
+  const __m128 X = _mm_loadu_ps(m + 1), Y = _mm_loadu_ps(m + 5);
+  const __m128 U = _mm_blend_ps(Y, _mm_permute_ps(X, 0xC0), 0xC);
+  const __m128 V = _mm_blend_ps(X, _mm_permute_ps(Y, 0x02), 0x1);
+  const __m128 D = _mm_sub_ps(U, V), S = _mm_add_ps(U, V);
+  __m128 A = _mm_fmadd_ps(_mm_broadcast_ss(m), _mm_setr_ps(1, 1, -1, -1), _mm_set1_ps(1));
+  A = _mm_fmadd_ps(_mm_broadcast_ss(m + 4), _mm_setr_ps(1, -1, 1, -1), A);
+  A = _mm_fmadd_ps(_mm_broadcast_ss(m + 8), _mm_setr_ps(1, -1, -1, 1), A);
+  __m128 top = _mm_max_ps(A, _mm_permute_ps(A, 0xB1));
+  top = _mm_max_ps(top, _mm_permute_ps(top, 0x4E));
+  const unsigned k = first_lane(_mm_movemask_ps(_mm_cmp_ps(A, top, _CMP_EQ_OQ)));
+  const auto load = [](const void* p) { return _mm_load_si128(static_cast<const __m128i*>(p)); };
+  const __m128 from_d = _mm_permutevar_ps(D, load(from_d_index_f[k]));
+  const __m128 from_s = _mm_permutevar_ps(S, load(from_s_index_f[k]));
+  const __m128 raw = _mm_blendv_ps(from_d, from_s, _mm_castsi128_ps(load(take_s_f[k])));
+  const __m128 pivot = _mm_castsi128_ps(load(pivot_lane_f[k]));
+  const __m128 flip =
+      _mm_permute_ps(_mm_and_ps(_mm_cmp_ps(raw, _mm_setzero_ps(), _CMP_LT_OQ), _mm_set1_ps(-0.0f)), 0);
+  const __m128 root = _mm_sqrt_ss(top);
+  const __m128 f = _mm_div_ss(_mm_set_ss(1), _mm_add_ss(root, root));
+  const __m128 fs = _mm_xor_ps(_mm_permute_ps(f, 0), flip);
+  const __m128 qk = _mm_xor_ps(_mm_permute_ps(_mm_mul_ss(root, _mm_set_ss(0.5f)), 0), flip);
+  _mm_storeu_ps(out, _mm_blendv_ps(_mm_mul_ps(raw, fs), qk, pivot));
+}
+
+}  // namespace avx2
+}  // namespace detail
+}  // namespace hamilton
+
+#else
+#define HAMILTON_HAVE_AVX2_KERNELS 0
+#endif
