@@ -27,12 +27,14 @@ alignas(32) inline constexpr std::int64_t take_s_d[4][4] = {{0, 0, 0, 0}, {0, 0,
 alignas(16) inline constexpr std::int32_t from_d_index_f[4][4] = {{3, 0, 1, 2}, {0, 3, 0, 0}, {1, 0, 3, 0}, {2, 0, 0, 3}};
 alignas(16) inline constexpr std::int32_t from_s_index_f[4][4] = {{0, 0, 0, 0}, {0, 0, 2, 1}, {0, 2, 0, 0}, {0, 1, 0, 0}};
 alignas(16) inline constexpr std::int32_t take_s_f[4][4] = {{0, 0, 0, 0}, {0, 0, -1, -1}, {0, -1, 0, -1}, {0, -1, -1, 0}};
+/// All ones in lane k (used by the AVX-512 kernel too).
 alignas(32) inline constexpr std::int64_t pivot_lane_d[4][4] = {
     {-1, 0, 0, 0}, {0, -1, 0, 0}, {0, 0, -1, 0}, {0, 0, 0, -1}};
 alignas(16) inline constexpr std::int32_t pivot_lane_f[4][4] = {
     {-1, 0, 0, 0}, {0, -1, 0, 0}, {0, 0, -1, 0}, {0, 0, 0, -1}};
 
 /// The index of the first set bit of a 4-bit lane mask; 0 for an empty mask (NaN input).
+/// (Used by the AVX-512 kernel too.)
 inline unsigned first_lane(int mask) {
   return static_cast<unsigned>(__builtin_ctz(static_cast<unsigned>(mask) | 16u)) & 3u;
 }

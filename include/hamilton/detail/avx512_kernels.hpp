@@ -10,6 +10,8 @@
 #pragma once
 
 #if defined(__AVX512F__) && (defined(__GNUC__) || defined(__clang__))  // GCC and Clang builtins below
+#include <hamilton/detail/avx2_kernels.hpp>
+
 #include <immintrin.h>
 
 #include <cstdint>
@@ -81,8 +83,12 @@ inline void multiply8(const double* a, const double* b, double* out) {
   store_quaternions8(out, w, x, y, z);
 }
 
-#if defined(__AVX512VL__) && defined(__FMA__)
+#if defined(__AVX512VL__) && defined(__FMA__) && HAMILTON_HAVE_AVX2_KERNELS
 #define HAMILTON_HAVE_AVX512VL_KERNELS 1
+
+using avx2::first_lane;    // shared with the AVX2 kernel (AVX-512F implies AVX2)
+using avx2::pivot_lane_d;
+using avx2::pivot_lane_f;
 
 // from_rotation_matrix without branches. The plain code's selects become branches under GCC,
 // which mispredict on rotations in no particular order: 2x Eigen's time once the inputs are
@@ -103,17 +109,6 @@ alignas(32) inline constexpr std::int64_t from_matrix_lanes_d[4][4] = {
     {3, 0, 1, 2}, {0, 3, 6, 5}, {1, 6, 3, 4}, {2, 5, 4, 3}};
 alignas(16) inline constexpr std::int32_t from_matrix_lanes_f[4][4] = {
     {3, 0, 1, 2}, {0, 3, 6, 5}, {1, 6, 3, 4}, {2, 5, 4, 3}};
-/// All ones in lane k.
-alignas(32) inline constexpr std::int64_t pivot_lane_d[4][4] = {
-    {-1, 0, 0, 0}, {0, -1, 0, 0}, {0, 0, -1, 0}, {0, 0, 0, -1}};
-alignas(16) inline constexpr std::int32_t pivot_lane_f[4][4] = {
-    {-1, 0, 0, 0}, {0, -1, 0, 0}, {0, 0, -1, 0}, {0, 0, 0, -1}};
-
-/// The index of the first set bit of a 4-bit lane mask; 0 for an empty mask (NaN input).
-inline unsigned first_lane(int mask) {
-  return static_cast<unsigned>(__builtin_ctz(static_cast<unsigned>(mask) | 16u)) & 3u;
-}
-
 inline void quaternion_from_matrix(const double* m, double* out) {
   // X = (m1 m2 m3 m4), Y = (m5 m6 m7 m8); U ± V = the off-diagonal differences and sums.
   const __m256d X = _mm256_loadu_pd(m + 1), Y = _mm256_loadu_pd(m + 5);
