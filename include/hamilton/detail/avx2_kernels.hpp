@@ -6,6 +6,8 @@
 #pragma once
 
 #if defined(__AVX2__) && defined(__FMA__) && (defined(__GNUC__) || defined(__clang__))
+#include <hamilton/detail/scalar.hpp>
+
 #include <immintrin.h>
 
 #include <cstdint>
@@ -27,35 +29,35 @@ alignas(32) inline constexpr std::int64_t take_s_d[4][4] = {{0, 0, 0, 0}, {0, 0,
 alignas(16) inline constexpr std::int32_t from_d_index_f[4][4] = {{3, 0, 1, 2}, {0, 3, 0, 0}, {1, 0, 3, 0}, {2, 0, 0, 3}};
 alignas(16) inline constexpr std::int32_t from_s_index_f[4][4] = {{0, 0, 0, 0}, {0, 0, 2, 1}, {0, 2, 0, 0}, {0, 1, 0, 0}};
 alignas(16) inline constexpr std::int32_t take_s_f[4][4] = {{0, 0, 0, 0}, {0, 0, -1, -1}, {0, -1, 0, -1}, {0, -1, -1, 0}};
-/// All ones in lane k (used by the AVX-512 kernel too).
+/// All ones in lane k.
 alignas(32) inline constexpr std::int64_t pivot_lane_d[4][4] = {
     {-1, 0, 0, 0}, {0, -1, 0, 0}, {0, 0, -1, 0}, {0, 0, 0, -1}};
 alignas(16) inline constexpr std::int32_t pivot_lane_f[4][4] = {
     {-1, 0, 0, 0}, {0, -1, 0, 0}, {0, 0, -1, 0}, {0, 0, 0, -1}};
 
 /// The index of the first set bit of a 4-bit lane mask; 0 for an empty mask (NaN input).
-/// (Used by the AVX-512 kernel too.)
 inline unsigned first_lane(int mask) {
   return static_cast<unsigned>(__builtin_ctz(static_cast<unsigned>(mask) | 16u)) & 3u;
 }
 
-inline void quaternion_from_matrix(const double* m, double* out) {
-  // X = (m1 m2 m3 m4), Y = (m5 m6 m7 m8); U = (m5 m6 m1 m4), V = (m7 m2 m3 m4).
-  const __m256d X = _mm256_loadu_pd(m + 1), Y = _mm256_loadu_pd(m + 5);
-  const __m256d U = _mm256_blend_pd(Y, _mm256_permute4x64_pd(X, 0xC0), 0xC);  // X lanes (0, 0, 0, 3)
-  const __m256d V = _mm256_blend_pd(X, _mm256_permute4x64_pd(Y, 0x02), 0x1);  // Y lane 2 first
-  const __m256d D = _mm256_sub_pd(U, V), S = _mm256_add_pd(U, V);
+// The steps both R -> q kernels (this one and the AVX-512 one) share. Lanes: w, x, y, z.
+
+/// A = 4 (w², x², y², z²) from the diagonal; returns max A in every lane and sets k to the
+/// first lane holding it, the option with the largest component.
+HAMILTON_ALWAYS_INLINE __m256d largest_option(const double* m, unsigned& k) {
   __m256d A = _mm256_fmadd_pd(_mm256_broadcast_sd(m), _mm256_setr_pd(1, 1, -1, -1), _mm256_set1_pd(1));
   A = _mm256_fmadd_pd(_mm256_broadcast_sd(m + 4), _mm256_setr_pd(1, -1, 1, -1), A);
   A = _mm256_fmadd_pd(_mm256_broadcast_sd(m + 8), _mm256_setr_pd(1, -1, -1, 1), A);
   __m256d top = _mm256_max_pd(A, _mm256_permute_pd(A, 0x5));
   top = _mm256_max_pd(top, _mm256_permute2f128_pd(top, top, 0x1));
-  const unsigned k = first_lane(_mm256_movemask_pd(_mm256_cmp_pd(A, top, _CMP_EQ_OQ)));
-  const auto load = [](const void* p) { return _mm256_load_si256(static_cast<const __m256i*>(p)); };
-  const __m256d from_d = _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(D), load(from_d_index_d[k])));
-  const __m256d from_s = _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(S), load(from_s_index_d[k])));
-  const __m256d raw = _mm256_blendv_pd(from_d, from_s, _mm256_castsi256_pd(load(take_s_d[k])));
-  const __m256d pivot = _mm256_castsi256_pd(load(pivot_lane_d[k]));
+  k = first_lane(_mm256_movemask_pd(_mm256_cmp_pd(A, top, _CMP_EQ_OQ)));
+  return top;
+}
+
+/// From option k's raw row (4 q_k q_j, 0 in the pivot's lane) and max A: q_k = √(max A) / 2,
+/// the others raw / (4 q_k), every component flipped when w < 0 (the sign rule w ≥ 0).
+HAMILTON_ALWAYS_INLINE void finish_option(__m256d raw, __m256d top, unsigned k, double* out) {
+  const __m256d pivot = _mm256_castsi256_pd(_mm256_load_si256(reinterpret_cast<const __m256i*>(pivot_lane_d[k])));
   const __m256d flip = _mm256_permute4x64_pd(
       _mm256_and_pd(_mm256_cmp_pd(raw, _mm256_setzero_pd(), _CMP_LT_OQ), _mm256_set1_pd(-0.0)), 0);
   const __m128d a = _mm256_castpd256_pd128(top);
@@ -66,22 +68,18 @@ inline void quaternion_from_matrix(const double* m, double* out) {
   _mm256_storeu_pd(out, _mm256_blendv_pd(_mm256_mul_pd(raw, fs), qk, pivot));
 }
 
-inline void quaternion_from_matrix(const float* m, float* out) {
-  const __m128 X = _mm_loadu_ps(m + 1), Y = _mm_loadu_ps(m + 5);
-  const __m128 U = _mm_blend_ps(Y, _mm_permute_ps(X, 0xC0), 0xC);
-  const __m128 V = _mm_blend_ps(X, _mm_permute_ps(Y, 0x02), 0x1);
-  const __m128 D = _mm_sub_ps(U, V), S = _mm_add_ps(U, V);
+HAMILTON_ALWAYS_INLINE __m128 largest_option(const float* m, unsigned& k) {
   __m128 A = _mm_fmadd_ps(_mm_broadcast_ss(m), _mm_setr_ps(1, 1, -1, -1), _mm_set1_ps(1));
   A = _mm_fmadd_ps(_mm_broadcast_ss(m + 4), _mm_setr_ps(1, -1, 1, -1), A);
   A = _mm_fmadd_ps(_mm_broadcast_ss(m + 8), _mm_setr_ps(1, -1, -1, 1), A);
   __m128 top = _mm_max_ps(A, _mm_permute_ps(A, 0xB1));
   top = _mm_max_ps(top, _mm_permute_ps(top, 0x4E));
-  const unsigned k = first_lane(_mm_movemask_ps(_mm_cmp_ps(A, top, _CMP_EQ_OQ)));
-  const auto load = [](const void* p) { return _mm_load_si128(static_cast<const __m128i*>(p)); };
-  const __m128 from_d = _mm_permutevar_ps(D, load(from_d_index_f[k]));
-  const __m128 from_s = _mm_permutevar_ps(S, load(from_s_index_f[k]));
-  const __m128 raw = _mm_blendv_ps(from_d, from_s, _mm_castsi128_ps(load(take_s_f[k])));
-  const __m128 pivot = _mm_castsi128_ps(load(pivot_lane_f[k]));
+  k = first_lane(_mm_movemask_ps(_mm_cmp_ps(A, top, _CMP_EQ_OQ)));
+  return top;
+}
+
+HAMILTON_ALWAYS_INLINE void finish_option(__m128 raw, __m128 top, unsigned k, float* out) {
+  const __m128 pivot = _mm_castsi128_ps(_mm_load_si128(reinterpret_cast<const __m128i*>(pivot_lane_f[k])));
   const __m128 flip =
       _mm_permute_ps(_mm_and_ps(_mm_cmp_ps(raw, _mm_setzero_ps(), _CMP_LT_OQ), _mm_set1_ps(-0.0f)), 0);
   const __m128 root = _mm_sqrt_ss(top);
@@ -89,6 +87,33 @@ inline void quaternion_from_matrix(const float* m, float* out) {
   const __m128 fs = _mm_xor_ps(_mm_permute_ps(f, 0), flip);
   const __m128 qk = _mm_xor_ps(_mm_permute_ps(_mm_mul_ss(root, _mm_set_ss(0.5f)), 0), flip);
   _mm_storeu_ps(out, _mm_blendv_ps(_mm_mul_ps(raw, fs), qk, pivot));
+}
+
+inline void quaternion_from_matrix(const double* m, double* out) {
+  // X = (m1 m2 m3 m4), Y = (m5 m6 m7 m8); U = (m5 m6 m1 m4), V = (m7 m2 m3 m4).
+  const __m256d X = _mm256_loadu_pd(m + 1), Y = _mm256_loadu_pd(m + 5);
+  const __m256d U = _mm256_blend_pd(Y, _mm256_permute4x64_pd(X, 0xC0), 0xC);  // X lanes (0, 0, 0, 3)
+  const __m256d V = _mm256_blend_pd(X, _mm256_permute4x64_pd(Y, 0x02), 0x1);  // Y lane 2 first
+  const __m256d D = _mm256_sub_pd(U, V), S = _mm256_add_pd(U, V);
+  unsigned k;
+  const __m256d top = largest_option(m, k);
+  const auto load = [](const void* p) { return _mm256_load_si256(static_cast<const __m256i*>(p)); };
+  const __m256d from_d = _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(D), load(from_d_index_d[k])));
+  const __m256d from_s = _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(S), load(from_s_index_d[k])));
+  finish_option(_mm256_blendv_pd(from_d, from_s, _mm256_castsi256_pd(load(take_s_d[k]))), top, k, out);
+}
+
+inline void quaternion_from_matrix(const float* m, float* out) {
+  const __m128 X = _mm_loadu_ps(m + 1), Y = _mm_loadu_ps(m + 5);
+  const __m128 U = _mm_blend_ps(Y, _mm_permute_ps(X, 0xC0), 0xC);
+  const __m128 V = _mm_blend_ps(X, _mm_permute_ps(Y, 0x02), 0x1);
+  const __m128 D = _mm_sub_ps(U, V), S = _mm_add_ps(U, V);
+  unsigned k;
+  const __m128 top = largest_option(m, k);
+  const auto load = [](const void* p) { return _mm_load_si128(static_cast<const __m128i*>(p)); };
+  const __m128 from_d = _mm_permutevar_ps(D, load(from_d_index_f[k]));
+  const __m128 from_s = _mm_permutevar_ps(S, load(from_s_index_f[k]));
+  finish_option(_mm_blendv_ps(from_d, from_s, _mm_castsi128_ps(load(take_s_f[k]))), top, k, out);
 }
 
 }  // namespace avx2

@@ -86,9 +86,10 @@ inline void multiply8(const double* a, const double* b, double* out) {
 #if defined(__AVX512VL__) && defined(__FMA__) && HAMILTON_HAVE_AVX2_KERNELS
 #define HAMILTON_HAVE_AVX512VL_KERNELS 1
 
-using avx2::first_lane;    // shared with the AVX2 kernel (AVX-512F implies AVX2)
-using avx2::pivot_lane_d;
-using avx2::pivot_lane_f;
+// The diagonal, the choice of option and the last steps are the AVX2 kernel's
+// (AVX-512F implies AVX2); only the lane permutations differ.
+using avx2::finish_option;
+using avx2::largest_option;
 
 // from_rotation_matrix without branches. The plain code's selects become branches under GCC,
 // which mispredict on rotations in no particular order: 2x Eigen's time once the inputs are
@@ -109,30 +110,18 @@ alignas(32) inline constexpr std::int64_t from_matrix_lanes_d[4][4] = {
     {3, 0, 1, 2}, {0, 3, 6, 5}, {1, 6, 3, 4}, {2, 5, 4, 3}};
 alignas(16) inline constexpr std::int32_t from_matrix_lanes_f[4][4] = {
     {3, 0, 1, 2}, {0, 3, 6, 5}, {1, 6, 3, 4}, {2, 5, 4, 3}};
+
 inline void quaternion_from_matrix(const double* m, double* out) {
   // X = (m1 m2 m3 m4), Y = (m5 m6 m7 m8); U ± V = the off-diagonal differences and sums.
   const __m256d X = _mm256_loadu_pd(m + 1), Y = _mm256_loadu_pd(m + 5);
   const __m256d U = _mm256_permutex2var_pd(X, _mm256_setr_epi64x(4, 5, 0, 3), Y);  // m5 m6 m1 m4
   const __m256d V = _mm256_permutex2var_pd(X, _mm256_setr_epi64x(6, 1, 2, 3), Y);  // m7 m2 m3 m4
   const __m256d D = _mm256_sub_pd(U, V), S = _mm256_add_pd(U, V);
-  __m256d A = _mm256_fmadd_pd(_mm256_broadcast_sd(m), _mm256_setr_pd(1, 1, -1, -1), _mm256_set1_pd(1));
-  A = _mm256_fmadd_pd(_mm256_broadcast_sd(m + 4), _mm256_setr_pd(1, -1, 1, -1), A);
-  A = _mm256_fmadd_pd(_mm256_broadcast_sd(m + 8), _mm256_setr_pd(1, -1, -1, 1), A);
-  __m256d top = _mm256_max_pd(A, _mm256_permute_pd(A, 0x5));
-  top = _mm256_max_pd(top, _mm256_permute2f128_pd(top, top, 0x1));
-  const unsigned k = first_lane(_mm256_movemask_pd(_mm256_cmp_pd(A, top, _CMP_EQ_OQ)));
+  unsigned k;
+  const __m256d top = largest_option(m, k);
   const __m256d raw =
       _mm256_permutex2var_pd(D, _mm256_load_si256(reinterpret_cast<const __m256i*>(from_matrix_lanes_d[k])), S);
-  const __m256d pivot = _mm256_castsi256_pd(_mm256_load_si256(reinterpret_cast<const __m256i*>(pivot_lane_d[k])));
-  // The sign rule: flip every component when w < 0 (w's raw value has f > 0 still to come).
-  const __m256d flip = _mm256_permute4x64_pd(
-      _mm256_and_pd(_mm256_cmp_pd(raw, _mm256_setzero_pd(), _CMP_LT_OQ), _mm256_set1_pd(-0.0)), 0);
-  const __m128d a = _mm256_castpd256_pd128(top);
-  const __m128d root = _mm_sqrt_sd(a, a);                              // 2 |q_k|
-  const __m128d f = _mm_div_sd(_mm_set_sd(1), _mm_add_sd(root, root));  // 1 / (4 q_k)
-  const __m256d fs = _mm256_xor_pd(_mm256_broadcastsd_pd(f), flip);
-  const __m256d qk = _mm256_xor_pd(_mm256_broadcastsd_pd(_mm_mul_sd(root, _mm_set_sd(0.5))), flip);
-  _mm256_storeu_pd(out, _mm256_blendv_pd(_mm256_mul_pd(raw, fs), qk, pivot));
+  finish_option(raw, top, k, out);
 }
 
 inline void quaternion_from_matrix(const float* m, float* out) {
@@ -140,22 +129,11 @@ inline void quaternion_from_matrix(const float* m, float* out) {
   const __m128 U = _mm_permutex2var_ps(X, _mm_setr_epi32(4, 5, 0, 3), Y);
   const __m128 V = _mm_permutex2var_ps(X, _mm_setr_epi32(6, 1, 2, 3), Y);
   const __m128 D = _mm_sub_ps(U, V), S = _mm_add_ps(U, V);
-  __m128 A = _mm_fmadd_ps(_mm_broadcast_ss(m), _mm_setr_ps(1, 1, -1, -1), _mm_set1_ps(1));
-  A = _mm_fmadd_ps(_mm_broadcast_ss(m + 4), _mm_setr_ps(1, -1, 1, -1), A);
-  A = _mm_fmadd_ps(_mm_broadcast_ss(m + 8), _mm_setr_ps(1, -1, -1, 1), A);
-  __m128 top = _mm_max_ps(A, _mm_permute_ps(A, 0xB1));
-  top = _mm_max_ps(top, _mm_permute_ps(top, 0x4E));
-  const unsigned k = first_lane(_mm_movemask_ps(_mm_cmp_ps(A, top, _CMP_EQ_OQ)));
+  unsigned k;
+  const __m128 top = largest_option(m, k);
   const __m128 raw =
       _mm_permutex2var_ps(D, _mm_load_si128(reinterpret_cast<const __m128i*>(from_matrix_lanes_f[k])), S);
-  const __m128 pivot = _mm_castsi128_ps(_mm_load_si128(reinterpret_cast<const __m128i*>(pivot_lane_f[k])));
-  const __m128 flip =
-      _mm_permute_ps(_mm_and_ps(_mm_cmp_ps(raw, _mm_setzero_ps(), _CMP_LT_OQ), _mm_set1_ps(-0.0f)), 0);
-  const __m128 root = _mm_sqrt_ss(top);
-  const __m128 f = _mm_div_ss(_mm_set_ss(1), _mm_add_ss(root, root));
-  const __m128 fs = _mm_xor_ps(_mm_permute_ps(f, 0), flip);
-  const __m128 qk = _mm_xor_ps(_mm_permute_ps(_mm_mul_ss(root, _mm_set_ss(0.5f)), 0), flip);
-  _mm_storeu_ps(out, _mm_blendv_ps(_mm_mul_ps(raw, fs), qk, pivot));
+  finish_option(raw, top, k, out);
 }
 #else
 #define HAMILTON_HAVE_AVX512VL_KERNELS 0
