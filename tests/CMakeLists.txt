@@ -14,6 +14,7 @@ set(HAMILTON_TEST_SOURCES
   test_euler.cpp
   test_batch.cpp
   test_fast_trig.cpp
+  test_edge_cases.cpp
 )
 
 foreach(src IN LISTS HAMILTON_TEST_SOURCES)
@@ -40,7 +41,7 @@ catch_discover_tests(test_batch_streaming TEST_PREFIX "test_batch_streaming: ")
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native HAMILTON_HAVE_MARCH_NATIVE)
 if(HAMILTON_HAVE_MARCH_NATIVE)
-  foreach(name IN ITEMS test_batch test_rotation_matrix)
+  foreach(name IN ITEMS test_batch test_rotation_matrix test_edge_cases)
     add_executable(${name}_native ${name}.cpp)
     target_include_directories(${name}_native PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${name}_native PRIVATE hamilton::hamilton Catch2::Catch2WithMain Boost::headers)
@@ -97,3 +98,26 @@ target_link_libraries(hamilton_header_check PRIVATE hamilton::hamilton)
 hamilton_set_warnings(hamilton_header_check)
 
 add_subdirectory(packaging)
+
+# Preconditions checked by assert: each case must stop with its assert's message, so the
+# program is built with asserts on in every build type.
+add_executable(precondition_checks preconditions/precondition_checks.cpp)
+target_link_libraries(precondition_checks PRIVATE hamilton::hamilton)
+target_compile_options(precondition_checks PRIVATE -UNDEBUG)
+hamilton_set_warnings(precondition_checks)
+foreach(case_and_message IN ITEMS
+    "angular_distance|hamilton::angular_distance: a and b must be unit quaternions"
+    "is_same_rotation|hamilton::angular_distance: a and b must be unit quaternions"
+    "rotate|hamilton::rotate: q must be a unit quaternion"
+    "to_rotation_matrix|hamilton::to_rotation_matrix: q must be a unit quaternion"
+    "normalized|the zero quaternion has no direction"
+    "inverse|the zero quaternion has no inverse"
+    "from_axis_angle|the axis must not be the zero vector"
+    "to_rotation_matrix_nonunit|q must not be zero")
+  string(REPLACE "|" ";" parts "${case_and_message}")
+  list(GET parts 0 case)
+  list(GET parts 1 message)
+  add_test(NAME "precondition: ${case}"
+           COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:precondition_checks> -DCASE=${case}
+                   "-DMESSAGE=${message}" -P ${CMAKE_CURRENT_SOURCE_DIR}/preconditions/expect_assert.cmake)
+endforeach()

@@ -68,29 +68,44 @@ TEST_CASE("to_euler round trips in all 12 sequences, angles in the canonical ran
   }
 }
 
-TEST_CASE("near and at gimbal lock the angles reproduce the rotation to 4 eps", "[euler]") {
-  double worst = 0, worst_matrix_input = 0;
+TEST_CASE("near and at gimbal lock the angles reproduce the rotation: 4 eps, or lock_distance + 3 eps at lock",
+          "[euler]") {
+  // Where a lock is reported the split rule drops the vanishing pair of components, which
+  // moves R by up to the lock distance (≤ 4 eps); elsewhere the angles are the rotation's.
+  double worst = 0, worst_matrix_input = 0, worst_locked_excess = 0, worst_locked = 0;
   int locks = 0;
+  const auto record = [&](EulerSequence s, const Quaterniond& q, const hamilton::EulerAngles<double>& r,
+                          double& worst_unlocked) {
+    for (std::size_t i = 0; i < 3; ++i) REQUIRE(std::isfinite(r[i]));
+    check_ranges(s, r);
+    // |R(angles) − R(q)|, both in long double: R(angles) from the elementary rotations.
+    const double err = in_eps<double>(max_abs_diff(product_of_elementary(s, r[0], r[1], r[2]), reference_matrix(q)));
+    if (r.gimbal_lock) {
+      ++locks;
+      REQUIRE(r.lock_distance <= 4 * eps);
+      REQUIRE(r[1] == lock_value(s, proper(s) ? r[1] > 1 : r[1] > 0));
+      REQUIRE(r[2] == 0);
+      worst_locked = std::max(worst_locked, err);
+      worst_locked_excess = std::max(worst_locked_excess, err - r.lock_distance / eps);
+    } else {
+      worst_unlocked = std::max(worst_unlocked, err);
+    }
+  };
   for (const EulerSequence s : all) {
     for (const Quaterniond& q : near_lock_rotations(s, 400, 63)) {
-      const hamilton::EulerAngles<double> r = hamilton::to_euler(s, q);
-      for (std::size_t i = 0; i < 3; ++i) REQUIRE(std::isfinite(r[i]));
-      check_ranges(s, r);
-      locks += r.gimbal_lock ? 1 : 0;
-      // |R(angles) − R(q)|, both in long double: R(angles) from the elementary rotations.
-      const Mat3L ref = reference_matrix(q);
-      worst = std::max(worst, in_eps<double>(max_abs_diff(product_of_elementary(s, r[0], r[1], r[2]), ref)));
+      record(s, q, hamilton::to_euler(s, q), worst);
       // From a matrix: includes the matrix → quaternion step.
-      const Eigen::Matrix3d R = ref.cast<double>();
-      const hamilton::EulerAngles<double> rm = hamilton::to_euler(s, R);
-      worst_matrix_input = std::max(
-          worst_matrix_input, in_eps<double>(max_abs_diff(product_of_elementary(s, rm[0], rm[1], rm[2]), ref)));
+      const Eigen::Matrix3d R = reference_matrix(q).cast<double>();
+      record(s, q, hamilton::to_euler(s, R), worst_matrix_input);
     }
   }
-  INFO("worst |R(angles) - R| near lock: " << worst << " eps (quaternion input), " << worst_matrix_input
-                                           << " eps (matrix input); locks reported: " << locks);
+  INFO("worst |R(angles) - R| near lock, no lock reported: " << worst << " eps (quaternion input), "
+                                                             << worst_matrix_input << " eps (matrix input); at lock: "
+                                                             << worst_locked << " eps, " << worst_locked_excess
+                                                             << " eps above lock_distance; locks reported: " << locks);
   CHECK(worst <= 4);
   CHECK(worst_matrix_input <= 4);
+  CHECK(worst_locked_excess <= 3);
   CHECK(locks > 0);
 }
 

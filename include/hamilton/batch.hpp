@@ -142,14 +142,12 @@ void slerp(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILT
 template <typename T>
 void slerp(const Quaternion<T>& a, const Quaternion<T>& b, const T* HAMILTON_RESTRICT t,
            Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
-  const detail::GreatCircle<T> arc(a, b);
-  const Quaternion<T> end = arc.end;
+  // The circle in the working type of the scalar slerp (double for float), so that the
+  // results are slerp(a, b, t[i])'s.
+  using W = detail::slerp_working_type<T>;
+  const detail::GreatCircle<W> arc(a.template cast<W>(), b.template cast<W>());
   const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
-    for (std::size_t j = 0; j < count; ++j) {
-      const Quaternion<T> q = arc.at(t[first + j]);
-      const bool at_end = t[first + j] == T(1);
-      for (int c = 0; c < 4; ++c) dst[j][c] = at_end ? end[c] : q[c];
-    }
+    for (std::size_t j = 0; j < count; ++j) dst[j] = detail::slerp_on(arc, t[first + j]);
   };
   detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
 }

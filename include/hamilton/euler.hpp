@@ -17,8 +17,12 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <limits>
+#include <type_traits>
 
 namespace hamilton {
 
@@ -59,14 +63,20 @@ template <typename T>
 struct EulerAngles {
   /// The angles in sequence order: for XYZ, (a, b, c) with R = R_X(a) R_Y(b) R_Z(c).
   std::array<T, 3> angles;
-  /// True when the rotation is at gimbal lock to within rounding: the middle angle is at
-  /// its lock value (±π/2 Tait–Bryan, 0 or π proper Euler), the first and third axes
-  /// coincide in space, and only their sum (or difference) is determined. The split rule
-  /// was then applied: the third angle is 0 and the first carries the whole turn.
+  /// True when the rotation is at gimbal lock to within rounding: its middle angle is within
+  /// 4 eps of a lock value (±π/2 Tait–Bryan, 0 or π proper Euler), where the first and
+  /// third axes coincide in space and only their sum (or difference) is determined. The
+  /// split rule was then applied: the middle angle is returned exactly at the lock value,
+  /// the third angle is 0 and the first carries the whole turn. The angles then reproduce
+  /// the rotation to within lock_distance (≤ 4 eps) plus rounding. 4 eps covers what
+  /// rounding leaves of an exact lock: from_euler at exactly ±90° gives up to 2 eps, and
+  /// the rotation-matrix round trip up to 3 eps (measured over a 5° grid of all 12
+  /// sequences, intrinsic and extrinsic, double and float, with and without FMA).
   bool gimbal_lock = false;
-  /// How far (radians) the middle angle is from the nearest lock value. Small values mean
-  /// the first and third angles are individually ill-conditioned (the rotation is still
-  /// reproduced); compare with your own threshold (scipy warns below about 1e-7).
+  /// How far (radians) the rotation's middle angle is from the nearest lock value (measured
+  /// before the split rule moves it onto the lock value). Small values mean the first and
+  /// third angles are individually ill-conditioned (the rotation is still reproduced);
+  /// compare with your own threshold (scipy warns below about 1e-7).
   T lock_distance = T(0);
 
   const T& operator[](std::size_t i) const { return angles[i]; }
@@ -115,6 +125,28 @@ constexpr EulerSequence reversed(EulerSequence s) {
   }
 }
 
+/// q times a power of two (exact) that brings its largest coefficient into
+/// [2^(min_exponent/8), 2^(max_exponent/8)] (double: 2^±127), so that products of four
+/// coefficients neither overflow nor underflow; q itself when it is already there, and for
+/// scalars other than float, double and long double.
+template <typename T>
+Quaternion<T> scaled_for_degree_four(const Quaternion<T>& q) {
+  if constexpr (std::is_floating_point_v<T>) {
+    T m = T(0);
+    for (int i = 0; i < 4; ++i) m = std::max(m, std::abs(q[i]));
+    const T hi = std::ldexp(T(1), std::numeric_limits<T>::max_exponent / 8);
+    const T lo = std::ldexp(T(1), std::numeric_limits<T>::min_exponent / 8);
+    if (m > hi || (m < lo && m > T(0))) {
+      int ex = 0;
+      (void)std::frexp(m, &ex);
+      Quaternion<T> s;
+      for (int i = 0; i < 4; ++i) s[i] = std::ldexp(q[i], -ex);
+      return s;
+    }
+  }
+  return q;
+}
+
 /// The elementary rotation by `angle` about coordinate axis `axis` (1 = x, 2 = y, 3 = z).
 template <typename T>
 Quaternion<T> axis_rotation(int axis, const T& angle) {
@@ -154,16 +186,21 @@ Eigen::Matrix<T, 3, 3> euler_to_rotation_matrix(EulerSequence seq, const T& a, c
 ///   (w ± q_j, q_i ± ε q_k) = (cos B ± sin B)·(cos(A ± εC), sin(A ± εC)),
 /// with A, B, C half the angles. Every angle is then a single atan2 of products of these
 /// pairs (angle-sum formulas), so: accurate everywhere (no asin or acos, no 2π added after
-/// rounding), never NaN, and q need not be unit. At gimbal lock (one pair vanished below
-/// rounding) the third angle is set to 0 and the first takes the determined combination.
+/// rounding), never NaN for finite non-zero q, and q need not be unit (one far from unit is
+/// first scaled by a power of two, so any finite non-zero q works). At gimbal lock (one pair
+/// within 2 eps of |q| of vanishing: see EulerAngles::gimbal_lock) the middle angle is set to
+/// its lock value, the third to 0, and the first takes the determined combination.
 /// Precondition: q ≠ 0 (for q = 0 the angles are finite but meaningless).
 template <typename T>
-EulerAngles<T> to_euler(EulerSequence seq, const Quaternion<T>& q) {
+EulerAngles<T> to_euler(EulerSequence seq, const Quaternion<T>& q_in) {
   const detail::EulerAxes ax = detail::euler_axes(seq);
   const T p = detail::pi<T>();
   const T half_pi = T(p / T(2));
   const T eps = detail::epsilon<T>();
   const T e = T(ax.parity);
+  // The angles are scale invariant, but the products below are of degree four in q: a q far
+  // from unit is first scaled by a power of two (exactly) so that none over- or underflows.
+  const Quaternion<T> q = detail::scaled_for_degree_four(q_in);
   const T w = q.w(), qi = q[ax.i], qj = q[ax.j], qk = T(e * q[ax.k]);
 
   // Two points on circles: (x+, y+) = r+ (cos s, sin s) and (x−, y−) = r− (cos d, sin d).
@@ -195,18 +232,23 @@ EulerAngles<T> to_euler(EulerSequence seq, const Quaternion<T>& q) {
     out.lock_distance = T(half_pi - detail::abs_value(out.angles[1]));
   }
 
-  // At lock one point has shrunk below rounding and its angle is noise; splitting the
-  // determined one as (first = all of it, third = 0) changes the rotation by less than
-  // that point's size, i.e. by less than an ulp.
-  const T tol = T(eps / T(2));
+  // At lock one point has shrunk to rounding and its angle is noise. The split rule drops
+  // it: the middle angle goes onto the lock value (the point's radius to 0), the third
+  // angle is 0 and the first is the determined one, which changes the rotation by the
+  // point's size. The point's radius relative to |q| is half the lock distance (Tait–Bryan:
+  // r−/√(r+² + r−²) = sin(ld/2), proper: sin(ld/2)), so a radius below 2 eps is a lock
+  // distance below 4 eps.
+  const T tol = T(T(2) * eps);
   const T tol2 = T(tol * tol * (rp2 + rm2));
   if (rm2 <= tol2) {
     out.gimbal_lock = true;
     out.angles[0] = detail::arc_tangent2(T(T(2) * xp * yp), T(xp * xp - yp * yp));  // 2s
+    out.angles[1] = ax.proper ? T(0) : half_pi;
     out.angles[2] = T(0);
   } else if (rp2 <= tol2) {
     out.gimbal_lock = true;
     out.angles[0] = detail::arc_tangent2(T(T(2) * xm * ym), T(xm * xm - ym * ym));  // 2d
+    out.angles[1] = ax.proper ? p : T(-half_pi);
     out.angles[2] = T(0);
   } else {
     out.angles[0] = detail::arc_tangent2(T(yp * xm + xp * ym), T(xp * xm - yp * ym));  // s + d

@@ -116,17 +116,8 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
   /// q / |q|, or std::domain_error if q is zero or not finite. Scales by the largest
   /// coefficient first, so a q whose |q|² underflows or overflows still normalises.
   Quaternion checked_normalized() const {
-    T m = T(0);
-    bool finite = true;
-    for (int i = 0; i < 4; ++i) {
-      const T a = detail::abs_value(c_[i]);
-      finite = finite && detail::is_finite(a);
-      if (a > m) m = a;
-    }
-    if (!finite || !(m > T(0))) {
-      throw std::domain_error(
-          "hamilton::Quaternion::checked_normalized: cannot normalise a zero or non-finite quaternion");
-    }
+    const T m = largest_coefficient_or_throw(
+        "hamilton::Quaternion::checked_normalized: cannot normalise a zero or non-finite quaternion");
     const Quaternion s = *this / m;
     return s / s.norm();
   }
@@ -141,14 +132,23 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
     return conjugate() / n2;
   }
 
-  /// q⁻¹, or std::domain_error if |q|² is zero (or underflows to zero) or not finite.
+  /// q⁻¹, or std::domain_error if q is zero or not finite, or if 1/|q| overflows
+  /// (|q| below about 1/max()). Scales by the largest coefficient m first,
+  /// q⁻¹ = ((q/m)* / |q/m|²) / m, so that a q whose |q|² under- or overflows (denormal or
+  /// beyond √max()) is inverted to rounding; for |q| above 1/min() the result is itself
+  /// denormal and keeps fewer digits.
   Quaternion checked_inverse() const {
-    const T n2 = squared_norm();
-    if (!(n2 > T(0)) || !detail::is_finite(n2)) {
-      throw std::domain_error(
-          "hamilton::Quaternion::checked_inverse: the zero (or non-finite) quaternion has no inverse");
+    const T m = largest_coefficient_or_throw(
+        "hamilton::Quaternion::checked_inverse: the zero (or non-finite) quaternion has no inverse");
+    const Quaternion s = *this / m;
+    const Quaternion r = (s.conjugate() / s.squared_norm()) / m;
+    for (int i = 0; i < 4; ++i) {
+      if (!detail::is_finite(r.c_[i])) {
+        throw std::domain_error(
+            "hamilton::Quaternion::checked_inverse: 1/|q| overflows (the quaternion is too close to zero)");
+      }
     }
-    return conjugate() / n2;
+    return r;
   }
 
   /// The same quaternion in another scalar type.
@@ -206,6 +206,19 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
   }
 
  private:
+  /// max |coefficient|, or std::domain_error(message) when it is 0 or a coefficient is not finite.
+  T largest_coefficient_or_throw(const char* message) const {
+    T m = T(0);
+    bool finite = true;
+    for (int i = 0; i < 4; ++i) {
+      const T a = detail::abs_value(c_[i]);
+      finite = finite && detail::is_finite(a);
+      if (a > m) m = a;
+    }
+    if (!finite || !(m > T(0))) throw std::domain_error(message);
+    return m;
+  }
+
   T c_[4];
 };
 
@@ -224,9 +237,12 @@ constexpr T dot(const Quaternion<T>& a, const Quaternion<T>& b) {
 /// i.e. of a* b, with q and −q treated as the same rotation.
 /// Computed as 4·atan2(|a − b'|, |a + b'|) with b' = ±b on a's hemisphere, which stays
 /// accurate near 0 and near π where acos(|a·b|) loses half the digits.
-/// Precondition: a and b are unit (the formula is exact for unit inputs).
+/// Precondition: a and b are unit (assert, |‖q‖² − 1| ≤ √eps; the formula assumes it:
+/// angular_distance(2q, q) would be 1.9 rad).
 template <typename T>
 T angular_distance(const Quaternion<T>& a, const Quaternion<T>& b) {
+  assert(detail::is_unit_squared_norm(a.squared_norm()) && detail::is_unit_squared_norm(b.squared_norm()) &&
+         "hamilton::angular_distance: a and b must be unit quaternions");
   const Quaternion<T> bb = dot(a, b) < T(0) ? -b : b;
   const T d = (a - bb).norm();
   const T s = (a + bb).norm();
@@ -234,7 +250,7 @@ T angular_distance(const Quaternion<T>& a, const Quaternion<T>& b) {
 }
 
 /// True when unit quaternions a and b are the same rotation to within `tolerance`
-/// radians of rotation angle; q and −q count as equal.
+/// radians of rotation angle; q and −q count as equal. Precondition as angular_distance.
 template <typename T>
 bool is_same_rotation(const Quaternion<T>& a, const Quaternion<T>& b,
                       const detail::type_identity_t<T>& tolerance) {

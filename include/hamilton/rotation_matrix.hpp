@@ -16,6 +16,7 @@
 #include <Eigen/Geometry>  // cross
 
 #include <cassert>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
@@ -78,15 +79,27 @@ namespace detail {
 /// The four-branch extraction on the nine entries r_ij (0-based), writing (w, x, y, z).
 /// The option is chosen by selects, so loops over it vectorise (the selects become
 /// blends); in scalar code GCC turns them into branches.
+///
+/// Every path of from_rotation_matrix (this one, the AVX2 and AVX-512 kernels, and
+/// batch::from_rotation_matrix's blocks, head and tail) performs the same IEEE operations in
+/// the same order, so equal matrices give bit-identical quaternions on every path:
+///  - t_i = (±r00 ± r11) ± r22 with the signs of the file comment, summed in that order
+///    (t3 = (−r00 − r11) + r22), compared without the + 1;
+///  - ties: the first of w, x, y, z among the largest t_i;
+///  - q_k = √(1 + t_k) / 2, the others (sum or difference) · 1/(2√(1 + t_k));
+///  - the sign rule tests the raw sum or difference that gives w (not w after the scaling,
+///    which could round a tiny negative value to −0), so at a half turn (w = ±0) the
+///    pivot component is positive.
+/// No multiply is followed by an add, so FMA contraction cannot change the results either.
 template <typename T>
 HAMILTON_ALWAYS_INLINE void quaternion_from_entries(const T& r00, const T& r01, const T& r02, const T& r10,
                                                     const T& r11, const T& r12, const T& r20, const T& r21,
                                                     const T& r22, T& w, T& x, T& y, T& z) {
   // t_i = 4 q_i² − 1 for q_i = w, x, y, z.
-  const T t0 = T(r00 + r11 + r22);
-  const T t1 = T(r00 - r11 - r22);
-  const T t2 = T(r11 - r00 - r22);
-  const T t3 = T(r22 - r00 - r11);
+  const T t0 = T(T(r00 + r11) + r22);
+  const T t1 = T(T(r00 - r11) - r22);
+  const T t2 = T(T(r11 - r00) - r22);
+  const T t3 = T(T(-r00 - r11) + r22);
   const bool b01 = t1 > t0;
   const T t01 = b01 ? t1 : t0;
   const bool b23 = t3 > t2;
@@ -103,11 +116,12 @@ HAMILTON_ALWAYS_INLINE void quaternion_from_entries(const T& r00, const T& r01, 
   const T wx4 = T(r21 - r12), wy4 = T(r02 - r20), wz4 = T(r10 - r01);
   const T xy4 = T(r01 + r10), xz4 = T(r02 + r20), yz4 = T(r12 + r21);
 
-  const T w0 = k == 0 ? qk : T(f * (k == 1 ? wx4 : k == 2 ? wy4 : wz4));
+  const T raw_w = k == 1 ? wx4 : k == 2 ? wy4 : wz4;  // 4 w q_k, for k ≠ 0
+  const T w0 = k == 0 ? qk : T(f * raw_w);
   const T x0 = k == 1 ? qk : T(f * (k == 0 ? wx4 : k == 2 ? xy4 : xz4));
   const T y0 = k == 2 ? qk : T(f * (k == 0 ? wy4 : k == 1 ? xy4 : yz4));
   const T z0 = k == 3 ? qk : T(f * (k == 0 ? wz4 : k == 1 ? xz4 : yz4));
-  const T sign = w0 < T(0) ? T(-1) : T(1);  // the sign rule: w ≥ 0
+  const T sign = (k != 0 && raw_w < T(0)) ? T(-1) : T(1);  // the sign rule: w ≥ 0
   w = T(sign * w0);
   x = T(sign * x0);
   y = T(sign * y0);
@@ -126,7 +140,10 @@ HAMILTON_ALWAYS_INLINE void quaternion_from_entries(const T& r00, const T& r01, 
 /// vectorised loop has no branches).
 ///
 /// Sign rule: the result has w ≥ 0. (At an exact half turn, w = 0, the chosen
-/// option's component is positive.)
+/// option's component is positive.) Ties between options go to the first of w, x, y, z
+/// among the largest t_i. Every path (plain code, AVX2 and AVX-512 kernels,
+/// batch::from_rotation_matrix at any index and alignment) gives bit-identical results
+/// for equal matrices.
 /// Precondition: R is a rotation matrix to rounding (orthonormal, det +1). Nothing is
 /// checked: for data that may not be a rotation use checked_from_rotation_matrix(),
 /// and for noisy measured matrices nearest_rotation().
@@ -177,7 +194,9 @@ T default_orthonormality_tolerance() {
 
 /// from_rotation_matrix(R) after checking that R is a rotation: every entry finite,
 /// max |RᵀR − I| ≤ tolerance and det R > 0. Throws std::invalid_argument naming
-/// what failed and by how much.
+/// what failed and by how much. The result is normalised (a matrix off orthonormal by
+/// up to the tolerance would give a quaternion up to about the tolerance off unit, past
+/// the √eps precondition of rotate() and to_rotation_matrix()); w ≥ 0.
 template <typename Derived>
 Quaternion<typename Derived::Scalar> checked_from_rotation_matrix(
     const Eigen::MatrixBase<Derived>& R,
@@ -209,7 +228,8 @@ Quaternion<typename Derived::Scalar> checked_from_rotation_matrix(
        << ": the matrix is a reflection, not a rotation";
     throw std::invalid_argument(os.str());
   }
-  return from_rotation_matrix(m);
+  const Quaternion<T> q = from_rotation_matrix(m);
+  return q / q.norm();
 }
 
 /// The unit quaternion of the rotation nearest to M in the Frobenius norm, i.e. the
@@ -219,16 +239,30 @@ Quaternion<typename Derived::Scalar> checked_from_rotation_matrix(
 /// eigenvector of K's largest eigenvalue (found by Jacobi rotations). For measured or
 /// rounded matrices.
 /// Sign rule: w ≥ 0. Throws std::invalid_argument for a non-finite entry. For a
-/// matrix of rank ≤ 1 the nearest rotation is not unique and one of them is returned.
+/// matrix of rank ≤ 1 the nearest rotation is not unique and one of them is returned
+/// (the identity for the zero matrix). Scale invariant: M is first scaled so that its
+/// largest entry is in [½, 1) (by a power of two for float, double and long double, so
+/// exactly), which keeps the eigenproblem clear of overflow and underflow for every finite M.
 template <typename Derived>
 Quaternion<typename Derived::Scalar> nearest_rotation(const Eigen::MatrixBase<Derived>& M) {
   EIGEN_STATIC_ASSERT_MATRIX_SPECIFIC_SIZE(Derived, 3, 3)
   using T = typename Derived::Scalar;
-  const Eigen::Matrix<T, 3, 3> m = M;
+  Eigen::Matrix<T, 3, 3> m = M;
+  T largest = T(0);
   for (int i = 0; i < 9; ++i) {
     if (!detail::is_finite(m.data()[i])) {
       throw std::invalid_argument("hamilton::nearest_rotation: the matrix has a non-finite entry");
     }
+    const T a = detail::abs_value(m.data()[i]);
+    if (a > largest) largest = a;
+  }
+  if (!(largest > T(0))) return Quaternion<T>::identity();
+  if constexpr (std::is_floating_point_v<T>) {
+    int e = 0;
+    (void)std::frexp(largest, &e);  // largest = f·2^e, f ∈ [½, 1)
+    for (int i = 0; i < 9; ++i) m.data()[i] = std::ldexp(m.data()[i], -e);
+  } else {
+    m /= largest;
   }
   // qᵀ K q = Σ M_ij R_ij(q), written out from the seed's r11 … r33; (w, x, y, z) order.
   Eigen::Matrix<T, 4, 4> K;

@@ -20,11 +20,18 @@ namespace detail {
 /// The great circle through unit q1 and the unit q2 on its hemisphere, in the form
 /// q(t) = cos(tθ) q1 + sin(tθ) e with e ⊥ q1 unit: what slerp and the trajectory
 /// segments evaluate. e is kept unnormalised as p = q2 − (q1·q2) q1, |p| = sin θ.
+///
+/// p is orthogonalised twice (classical Gram–Schmidt with one reorthogonalisation): once
+/// is exact only for |q1| = 1, and a q1 off unit by δ (rounding: δ ~ eps) leaves p a
+/// component δ·q1 along q1, which for nearly equal ends is as large as p itself: the
+/// circle then leaves the unit sphere, slerp(a, a, t) ≈ (1 + tδ) a. After the second
+/// pass p ⊥ q1 to rounding of p's own size, and |q(t)| stays within rounding of 1 for
+/// every t.
 template <typename T>
 struct GreatCircle {
   Quaternion<T> start;  ///< q1
   Quaternion<T> end;    ///< ±q2, on q1's hemisphere
-  Quaternion<T> perp;   ///< p = end − (q1·end) q1
+  Quaternion<T> perp;   ///< p ⊥ q1, |p| = sin θ
   T sin_theta;          ///< |p|
   T theta;              ///< atan2(|p|, q1·end) ∈ [0, π/2]
 
@@ -34,7 +41,8 @@ struct GreatCircle {
     const T sign = d0 < T(0) ? T(-1) : T(1);
     const T d = T(sign * d0);
     end = sign * q2;
-    perp = end - d * q1;
+    const Quaternion<T> p1 = end - d * q1;
+    perp = p1 - dot(q1, p1) * q1;
     sin_theta = perp.norm();
     // atan2 of |p| and d, not acos(d): accurate for θ near 0, where acos loses half
     // the digits, and near π/2.
@@ -53,6 +61,23 @@ struct GreatCircle {
   }
 };
 
+/// The type SLERP computes in: double for float (more accurate, and a loop over it still
+/// vectorises: the conversions stay outside the arithmetic), T itself otherwise.
+template <typename T>
+using slerp_working_type = std::conditional_t<std::is_same_v<T, float>, double, T>;
+
+/// slerp on a great circle built in slerp_working_type<T>: exactly ±q2 at t = 1 (t = 0
+/// needs no select: sin 0 = 0 and cos 0 = 1 exactly, so q = q1 exactly).
+template <typename T, typename W>
+HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_on(const GreatCircle<W>& arc, const T& t) {
+  const Quaternion<T> q = arc.at(static_cast<W>(t)).template cast<T>();
+  const Quaternion<T> end = arc.end.template cast<T>();  // ±q2 exactly
+  const bool at_end = t == T(1);
+  Quaternion<T> out;
+  for (int i = 0; i < 4; ++i) out[i] = at_end ? end[i] : q[i];
+  return out;
+}
+
 }  // namespace detail
 
 /// SLERP from q1 (t = 0) to q2 (t = 1) along the shorter arc.
@@ -66,17 +91,8 @@ struct GreatCircle {
 /// Precondition: q1 and q2 are unit (the result is then unit to rounding).
 template <typename T>
 HAMILTON_ALWAYS_INLINE Quaternion<T> slerp(const Quaternion<T>& q1, const Quaternion<T>& q2, const detail::type_identity_t<T>& t) {
-  // float is computed in double and rounded once: more accurate, and a loop over it still
-  // vectorises (the conversions stay outside the arithmetic).
-  using W = std::conditional_t<std::is_same_v<T, float>, double, T>;
-  const detail::GreatCircle<W> arc(q1.template cast<W>(), q2.template cast<W>());
-  const Quaternion<T> q = arc.at(static_cast<W>(t)).template cast<T>();
-  const Quaternion<T> end = arc.end.template cast<T>();  // ±q2 exactly
-  // t = 0 needs no select: sin(0) = 0 and cos(0) = 1 exactly, so q = q1 exactly.
-  const bool at_end = t == T(1);
-  Quaternion<T> out;
-  for (int i = 0; i < 4; ++i) out[i] = at_end ? end[i] : q[i];
-  return out;
+  using W = detail::slerp_working_type<T>;
+  return detail::slerp_on(detail::GreatCircle<W>(q1.template cast<W>(), q2.template cast<W>()), t);
 }
 
 }  // namespace hamilton

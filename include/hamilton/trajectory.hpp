@@ -54,8 +54,10 @@ class AttitudeTrajectory {
 
   /// Validates and precomputes. Throws std::invalid_argument, naming the sample, for:
   /// fewer than 2 samples, different numbers of times and attitudes, a non-finite time,
-  /// times not strictly increasing, a zero or non-finite attitude, or an attitude whose
-  /// norm is farther than options.norm_tolerance from 1.
+  /// times not strictly increasing, two consecutive times whose difference or its
+  /// reciprocal is not finite (closer than 1/max() or farther apart than max()), a zero
+  /// or non-finite attitude, or an attitude whose norm is farther than
+  /// options.norm_tolerance from 1.
   AttitudeTrajectory(std::vector<T> times, std::vector<Quaternion<T>> attitudes,
                      TrajectoryOptions<T> options = TrajectoryOptions<T>())
       : times_(std::move(times)), attitudes_(std::move(attitudes)), options_(options) {
@@ -80,8 +82,11 @@ class AttitudeTrajectory {
 
   /// The attitude at time t: SLERP between the samples that bracket t.
   /// Outside the span: std::out_of_range naming t and the span, unless the options chose
-  /// an extrapolation. A NaN time throws std::invalid_argument.
+  /// an extrapolation (clamp holds the end attitudes out to ±∞; constant_velocity throws
+  /// std::out_of_range for ±∞ and for times so far out that (t − t_i)/Δt overflows). A NaN
+  /// time throws std::invalid_argument.
   Quaternion<T> at(const T& t) const {
+    if (detail::is_nan(t)) fail("query time is NaN");
     if (!(t >= start_time() && t <= end_time())) return outside(t);
     return segments_[segment_index(t)].at(t);
   }
@@ -97,9 +102,8 @@ class AttitudeTrajectory {
     bool sorted = true;
     for (std::size_t i = 0; i < n; ++i) {
       const T& t = query_times[i];
-      if (!(t >= start_time() && t <= end_time())) {
-        if (t != t || options_.extrapolation == Extrapolation::none) (void)outside(t);  // throws
-      }
+      if (detail::is_nan(t)) fail("query time is NaN");
+      if (!(t >= start_time() && t <= end_time())) (void)outside(t);  // throws if at() would
       if (i > 0 && t < query_times[i - 1]) sorted = false;
     }
     if (!sorted) {
@@ -241,13 +245,24 @@ class AttitudeTrajectory {
            << times_[i - 1];
         fail(os.str());
       }
+      // τ = (t − t_i)·(1/Δt) needs a finite Δt and a finite 1/Δt: samples closer than
+      // 1/max() or farther apart than max() would turn every τ into NaN.
+      if (i > 0) {
+        const T dt = T(times_[i] - times_[i - 1]);
+        if (!detail::is_finite(dt) || !detail::is_finite(T(T(1) / dt))) {
+          std::ostringstream os;
+          os << "times " << i - 1 << " and " << i << " (" << times_[i - 1] << ", " << times_[i] << ") are " << dt
+             << " apart: the interval or its reciprocal is not representable";
+          fail(os.str());
+        }
+      }
     }
     for (std::size_t i = 0; i < attitudes_.size(); ++i) {
       Quaternion<T>& q = attitudes_[i];
       bool finite = true;
       for (int c = 0; c < 4; ++c) finite = finite && detail::is_finite(q[c]);
       const T n = q.norm();
-      if (!finite || !detail::is_finite(n)) {
+      if (!finite) {
         std::ostringstream os;
         os << "attitude " << i << " " << q << " is not finite";
         fail(os.str());
@@ -273,13 +288,19 @@ class AttitudeTrajectory {
   }
 
   Quaternion<T> outside(const T& t) const {
-    if (t != t) fail("query time is NaN");
+    if (detail::is_nan(t)) fail("query time is NaN");
     switch (options_.extrapolation) {
       case Extrapolation::clamp:
         return t < start_time() ? attitudes_.front() : attitudes_.back();
       case Extrapolation::constant_velocity: {
         const Segment& s = t < start_time() ? segments_.front() : segments_.back();
         const T tau = T((t - s.t0) * s.inverse_duration);
+        if (!detail::is_finite(tau)) {
+          std::ostringstream os;
+          os << "hamilton::AttitudeTrajectory::at: time " << t << " is too far outside the span ["
+             << start_time() << ", " << end_time() << "] to extrapolate at constant velocity";
+          throw std::out_of_range(os.str());
+        }
         T sn;
         T cs;
         detail::sine_cosine(T(tau * s.theta), sn, cs);

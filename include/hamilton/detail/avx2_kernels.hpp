@@ -42,20 +42,23 @@ inline unsigned first_lane(int mask) {
 
 // The steps both R -> q kernels (this one and the AVX-512 one) share. Lanes: w, x, y, z.
 
-/// A = 4 (w², x², y², z²) from the diagonal; returns max A in every lane and sets k to the
-/// first lane holding it, the option with the largest component.
+/// t = (t0, t1, t2, t3) from the diagonal, each (±r00 ± r11) ± r22 summed in the plain
+/// code's order (the products by ±1 are exact, so each multiply-add rounds once, as the
+/// plain code's add does); returns 1 + max t in every lane (= 4 q_k²) and sets k to the
+/// first lane holding max t, the option with the largest component. The same operations as
+/// detail::quaternion_from_entries, so the results are bit-identical to the plain code's.
 HAMILTON_ALWAYS_INLINE __m256d largest_option(const double* m, unsigned& k) {
-  __m256d A = _mm256_fmadd_pd(_mm256_broadcast_sd(m), _mm256_setr_pd(1, 1, -1, -1), _mm256_set1_pd(1));
-  A = _mm256_fmadd_pd(_mm256_broadcast_sd(m + 4), _mm256_setr_pd(1, -1, 1, -1), A);
-  A = _mm256_fmadd_pd(_mm256_broadcast_sd(m + 8), _mm256_setr_pd(1, -1, -1, 1), A);
-  __m256d top = _mm256_max_pd(A, _mm256_permute_pd(A, 0x5));
+  __m256d t = _mm256_mul_pd(_mm256_broadcast_sd(m), _mm256_setr_pd(1, 1, -1, -1));
+  t = _mm256_fmadd_pd(_mm256_broadcast_sd(m + 4), _mm256_setr_pd(1, -1, 1, -1), t);
+  t = _mm256_fmadd_pd(_mm256_broadcast_sd(m + 8), _mm256_setr_pd(1, -1, -1, 1), t);
+  __m256d top = _mm256_max_pd(t, _mm256_permute_pd(t, 0x5));
   top = _mm256_max_pd(top, _mm256_permute2f128_pd(top, top, 0x1));
-  k = first_lane(_mm256_movemask_pd(_mm256_cmp_pd(A, top, _CMP_EQ_OQ)));
-  return top;
+  k = first_lane(_mm256_movemask_pd(_mm256_cmp_pd(t, top, _CMP_EQ_OQ)));
+  return _mm256_add_pd(top, _mm256_set1_pd(1));
 }
 
-/// From option k's raw row (4 q_k q_j, 0 in the pivot's lane) and max A: q_k = √(max A) / 2,
-/// the others raw / (4 q_k), every component flipped when w < 0 (the sign rule w ≥ 0).
+/// From option k's raw row (4 q_k q_j, 0 in the pivot's lane) and 1 + max t: q_k = √(1 + max t) / 2,
+/// the others raw / (4 q_k), every component flipped when raw w < 0 (the sign rule w ≥ 0).
 HAMILTON_ALWAYS_INLINE void finish_option(__m256d raw, __m256d top, unsigned k, double* out) {
   const __m256d pivot = _mm256_castsi256_pd(_mm256_load_si256(reinterpret_cast<const __m256i*>(pivot_lane_d[k])));
   const __m256d flip = _mm256_permute4x64_pd(
@@ -69,13 +72,13 @@ HAMILTON_ALWAYS_INLINE void finish_option(__m256d raw, __m256d top, unsigned k, 
 }
 
 HAMILTON_ALWAYS_INLINE __m128 largest_option(const float* m, unsigned& k) {
-  __m128 A = _mm_fmadd_ps(_mm_broadcast_ss(m), _mm_setr_ps(1, 1, -1, -1), _mm_set1_ps(1));
-  A = _mm_fmadd_ps(_mm_broadcast_ss(m + 4), _mm_setr_ps(1, -1, 1, -1), A);
-  A = _mm_fmadd_ps(_mm_broadcast_ss(m + 8), _mm_setr_ps(1, -1, -1, 1), A);
-  __m128 top = _mm_max_ps(A, _mm_permute_ps(A, 0xB1));
+  __m128 t = _mm_mul_ps(_mm_broadcast_ss(m), _mm_setr_ps(1, 1, -1, -1));
+  t = _mm_fmadd_ps(_mm_broadcast_ss(m + 4), _mm_setr_ps(1, -1, 1, -1), t);
+  t = _mm_fmadd_ps(_mm_broadcast_ss(m + 8), _mm_setr_ps(1, -1, -1, 1), t);
+  __m128 top = _mm_max_ps(t, _mm_permute_ps(t, 0xB1));
   top = _mm_max_ps(top, _mm_permute_ps(top, 0x4E));
-  k = first_lane(_mm_movemask_ps(_mm_cmp_ps(A, top, _CMP_EQ_OQ)));
-  return top;
+  k = first_lane(_mm_movemask_ps(_mm_cmp_ps(t, top, _CMP_EQ_OQ)));
+  return _mm_add_ps(top, _mm_set1_ps(1));
 }
 
 HAMILTON_ALWAYS_INLINE void finish_option(__m128 raw, __m128 top, unsigned k, float* out) {

@@ -2,8 +2,9 @@
 // of the plain C++ leaves hamilton slower than it should be. Compiled only for AVX-512
 // targets (-march=native on such a CPU, or -mavx512f -mavx512vl -mfma); elsewhere the
 // callers use their plain code. Each kernel computes the plain code's formula; results
-// differ from it only in the rounding of one sum or where the compiler contracts a multiply
-// and an add into an FMA differently (≤ 1 eps, tested by the *_native tests).
+// differ from it only where the compiler contracts a multiply and an add into an FMA
+// differently (≤ 1 eps, tested by the *_native tests); quaternion_from_matrix performs the
+// plain code's operations exactly and is bit-identical to it.
 //  - multiply8 (batch::multiply, double): eight products in separate w, x, y, z registers.
 //  - quaternion_from_matrix (from_rotation_matrix, double and float): the four-option
 //    extraction without branches, in one vector register.
@@ -95,11 +96,12 @@ using avx2::largest_option;
 // which mispredict on rotations in no particular order: 2x Eigen's time once the inputs are
 // too many for the branch predictor to have learnt them (65536 matrices: 20 ns against
 // Eigen's 10.9), where this kernel takes 4 ns whatever the input. The method is the same:
-//  - A = (1 + t0, 1 + t1, 1 + t2, 1 + t3) = 4 (w², x², y², z²), from the diagonal;
-//  - k = the first lane holding max A, the option with the largest component;
+//  - t = (t0, t1, t2, t3) = 4 (w², x², y², z²) − 1, from the diagonal, summed in the plain
+//    code's order (bit-identical results on every path, see quaternion_from_entries);
+//  - k = the first lane holding max t, the option with the largest component;
 //  - the other three components are 4 q_k q_j / (4 q_k), from sums and differences of
 //    opposite off-diagonal entries, picked for option k by a permutation from a table;
-//    q_k = √(max A) / 2; the sign rule w ≥ 0 as in the plain code.
+//    q_k = √(1 + max t) / 2; the sign rule w ≥ 0 as in the plain code.
 // Input: the nine entries of a column-major 3×3 matrix, m[3c + r] = R(r, c).
 // Output: w, x, y, z. Lane order of A and of the result: w, x, y, z.
 

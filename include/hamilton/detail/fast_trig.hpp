@@ -1,8 +1,11 @@
 // hamilton/detail/fast_trig.hpp — branch-free sin/cos and first-quadrant atan2 for
 // float and double, written so that loops over them vectorise (no calls, no branches:
-// only arithmetic, sqrt, division and selects). Other scalars use their own functions.
+// only arithmetic, sqrt, division, float-to-int32 conversions and selects). Other scalars
+// use their own functions. No step relies on the order of floating-point operations, so
+// -ffast-math's reassociation changes roundings, not results beyond them.
 //
-// Accuracy (measured by tests/test_fast_trig.cpp against long double): ≤ 1 ulp.
+// Accuracy (measured by tests/test_fast_trig.cpp against long double): ≤ 1 ulp for sin and
+// cos up to |x| = 2^20·π/2 and for atan2; beyond, see fast_sin_cos.
 // Coefficients: sin and cos use their Taylor coefficients 1/n! on |y| ≤ π/4, where the
 // first neglected term is below 2^-60; atan uses a degree-10 polynomial in u² on
 // |u| ≤ tan(π/8), a Chebyshev fit computed for hamilton with mpmath (error < 6e-18).
@@ -45,28 +48,54 @@ HAMILTON_ALWAYS_INLINE void sin_cos_kernel(double y, double& s, double& c) {
   c = w + (((1.0 - w) - hz) + (z * z) * q);
 }
 
-/// sin x and cos x for |x| up to about 10^6, double, branch-free: x = k·π/2 + y with
-/// π/2 in three parts (Cody–Waite), then the quadrant k mod 4 selects signs and roles.
+/// The integer nearest to v for |v| ≤ 2^30 (halves may round either way), by a conversion
+/// that no compiler flag can reassociate away (unlike adding and subtracting 1.5·2^52,
+/// which -ffast-math folds).
+HAMILTON_ALWAYS_INLINE std::int32_t nearest_int32(double v) {
+  return static_cast<std::int32_t>(v + (v >= 0.0 ? 0.5 : -0.5));
+}
+
+/// sin x and cos x for every double x, branch-free. x = k·π/2 + y with π/2 in three parts
+/// (Cody–Waite), k the integer nearest to x·2/π, then the quadrant k mod 4 selects signs
+/// and roles. Accuracy:
+///  - |x| ≤ 2^20·π/2 (1.6·10^6): absolute error ≤ 1 ulp (k·π/2 is exact there);
+///  - up to |x| = 2^52·π/2: backward stable, the sine and cosine of an x' with
+///    |x' − x| ≤ 2^-52 |x|, i.e. no worse than the rounding of x itself (the
+///    product t·θ that SLERP forms is already rounded by 2^-53 |x|);
+///  - larger finite |x| (ulp(x) ≥ 1 rad: x carries no angle): sin 0 and cos 0;
+///  - NaN and ±∞: NaN (without -ffinite-math-only, which lets the compiler assume neither
+///    occurs).
+/// Always |s|, |c| ≤ 1 with s² + c² = 1 to rounding. k is found by two float-to-int32
+/// conversions (high and low parts), which -ffast-math cannot reassociate and which are
+/// defined for every input (NaN and huge values are replaced by 0 before converting).
 HAMILTON_ALWAYS_INLINE void fast_sin_cos(double x, double& s, double& c) {
   constexpr double two_over_pi = 0.6366197723675814;
   constexpr double pio2_1 = 1.5707963267341256;      // π/2, first 33 bits
   constexpr double pio2_2 = 6.077100506303966e-11;   // next 33 bits
   constexpr double pio2_3 = 2.0222662487959506e-21;  // the rest
-  constexpr double shifter = 6755399441055744.0;     // 1.5·2^52: adding it rounds to an integer
-  const double shifted = x * two_over_pi + shifter;
-  const double kf = shifted - shifter;
-  const double y = ((x - kf * pio2_1) - kf * pio2_2) - kf * pio2_3;
-  // The low bits of `shifted` hold k in two's complement: read them without a
-  // float-to-integer conversion, which would be undefined for NaN or huge x.
-  std::int64_t k;
-  std::memcpy(&k, &shifted, sizeof k);
+  constexpr double limit = 4503599627370496.0;       // 2^52: beyond, |x·2/π| is no angle
+  constexpr double two_26 = 67108864.0, two_m26 = 1.0 / 67108864.0;
+  const double v = x * two_over_pi;
+  const double av = v < 0.0 ? -v : v;
+  const bool in_range = av <= limit;  // false for NaN and ±∞ too
+  const double vc = in_range ? v : 0.0;
+  // k = kh·2^26 + kl: both conversions in range (|kh| ≤ 2^26, |kl| ≤ 2^25 + 1), and
+  // vc − kh·2^26 is exact (the two are within a factor of two, or kh = 0).
+  const std::int32_t kh = nearest_int32(vc * two_m26);
+  const double khf = static_cast<double>(kh) * two_26;
+  const std::int32_t kl = nearest_int32(vc - khf);
+  const double kf = khf + static_cast<double>(kl);
+  const double y0 = ((x - kf * pio2_1) - kf * pio2_2) - kf * pio2_3;
+  // Out of range: y = x − x, which is 0 for finite x and NaN for NaN or ±∞.
+  const double y = in_range ? y0 : x - x;
   double sy, cy;
   sin_cos_kernel(y, sy, cy);
-  // Quadrant k mod 4: sin x = (sy, cy, −sy, −cy)[k], cos x = (cy, −sy, −cy, sy)[k]. The
-  // signs are selects between constants, not branches.
-  const bool odd = (k & 1) != 0;
-  const double sin_sign = (k & 2) != 0 ? -1.0 : 1.0;
-  const double cos_sign = ((k + 1) & 2) != 0 ? -1.0 : 1.0;
+  // Quadrant k mod 4 = kl mod 4 (kh·2^26 is a multiple of 4): sin x = (sy, cy, −sy, −cy)[k],
+  // cos x = (cy, −sy, −cy, sy)[k]. The signs are selects between constants, not branches.
+  const auto k = static_cast<std::uint32_t>(kl);
+  const bool odd = (k & 1u) != 0;
+  const double sin_sign = (k & 2u) != 0 ? -1.0 : 1.0;
+  const double cos_sign = ((k + 1u) & 2u) != 0 ? -1.0 : 1.0;
   s = sin_sign * (odd ? cy : sy);
   c = cos_sign * (odd ? sy : cy);
 }

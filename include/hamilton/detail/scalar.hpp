@@ -7,6 +7,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <type_traits>
 
@@ -57,11 +59,74 @@ inline T pi() {
   }
 }
 
-/// True when x is neither infinite nor NaN (ADL for non-builtin scalars).
+/// The exponent field of an IEEE float or double, read from its bits: all ones for ±∞ and
+/// NaN. Reading the bits keeps the checks working under -ffast-math (-ffinite-math-only),
+/// where the compiler may assume that no value is NaN or infinite and folds isfinite(x),
+/// isnan(x) and x != x to constants.
+template <typename T>
+inline bool ieee_exponent_all_ones(const T& x) {
+  if constexpr (std::is_same_v<T, double>) {
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return (b & 0x7FF0000000000000ull) == 0x7FF0000000000000ull;
+  } else {
+    std::uint32_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return (b & 0x7F800000u) == 0x7F800000u;
+  }
+}
+
+/// True for float, double and x87 (64-bit mantissa) long double: the types whose NaN and
+/// infinities hamilton recognises from their bits.
+template <typename T>
+inline constexpr bool has_inspectable_bits =
+    std::is_same_v<T, float> || std::is_same_v<T, double> ||
+    (std::is_same_v<T, long double> && std::numeric_limits<long double>::digits == 64 &&
+     std::numeric_limits<long double>::max_exponent == 16384);
+
+/// The 15-bit exponent of an x87 long double (bytes 8 and 9 of its storage, little endian).
+inline unsigned x87_exponent(const long double& x) {
+  unsigned char bytes[sizeof(long double)];
+  std::memcpy(bytes, &x, sizeof x);
+  return (static_cast<unsigned>(bytes[9] & 0x7F) << 8) | bytes[8];
+}
+
+/// True when x is neither infinite nor NaN. For float, double and x87 long double from the
+/// bits, so that it holds under -ffast-math too; ADL isfinite for other scalars.
 template <typename T>
 inline bool is_finite(const T& x) {
-  using std::isfinite;
-  return static_cast<bool>(isfinite(x));
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+    return !ieee_exponent_all_ones(x);
+  } else if constexpr (has_inspectable_bits<T>) {
+    return x87_exponent(x) != 0x7FFF;
+  } else {
+    using std::isfinite;
+    return static_cast<bool>(isfinite(x));
+  }
+}
+
+/// True when x is NaN; from the bits for float, double and x87 long double (see is_finite).
+template <typename T>
+inline bool is_nan(const T& x) {
+  if constexpr (std::is_same_v<T, double>) {
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return (b & 0x7FFFFFFFFFFFFFFFull) > 0x7FF0000000000000ull;
+  } else if constexpr (std::is_same_v<T, float>) {
+    std::uint32_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return (b & 0x7FFFFFFFu) > 0x7F800000u;
+  } else if constexpr (has_inspectable_bits<T>) {
+    // x87: exponent all ones and a mantissa other than the infinity's 0x8000000000000000.
+    unsigned char bytes[sizeof(long double)];
+    std::memcpy(bytes, &x, sizeof x);
+    std::uint64_t mantissa;
+    std::memcpy(&mantissa, bytes, sizeof mantissa);
+    return x87_exponent(x) == 0x7FFF && mantissa != 0x8000000000000000ull;
+  } else {
+    using std::isnan;
+    return static_cast<bool>(isnan(x));
+  }
 }
 
 /// |x| through ADL.

@@ -1,0 +1,373 @@
+// Regression tests for the defects found by fuzzing and by the peers' test cases (issue 15),
+// each with the reproducer that found it. Built twice: as test_edge_cases, and with
+// -march=native as test_edge_cases_native (FMA contraction and the AVX kernels).
+#include <hamilton/hamilton.hpp>
+
+#include "support/euler_reference.hpp"
+#include "support/reference.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <vector>
+
+using hamilton::EulerSequence;
+using hamilton::Quaterniond;
+using hamilton::Quaternionf;
+using namespace hamilton_test;
+
+namespace {
+constexpr double eps = std::numeric_limits<double>::epsilon();
+constexpr float epsf = std::numeric_limits<float>::epsilon();
+
+template <typename T>
+bool same_bits(const hamilton::Quaternion<T>& a, const hamilton::Quaternion<T>& b) {
+  return std::memcmp(a.data(), b.data(), 4 * sizeof(T)) == 0;
+}
+
+template <typename T>
+hamilton::EulerAngles<T> extract(EulerSequence s, bool extrinsic, const hamilton::Quaternion<T>& q) {
+  return extrinsic ? hamilton::to_euler_extrinsic(s, q) : hamilton::to_euler(s, q);
+}
+
+// Every rotation with its middle angle exactly at a lock value, first and third angles on
+// a 5° grid, in all 12 sequences read intrinsically and extrinsically: the lock is reported
+// through the quaternion and through the matrix overload.
+template <typename T>
+void check_exact_lock_grid() {
+  using hamilton::degrees;
+  int cases = 0;
+  for (const EulerSequence s : all_sequences()) {
+    const T locks[2] = {proper(s) ? T(0) : degrees(T(-90)), proper(s) ? degrees(T(180)) : degrees(T(90))};
+    for (const T b : locks) {
+      for (int extrinsic = 0; extrinsic < 2; ++extrinsic) {
+        for (int a = -180; a <= 180; a += 5) {
+          for (int c = -180; c <= 180; c += 5) {
+            const hamilton::Quaternion<T> q =
+                extrinsic ? hamilton::from_euler_extrinsic(s, degrees(T(a)), b, degrees(T(c)))
+                          : hamilton::from_euler(s, degrees(T(a)), b, degrees(T(c)));
+            const hamilton::EulerAngles<T> r = extract(s, extrinsic != 0, q);
+            const hamilton::EulerAngles<T> rm =
+                extract(s, extrinsic != 0, hamilton::from_rotation_matrix(hamilton::to_rotation_matrix(q)));
+            if (!r.gimbal_lock || !rm.gimbal_lock) {
+              FAIL_CHECK(name(s) << (extrinsic ? " extrinsic" : " intrinsic") << " (" << a << ", " << b << ", " << c
+                                 << "): lock missed, lock_distance " << r.lock_distance << " (quaternion), "
+                                 << rm.lock_distance << " (matrix)");
+            }
+            ++cases;
+          }
+        }
+      }
+    }
+  }
+  CHECK(cases == 12 * 2 * 2 * 73 * 73);
+}
+}  // namespace
+
+TEST_CASE("issue 15.1: gimbal lock is reported at an exact lock", "[edge][euler]") {
+  using hamilton::degrees;
+  // The reproducer: XYZ (−180°, 90°, −90°) came back (−180°, 89.99999999999999°, −90°), no lock.
+  const hamilton::EulerAngles<double> r =
+      hamilton::to_euler(EulerSequence::XYZ, hamilton::from_euler(EulerSequence::XYZ, degrees(-180.0), degrees(90.0),
+                                                                  degrees(-90.0)));
+  CHECK(r.gimbal_lock);
+  CHECK(r[1] == degrees(90.0));  // the split rule puts the middle angle on the lock value
+  CHECK(r[2] == 0.0);
+  // scipy's degenerate case, which FMA contraction turned into (50°, 90°−, 40°).
+  const hamilton::EulerAngles<double> z =
+      hamilton::to_euler(EulerSequence::ZYX, hamilton::from_euler(EulerSequence::ZYX, degrees(45.0), degrees(90.0),
+                                                                  degrees(35.0)));
+  CHECK(z.gimbal_lock);
+  CHECK(z[1] == degrees(90.0));
+  CHECK(hamilton::is_same_rotation(hamilton::from_euler(EulerSequence::ZYX, z[0], z[1], z[2]),
+                                   hamilton::from_euler(EulerSequence::ZYX, degrees(45.0), degrees(90.0), degrees(35.0)),
+                                   8 * eps));
+  SECTION("5° grid, double") { check_exact_lock_grid<double>(); }
+  SECTION("5° grid, float") { check_exact_lock_grid<float>(); }
+}
+
+namespace {
+// Rotation matrices at ties between the four options and at half turns (w = 0), where the
+// paths of from_rotation_matrix could pick different options or signs.
+template <typename T>
+std::vector<Eigen::Matrix<T, 3, 3>> tie_matrices() {
+  std::vector<Eigen::Matrix<T, 3, 3>> out;
+  const auto half_turn = [](Vec3L axis) {
+    axis.normalize();
+    return (2 * axis * axis.transpose() - Mat3L::Identity()).eval();
+  };
+  // Exact half turns about coordinate axes and the identity: t_i tie exactly.
+  out.push_back(Eigen::Matrix<T, 3, 3>::Identity());
+  out.push_back(Eigen::Matrix<T, 3, 3>(Eigen::DiagonalMatrix<T, 3>(1, -1, -1)));
+  out.push_back(Eigen::Matrix<T, 3, 3>(Eigen::DiagonalMatrix<T, 3>(-1, 1, -1)));
+  out.push_back(Eigen::Matrix<T, 3, 3>(Eigen::DiagonalMatrix<T, 3>(-1, -1, 1)));
+  // The 120° permutation matrices (all four t_i equal) and their inverses.
+  Eigen::Matrix<T, 3, 3> p;
+  p << 0, 0, 1, 1, 0, 0, 0, 1, 0;
+  out.push_back(p);
+  out.push_back(p.transpose());
+  // Half turns about diagonal axes: two or three options tie.
+  for (const Vec3L& a : {Vec3L(1, 1, 0), Vec3L(1, -1, 0), Vec3L(0, 1, -1), Vec3L(1, 0, 1), Vec3L(1, 1, 1),
+                         Vec3L(1, -1, 1), Vec3L(-1, 1, 1), Vec3L(1, 1, -1), Vec3L(2, 2, 1), Vec3L(1, 2, 2)}) {
+    out.push_back(half_turn(a).template cast<T>());
+  }
+  // Quarter turns about the axes and rotations with two equal components.
+  std::mt19937_64 g(1501);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int n = 0; n < 200; ++n) {
+    QuatL q(u(g), u(g), u(g), u(g));
+    const int i = n % 4, j = (n / 4 + 1 + i) % 4;
+    q[j] = (n % 3 == 0 ? -1 : 1) * q[i];
+    if (n % 5 == 0) q[0] = 0;  // a half turn as well
+    out.push_back(reference_matrix(q.normalized()).template cast<T>());
+  }
+  return out;
+}
+
+template <typename T>
+void check_one_answer() {
+  const std::vector<Eigen::Matrix<T, 3, 3>> ms = tie_matrices<T>();
+  for (const Eigen::Matrix<T, 3, 3>& R : ms) {
+    INFO("R =\n" << R);
+    // Plain code, whatever the target: the selects of quaternion_from_entries.
+    hamilton::Quaternion<T> plain;
+    hamilton::detail::quaternion_from_entries<T>(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1),
+                                                 R(2, 2), plain.w(), plain.x(), plain.y(), plain.z());
+    const hamilton::Quaternion<T> q = hamilton::from_rotation_matrix(R);  // the kernel where there is one
+    REQUIRE(same_bits(q, plain));
+    REQUIRE(q.w() >= T(0));
+    const Eigen::Matrix<T, 3, 3, Eigen::RowMajor> row_major = R;
+    REQUIRE(same_bits(hamilton::from_rotation_matrix(row_major), plain));  // the plain path
+    // The batch form: blocks, head and tail, at every offset against the cache line.
+    for (std::size_t offset = 0; offset < 8; ++offset) {
+      const std::size_t n = 40;
+      const std::vector<Eigen::Matrix<T, 3, 3>> in(n, R);
+      std::vector<hamilton::Quaternion<T>> out(n + offset);
+      hamilton::batch::from_rotation_matrix(in.data(), out.data() + offset, n);
+      for (std::size_t i = 0; i < n; ++i) REQUIRE(same_bits(out[offset + i], plain));
+    }
+  }
+}
+}  // namespace
+
+TEST_CASE("issue 15.2: equal matrices give bit-identical quaternions on every path", "[edge][rotation_matrix]") {
+  SECTION("double") { check_one_answer<double>(); }
+  SECTION("float") { check_one_answer<float>(); }
+  // The stated tie rule: the first of w, x, y, z among the largest t_i.
+  Eigen::Matrix3d p;
+  p << 0, 0, 1, 1, 0, 0, 0, 1, 0;  // t0 = … = t3 = 0: option w, q = (½; ½, ½, ½)
+  CHECK(hamilton::from_rotation_matrix(p) == Quaterniond(0.5, 0.5, 0.5, 0.5));
+  // Half turn about (1, 1, 0)/√2: t1 = t2 tie, option x wins, x > 0, w = +0.
+  const Quaterniond h = hamilton::from_rotation_matrix(Eigen::Matrix3d((Eigen::Matrix3d() << 0, 1, 0, 1, 0, 0, 0, 0, -1).finished()));
+  CHECK(h.x() > 0);
+  CHECK(h.y() == Approx(h.x()).epsilon(2 * eps));
+  CHECK(!std::signbit(h.w()));
+}
+
+TEST_CASE("issue 15.3: checked_from_rotation_matrix returns a unit quaternion", "[edge][rotation_matrix]") {
+  // A rotation off orthonormal by just under the default tolerance √eps.
+  std::mt19937_64 g(1503);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double tol = hamilton::default_orthonormality_tolerance<double>();
+  double worst = 0;
+  for (int n = 0; n < 2000; ++n) {
+    const Eigen::Matrix3d R = reference_matrix(haar_quaternion(g)).cast<double>();
+    Eigen::Matrix3d E;
+    for (int i = 0; i < 9; ++i) E.data()[i] = u(g);
+    Eigen::Matrix3d M = R + E * (0.45 * tol);
+    if (!(hamilton::orthonormality_error(M) <= tol)) M = R + E * (0.2 * tol);
+    REQUIRE(hamilton::orthonormality_error(M) <= tol);
+    const Quaterniond q = hamilton::checked_from_rotation_matrix(M);
+    worst = std::max(worst, std::abs(q.squared_norm() - 1));
+    REQUIRE(q.w() >= 0);
+    (void)hamilton::rotate(q, Eigen::Vector3d(1, 2, 3));  // asserts |q|² − 1 ≤ √eps in Debug
+  }
+  INFO("worst | |q|^2 - 1 | = " << worst / eps << " eps");
+  CHECK(worst <= 4 * eps);
+}
+
+TEST_CASE("issue 15.4: nearest_rotation is scale invariant", "[edge][rotation_matrix]") {
+  std::mt19937_64 g(1504);
+  std::normal_distribution<double> noise(0, 0.05);
+  for (int n = 0; n < 200; ++n) {
+    Eigen::Matrix3d M = reference_matrix(haar_quaternion(g)).cast<double>();
+    for (int i = 0; i < 9; ++i) M.data()[i] += noise(g);
+    const Quaterniond q1 = hamilton::nearest_rotation(M);
+    for (const double c : {1e-320, 1e-310, 1.1e-162, 1e-100, 1e100, 6.7e153, 1e200, 1e300, 1e308}) {
+      INFO("scale " << c);
+      const Eigen::Matrix3d Mc = M * c;
+      const Quaterniond qc = hamilton::nearest_rotation(Mc);
+      // Power-of-two multiples give the same bits; others the same rotation to rounding of M·c.
+      // Denormal scalings keep only a few digits of M.
+      const double tol = c < 1e-300 ? 1e-3 : 1e-13;
+      REQUIRE(hamilton::angular_distance(qc, q1) <= tol);
+    }
+    REQUIRE(hamilton::nearest_rotation(Eigen::Matrix3d(M * 0x1p-1000)) == q1);
+    REQUIRE(hamilton::nearest_rotation(Eigen::Matrix3d(M * 0x1p+1000)) == q1);
+  }
+  CHECK(hamilton::nearest_rotation(Eigen::Matrix3d::Zero()) == Quaterniond::identity());
+}
+
+TEST_CASE("issue 15.5: slerp of (nearly) equal ends stays unit", "[edge][slerp]") {
+  std::mt19937_64 g(1505);
+  std::uniform_real_distribution<double> u(-1, 1);
+  float worst_f = 0;
+  double worst_d = 0;
+  for (int n = 0; n < 20000; ++n) {
+    const QuatL r = haar_quaternion(g);
+    // Rounded to float and double: off unit by up to a few eps, as stored data is.
+    const Quaternionf af = to<float>(r);
+    const Quaterniond ad = to<double>(r);
+    // Equal ends, and ends one rounding apart.
+    const Quaternionf bf = n % 2 == 0 ? af : Quaternionf(af.w(), std::nextafter(af.x(), 2.0f), af.y(), af.z());
+    const Quaterniond bd = n % 2 == 0 ? ad : Quaterniond(ad.w(), std::nextafter(ad.x(), 2.0), ad.y(), ad.z());
+    for (const double t : {0.5, 2.0, 65.0, -65.0, 1e3, 1e6}) {
+      const Quaternionf qf = hamilton::slerp(af, bf, static_cast<float>(t));
+      const Quaterniond qd = hamilton::slerp(ad, bd, t);
+      // Unit to rounding of the ends' own norms (the result starts at a, |a| ≠ 1 by rounding).
+      worst_f = std::max(worst_f, std::abs(qf.norm() - af.norm()));
+      worst_d = std::max(worst_d, std::abs(qd.norm() - ad.norm()));
+      REQUIRE(hamilton::angular_distance(qd, ad) <= 1e-9);
+    }
+  }
+  INFO("worst drift of |q| from |a|: float " << worst_f / epsf << " eps, double " << worst_d / eps << " eps");
+  CHECK(worst_f <= 2 * epsf);  // was 42 eps at t = 65
+  CHECK(worst_d <= 2 * eps);
+  // The reproducer on a trajectory: a stationary float segment extrapolated for 100 s.
+  const Quaternionf a = to<float>(QuatL(0.3L, -0.5L, 0.7L, 0.1L).normalized());
+  const hamilton::AttitudeTrajectory<float> traj({0.0f, 0.005f}, {a, a}, hamilton::Extrapolation::constant_velocity);
+  for (const float t : {1.0f, 100.0f, -100.0f}) {
+    INFO("t = " << t);
+    CHECK(std::abs(traj.at(t).norm() - 1) <= 2 * epsf);  // was 1.2e-3 after 100 s
+  }
+}
+
+TEST_CASE("issue 15.6: slerp and sin/cos for unbounded arguments", "[edge][slerp][fast_trig]") {
+  const Quaterniond a = to<double>(QuatL(0.9L, 0.1L, -0.3L, 0.2L).normalized());
+  const Quaterniond b = to<double>(QuatL(0.8L, 0.3L, -0.2L, 0.4L).normalized());
+  // t = 1e18 returned |q| = 1.7e12.
+  for (const double t : {1e7, 1e10, 1e14, 1e16, 1e18, 1e300, -1e18, std::numeric_limits<double>::max()}) {
+    INFO("t = " << t);
+    const Quaterniond q = hamilton::slerp(a, b, t);
+    REQUIRE(std::abs(q.norm() - 1) <= 2 * eps);
+    if (std::abs(t) <= std::numeric_limits<float>::max()) {
+      REQUIRE(std::abs(hamilton::slerp(a.cast<float>(), b.cast<float>(), static_cast<float>(t)).norm() - 1) <= 2 * epsf);
+    }
+  }
+  // Backward stability where k·π/2 is no longer exact (|tθ| beyond 2^20·π/2, e.g. tθ ≈ 2.5e14,
+  // which was 1e-2 off): the result is the exact SLERP at a t' within 4 ulp of t. The phase
+  // of the result on the circle, from long double, against t·θ reduced in long double.
+  const hamilton::detail::GreatCircle<double> arc(a, b);
+  const QuatL a_l = a.cast<LD>(), e_l = arc.perp.cast<LD>() / arc.perp.cast<LD>().norm();
+  const LD theta_l = std::atan2(arc.perp.cast<LD>().norm(), hamilton::dot(a.cast<LD>(), arc.end.cast<LD>()));
+  std::mt19937_64 g(1506);
+  std::uniform_real_distribution<double> expo(6, 15.5);
+  for (int n = 0; n < 20000; ++n) {
+    const double t = std::pow(10.0, expo(g)) / arc.theta;  // tθ from 1e6 to 3e15
+    const Quaterniond q = hamilton::slerp(a, b, t);
+    const LD phase = std::atan2(hamilton::dot(q.cast<LD>(), QuatL(e_l)), hamilton::dot(q.cast<LD>(), a_l));
+    const LD exact = std::remainder(static_cast<LD>(t) * theta_l, 2 * pi_ld());
+    const LD diff = std::abs(std::remainder(phase - exact, 2 * pi_ld()));
+    INFO("t = " << t << ", t theta = " << t * arc.theta << ", phase error " << static_cast<double>(diff));
+    REQUIRE(diff <= 4 * eps * std::abs(static_cast<LD>(t) * theta_l));
+  }
+  // NaN with every payload, and ±∞: NaN out, no signed overflow on the bits (UBSan).
+  for (const std::uint64_t bits : {0x7FFFFFFFFFFFFFFFull, 0xFFFFFFFFFFFFFFFFull, 0x7FF8000000000000ull,
+                                   0x7FF0000000000001ull, 0x7FF0000000000000ull, 0xFFF0000000000000ull}) {
+    double x;
+    std::memcpy(&x, &bits, sizeof x);
+    double s = 0, c = 0;
+    hamilton::detail::fast_sin_cos(x, s, c);
+    CHECK(std::isnan(s));
+    CHECK(std::isnan(c));
+  }
+}
+
+TEST_CASE("issue 15.7: trajectories reject times that would give NaN", "[edge][trajectory]") {
+  const Quaterniond q = Quaterniond::identity();
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  // Closer than 1/DBL_MAX: 1/(t1 − t0) = ∞, and at(t0) was NaN.
+  CHECK_THROWS_AS(hamilton::AttitudeTrajectory<double>({0.0, tiny}, {q, q}), std::invalid_argument);
+  CHECK_NOTHROW(hamilton::AttitudeTrajectory<double>({1.0, 1.0 + 2 * eps, 1.0 + 4 * eps}, {q, q, q}));  // 1/Δt finite
+  // A span over DBL_MAX.
+  const double big = std::numeric_limits<double>::max();
+  CHECK_THROWS_WITH(hamilton::AttitudeTrajectory<double>({-big, big}, {q, q}), Catch::Contains("apart"));
+  // Constant-velocity extrapolation to ±∞, or so far that (t − t0)/Δt overflows.
+  const Quaterniond r = hamilton::from_axis_angle(Eigen::Vector3d::UnitZ(), 0.1);
+  const hamilton::AttitudeTrajectory<double> cv({0.0, 1e-300}, {q, r}, hamilton::Extrapolation::constant_velocity);
+  const double inf = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_AS(cv.at(inf), std::out_of_range);
+  CHECK_THROWS_AS(cv.at(-inf), std::out_of_range);
+  CHECK_THROWS_AS(cv.at(1e10), std::out_of_range);  // τ = 1e310
+  std::vector<Quaterniond> out(2);
+  const std::vector<double> ts = {0.0, inf};
+  CHECK_THROWS_AS(cv.sample(ts.data(), 2, out.data()), std::out_of_range);
+  // Clamping holds the ends out to ±∞.
+  const hamilton::AttitudeTrajectory<double> clamp({0.0, 1.0}, {q, r}, hamilton::Extrapolation::clamp);
+  CHECK(clamp.at(inf) == r);
+  CHECK(clamp.at(-inf) == q);
+  CHECK_THROWS_AS(clamp.at(std::nan("")), std::invalid_argument);
+}
+
+TEST_CASE("issue 15.8: checked_inverse scales before dividing", "[edge][quaternion]") {
+  const Quaterniond unit = to<double>(QuatL(0.5L, -0.1L, 0.7L, 0.3L).normalized());
+  for (const double s : {2.2e-162, 1e-200, 1e-300, 1e-305, 1.3e154, 1e200, 1e300}) {
+    INFO("|q| = " << s);
+    const Quaterniond q = unit * s;
+    const Quaterniond p = q * q.checked_inverse();  // 0.9796 at |q| = 2.2e-162
+    REQUIRE(std::abs(p.w() - 1) <= 4 * eps);
+    REQUIRE(std::abs(p.x()) + std::abs(p.y()) + std::abs(p.z()) <= 8 * eps);
+  }
+  // 1/|q| overflows: rejected, not infinite.
+  CHECK_THROWS_AS((unit * 1e-320).checked_inverse(), std::domain_error);
+  CHECK_THROWS_AS(Quaterniond(0, 0, 0, 0).checked_inverse(), std::domain_error);
+  CHECK_THROWS_AS(Quaterniond(1, std::nan(""), 0, 0).checked_inverse(), std::domain_error);
+}
+
+TEST_CASE("issue 15.9: to_euler on quaternions far from unit", "[edge][euler]") {
+  std::mt19937_64 g(1509);
+  for (int n = 0; n < 200; ++n) {
+    const Quaterniond q = to<double>(haar_quaternion(g));
+    const Quaternionf qf = q.cast<float>();
+    for (const EulerSequence s : all_sequences()) {
+      const hamilton::EulerAngles<double> r = hamilton::to_euler(s, q);
+      for (const double c : {1e-320, 1e-300, 1e-80, 2e77, 2e155, 1e300}) {
+        INFO(name(s) << ", scale " << c);
+        const hamilton::EulerAngles<double> rc = hamilton::to_euler(s, Quaterniond(q * c));
+        // Denormal scalings keep only a few digits of q.
+        const double tol = c < 1e-300 ? 1e-2 : 8 * eps;
+        for (std::size_t i = 0; i < 3; ++i) REQUIRE(std::abs(std::remainder(rc[i] - r[i], 2 * M_PI)) <= tol);
+      }
+      const hamilton::EulerAngles<float> rf = hamilton::to_euler(s, qf);
+      for (const float c : {1e-30f, 6e-11f, 9e9f, 1e30f}) {
+        INFO(name(s) << ", float scale " << c);
+        const hamilton::EulerAngles<float> rc = hamilton::to_euler(s, Quaternionf(qf * c));
+        for (std::size_t i = 0; i < 3; ++i) {
+          REQUIRE(std::abs(std::remainder(rc[i] - rf[i], 2 * static_cast<float>(M_PI))) <= 8 * epsf);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("issue 15.10: batch::slerp with one pair gives the scalar slerp's results", "[edge][batch]") {
+  std::mt19937_64 g(1510);
+  std::uniform_real_distribution<double> u(-0.5, 1.5);
+  for (int n = 0; n < 200; ++n) {
+    const Quaternionf a = to<float>(haar_quaternion(g)), b = to<float>(haar_quaternion(g));
+    std::vector<float> t(37);
+    for (float& x : t) x = static_cast<float>(u(g));
+    t[3] = 1;
+    t[4] = 0;
+    std::vector<Quaternionf> out(t.size());
+    hamilton::batch::slerp(a, b, t.data(), out.data(), t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      // Both in double and rounded once; the vectorised loop may contract differently.
+      REQUIRE(hamilton::is_approx(out[i], hamilton::slerp(a, b, t[i]), epsf / 2));
+    }
+  }
+}
