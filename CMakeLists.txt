@@ -25,6 +25,8 @@ endif()
 option(HAMILTON_BUILD_TESTS "Build hamilton's tests" ${PROJECT_IS_TOP_LEVEL})
 option(HAMILTON_BUILD_EXAMPLES "Build hamilton's examples" ${PROJECT_IS_TOP_LEVEL})
 option(HAMILTON_BUILD_BENCHMARKS "Build hamilton's benchmarks (needs Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
+option(HAMILTON_BUILD_FUZZERS "Build the libFuzzer harnesses of tests/fuzz (needs Clang)" OFF)
+option(HAMILTON_TEST_FAST_MATH "Build and run the test suite a second time with -ffast-math" ${PROJECT_IS_TOP_LEVEL})
 option(HAMILTON_WARNINGS_AS_ERRORS "Treat warnings as errors in hamilton's own targets" OFF)
 option(HAMILTON_INSTALL "Generate hamilton's install rules" ${PROJECT_IS_TOP_LEVEL})
 

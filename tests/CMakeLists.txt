@@ -26,6 +26,22 @@ foreach(src IN LISTS HAMILTON_TEST_SOURCES)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endforeach()
 
+# The whole suite again built with -ffast-math (compiled and linked with it, so the start-up
+# code sets flush-to-zero as in a user's fast-math program). The tests hold under it with
+# the tolerances tests/support/build_flags.hpp names (docs/input_policy.md, "-ffast-math").
+if(HAMILTON_TEST_FAST_MATH AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  foreach(src IN LISTS HAMILTON_TEST_SOURCES)
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name}_fast_math ${src})
+    target_include_directories(${name}_fast_math PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${name}_fast_math PRIVATE hamilton::hamilton Catch2::Catch2WithMain Boost::headers)
+    target_compile_options(${name}_fast_math PRIVATE -ffast-math)
+    target_link_options(${name}_fast_math PRIVATE -ffast-math)
+    hamilton_set_warnings(${name}_fast_math)
+    catch_discover_tests(${name}_fast_math TEST_PREFIX "${name}_fast_math: ")
+  endforeach()
+endif()
+
 # The batch tests again, with every output large enough for non-temporal stores.
 add_executable(test_batch_streaming test_batch.cpp)
 target_include_directories(test_batch_streaming PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -98,6 +114,7 @@ target_link_libraries(hamilton_header_check PRIVATE hamilton::hamilton)
 hamilton_set_warnings(hamilton_header_check)
 
 add_subdirectory(packaging)
+add_subdirectory(fuzz)
 
 # Preconditions checked by assert: each case must stop with its assert's message, so the
 # program is built with asserts on in every build type.

@@ -6,6 +6,7 @@
 // -march=native, for the AVX-512 kernels where the machine has them.
 #include <hamilton/batch.hpp>
 
+#include "support/build_flags.hpp"
 #include "support/reference.hpp"
 
 #include <catch2/catch.hpp>
@@ -43,7 +44,9 @@ struct Data {
 // before the output's first cache line, the blocks, the tail) all run, aligned or not.
 template <typename T>
 void check_batches(const Data<T>& d, std::size_t n, std::size_t in_offset, std::size_t out_offset) {
-  const T tol = std::numeric_limits<T>::epsilon();
+  // -ffast-math lets the compiler sum the products of a component in any order, and in
+  // another order in the vectorised loop than in the scalar function.
+  const T tol = std::numeric_limits<T>::epsilon() * T(fast_math ? 4 : 1);
   REQUIRE(d.a.size() >= n + in_offset);
   const hamilton::Quaternion<T>* a = d.a.data() + in_offset;
   const hamilton::Quaternion<T>* b = d.b.data() + in_offset;

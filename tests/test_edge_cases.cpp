@@ -4,6 +4,7 @@
 #include <hamilton/hamilton.hpp>
 
 #include "support/euler_reference.hpp"
+#include "support/build_flags.hpp"
 #include "support/reference.hpp"
 
 #include <catch2/catch.hpp>
@@ -24,10 +25,14 @@ namespace {
 constexpr double eps = std::numeric_limits<double>::epsilon();
 constexpr float epsf = std::numeric_limits<float>::epsilon();
 
+/// Bit-identical; under -ffast-math, which may round the t_i in another order on each
+/// path (and so break a tie the other way), the same sign and within 4 eps.
 template <typename T>
 bool same_bits(const hamilton::Quaternion<T>& a, const hamilton::Quaternion<T>& b) {
+  if (fast_math) return hamilton::is_approx(a, b, 4 * std::numeric_limits<T>::epsilon()) && hamilton::dot(a, b) > T(0);
   return std::memcmp(a.data(), b.data(), 4 * sizeof(T)) == 0;
 }
+
 
 template <typename T>
 hamilton::EulerAngles<T> extract(EulerSequence s, bool extrinsic, const hamilton::Quaternion<T>& q) {
@@ -199,6 +204,7 @@ TEST_CASE("issue 15.4: nearest_rotation is scale invariant", "[edge][rotation_ma
     const Quaterniond q1 = hamilton::nearest_rotation(M);
     for (const double c : {1e-320, 1e-310, 1.1e-162, 1e-100, 1e100, 6.7e153, 1e200, 1e300, 1e308}) {
       INFO("scale " << c);
+      if (c < 1e-300 && !denormals_work()) continue;
       const Eigen::Matrix3d Mc = M * c;
       const Quaterniond qc = hamilton::nearest_rotation(Mc);
       // Power-of-two multiples give the same bits; others the same rotation to rounding of M·c.
@@ -282,8 +288,8 @@ TEST_CASE("issue 15.6: slerp and sin/cos for unbounded arguments", "[edge][slerp
     std::memcpy(&x, &bits, sizeof x);
     double s = 0, c = 0;
     hamilton::detail::fast_sin_cos(x, s, c);
-    CHECK(std::isnan(s));
-    CHECK(std::isnan(c));
+    CHECK(hamilton::detail::is_nan(s));  // from the bits: holds under -ffast-math too
+    CHECK(hamilton::detail::is_nan(c));
   }
 }
 
@@ -322,7 +328,7 @@ TEST_CASE("issue 15.8: checked_inverse scales before dividing", "[edge][quaterni
     REQUIRE(std::abs(p.w() - 1) <= 4 * eps);
     REQUIRE(std::abs(p.x()) + std::abs(p.y()) + std::abs(p.z()) <= 8 * eps);
   }
-  // 1/|q| overflows: rejected, not infinite.
+  // 1/|q| overflows: rejected, not infinite (under -ffast-math the denormal reads as 0).
   CHECK_THROWS_AS((unit * 1e-320).checked_inverse(), std::domain_error);
   CHECK_THROWS_AS(Quaterniond(0, 0, 0, 0).checked_inverse(), std::domain_error);
   CHECK_THROWS_AS(Quaterniond(1, std::nan(""), 0, 0).checked_inverse(), std::domain_error);
@@ -337,6 +343,7 @@ TEST_CASE("issue 15.9: to_euler on quaternions far from unit", "[edge][euler]") 
       const hamilton::EulerAngles<double> r = hamilton::to_euler(s, q);
       for (const double c : {1e-320, 1e-300, 1e-80, 2e77, 2e155, 1e300}) {
         INFO(name(s) << ", scale " << c);
+        if (c < 1e-300 && !denormals_work()) continue;
         const hamilton::EulerAngles<double> rc = hamilton::to_euler(s, Quaterniond(q * c));
         // Denormal scalings keep only a few digits of q.
         const double tol = c < 1e-300 ? 1e-2 : 8 * eps;

@@ -2,6 +2,8 @@
 // trajectory use for float and double.
 #include <hamilton/detail/fast_trig.hpp>
 
+#include "support/build_flags.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -13,26 +15,36 @@ constexpr long double eps = std::numeric_limits<double>::epsilon();
 }
 
 TEST_CASE("fast sin and cos: absolute error <= 1 eps up to |x| = 1e5, exact at 0", "[fast_trig]") {
+  // Under -ffast-math the compiler may merge the three Cody–Waite steps into one product
+  // with π/2 rounded to double: then the error grows as |x|·2^-52 (backward stable, as for
+  // |x| > 2^20·π/2 in every build), and is within 1 eps for |x| ≤ π.
   std::mt19937_64 g(81);
   std::uniform_real_distribution<double> u(-1, 1);
-  long double worst = 0;
+  long double worst = 0, worst_excess = 0;
   for (int n = 0; n < 1000000; ++n) {
     const double scale = n % 3 == 0 ? 1.5707963267948966 : (n % 3 == 1 ? 10.0 : 1e5);
     const double x = n % 7 == 0 ? std::ldexp(u(g), -(n % 80)) : scale * u(g);
     double s, c;
     hamilton::detail::fast_sin_cos(x, s, c);
-    worst = std::max({worst, std::abs(s - std::sin(static_cast<long double>(x))),
-                      std::abs(c - std::cos(static_cast<long double>(x)))});
+    const long double err = std::max(std::abs(s - std::sin(static_cast<long double>(x))),
+                                     std::abs(c - std::cos(static_cast<long double>(x))));
+    if (std::abs(x) <= 3.14) worst = std::max(worst, err);
+    worst_excess = std::max(worst_excess, err - (hamilton_test::fast_math ? std::abs(x) * eps : 0));
   }
-  INFO("worst absolute error " << static_cast<double>(worst / eps) << " eps");
+  INFO("worst absolute error " << static_cast<double>(worst / eps) << " eps for |x| <= 3.14, "
+                               << static_cast<double>(worst_excess / eps) << " eps above the bound elsewhere");
   CHECK(worst <= eps);
+  CHECK(worst_excess <= eps);
   double s, c;
   hamilton::detail::fast_sin_cos(0.0, s, c);
   CHECK(s == 0.0);
   CHECK(c == 1.0);
-  hamilton::detail::fast_sin_cos(std::nan(""), s, c);
-  CHECK(std::isnan(s));
-  CHECK(std::isnan(c));
+  // A NaN the compiler cannot see (under -ffinite-math-only a NaN constant is undefined
+  // behaviour by the flag's own rules; NaN from data is what the check is for).
+  volatile double opaque_nan = std::nan("");
+  hamilton::detail::fast_sin_cos(opaque_nan, s, c);
+  CHECK(hamilton::detail::is_nan(s));  // from the bits: holds under -ffast-math too
+  CHECK(hamilton::detail::is_nan(c));
 }
 
 TEST_CASE("fast first-quadrant atan2: absolute error <= 1.1 eps", "[fast_trig]") {

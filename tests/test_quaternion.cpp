@@ -1,6 +1,7 @@
 // Tests of hamilton/quaternion.hpp: the seed's algebra, statement by statement.
 #include <hamilton/quaternion.hpp>
 
+#include "support/build_flags.hpp"
 #include "support/reference.hpp"
 
 #include <Eigen/Geometry>
@@ -205,7 +206,7 @@ TEST_CASE("arithmetic operators and compound assignment", "[quaternion]") {
   CHECK(a.conjugate() == Quaterniond(1, -2, -3, -4));
   CHECK(a.squared_norm() == 30.0);
   CHECK(Quaterniond(1, 2, 2, 4).norm() == 5.0);
-  CHECK(Quaterniond(0, 0, 3, 4).normalized() == Quaterniond(0, 0, 0.6, 0.8));
+  CHECK(equal_or_within_ulps4(Quaterniond(0, 0, 3, 4).normalized(), Quaterniond(0, 0, 0.6, 0.8)));  // 1 ulp: -ffast-math
 }
 
 TEST_CASE("constexpr: everything without a square root", "[quaternion]") {
@@ -240,12 +241,14 @@ TEST_CASE("bad input: the zero quaternion has no inverse and no direction", "[qu
   CHECK_THROWS_AS(Quaterniond(nan, 0, 0, 0).checked_normalized(), std::domain_error);
   CHECK_THROWS_AS(Quaterniond(inf, 1, 0, 0).checked_inverse(), std::domain_error);
   CHECK_NOTHROW(Quaterniond(1, 0, 0, 0).checked_inverse());
-  CHECK(Quaterniond(3, 0, 4, 0).checked_normalized() == Quaterniond(0.6, 0, 0.8, 0));
+  CHECK(equal_or_within_ulps4(Quaterniond(3, 0, 4, 0).checked_normalized(), Quaterniond(0.6, 0, 0.8, 0)));
   // A quaternion whose squared norm underflows still has a direction.
   const Quaterniond tiny = Quaterniond(1e-200, 0, 0, -1e-200).checked_normalized();
   CHECK(hamilton::is_approx(tiny, Quaterniond(std::sqrt(0.5), 0, 0, -std::sqrt(0.5)), 2 * eps));
   const double denormal = std::numeric_limits<double>::denorm_min();
-  CHECK(Quaterniond(0, denormal, 0, 0).checked_normalized() == Quaterniond(0, 1, 0, 0));
+  if (denormals_work()) {  // -ffast-math reads denormals as 0 (then: std::domain_error)
+    CHECK(Quaterniond(0, denormal, 0, 0).checked_normalized() == Quaterniond(0, 1, 0, 0));
+  }
   // ... but no inverse that double can hold.
   CHECK_THROWS_AS(Quaterniond(0, denormal, 0, 0).checked_inverse(), std::domain_error);
 }

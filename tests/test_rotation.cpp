@@ -5,6 +5,7 @@
 #include <hamilton/rotation_matrix.hpp>
 
 #include "support/accuracy.hpp"
+#include "support/build_flags.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -143,7 +144,8 @@ TEST_CASE("properties: norm, angle and triple product preserved, the axis fixed"
     const Vector3d u = c.axis.cast<double>();
     REQUIRE((hamilton::rotate(q, u) - u).cwiseAbs().maxCoeff() <= 8 * eps);
     // q and −q rotate alike.
-    REQUIRE((hamilton::rotate(-q, a) - ra).cwiseAbs().maxCoeff() == 0);
+    // (Exactly under IEEE arithmetic; -ffast-math may round the two differently.)
+    REQUIRE((hamilton::rotate(-q, a) - ra).cwiseAbs().maxCoeff() <= (fast_math ? 4 * eps * a.norm() : 0.0));
   }
 }
 

@@ -5,6 +5,7 @@
 #include <hamilton/rotation_matrix.hpp>
 
 #include "support/accuracy.hpp"
+#include "support/build_flags.hpp"
 
 #include <Eigen/SVD>
 #include <catch2/catch.hpp>
@@ -90,7 +91,9 @@ TEST_CASE("round trips q -> R -> q and R -> q -> R", "[rotation_matrix]") {
   CHECK(qrq.norm <= 2);
   CHECK(rqr <= 3);
   CHECK(qrq_f.coefficients <= 2);
-  CHECK(rqr_f <= 3);
+  // Built -ffast-math, Clang's reassociation and contraction reach 3.09 eps here
+  // (docs/input_policy.md, "-ffast-math").
+  CHECK(rqr_f <= (fast_math ? 3.5 : 3));
 }
 
 TEST_CASE("from_rotation_matrix: option chosen by the largest of the four traces, sign w >= 0",

@@ -54,8 +54,12 @@ AxisAngle<T> to_axis_angle(const Quaternion<T>& q) {
   const T s = v.norm();
   AxisAngle<T> out;
   out.angle = T(T(2) * detail::arc_tangent2(s, p.w()));
-  if (s > T(0)) {
-    out.axis = v / s;
+  // The axis from v scaled by its largest component first: unit to rounding even where
+  // |v|² underflows (angles below 1e-154 rad in double).
+  const T m = v.cwiseAbs().maxCoeff();
+  if (m > T(0)) {
+    const Eigen::Matrix<T, 3, 1> vs = v / m;
+    out.axis = vs / vs.norm();
   } else {
     out.axis = Eigen::Matrix<T, 3, 1>::UnitX();
   }

@@ -87,9 +87,10 @@ namespace detail {
 ///    (t3 = (−r00 − r11) + r22), compared without the + 1;
 ///  - ties: the first of w, x, y, z among the largest t_i;
 ///  - q_k = √(1 + t_k) / 2, the others (sum or difference) · 1/(2√(1 + t_k));
-///  - the sign rule tests the raw sum or difference that gives w (not w after the scaling,
-///    which could round a tiny negative value to −0), so at a half turn (w = ±0) the
-///    pivot component is positive.
+///  - the sign rule: the first non-zero of w, x, y, z is positive (w > 0, or at a half turn,
+///    w = ±0, the first non-zero of x, y, z). It does not depend on the option taken, so
+///    even a build that rounds the t_i differently (-ffast-math may reorder their sums)
+///    and breaks a tie the other way gives the same sign.
 /// No multiply is followed by an add, so FMA contraction cannot change the results either.
 template <typename T>
 HAMILTON_ALWAYS_INLINE void quaternion_from_entries(const T& r00, const T& r01, const T& r02, const T& r10,
@@ -116,12 +117,13 @@ HAMILTON_ALWAYS_INLINE void quaternion_from_entries(const T& r00, const T& r01, 
   const T wx4 = T(r21 - r12), wy4 = T(r02 - r20), wz4 = T(r10 - r01);
   const T xy4 = T(r01 + r10), xz4 = T(r02 + r20), yz4 = T(r12 + r21);
 
-  const T raw_w = k == 1 ? wx4 : k == 2 ? wy4 : wz4;  // 4 w q_k, for k ≠ 0
-  const T w0 = k == 0 ? qk : T(f * raw_w);
+  const T w0 = k == 0 ? qk : T(f * (k == 1 ? wx4 : k == 2 ? wy4 : wz4));
   const T x0 = k == 1 ? qk : T(f * (k == 0 ? wx4 : k == 2 ? xy4 : xz4));
   const T y0 = k == 2 ? qk : T(f * (k == 0 ? wy4 : k == 1 ? xy4 : yz4));
   const T z0 = k == 3 ? qk : T(f * (k == 0 ? wz4 : k == 1 ? xz4 : yz4));
-  const T sign = (k != 0 && raw_w < T(0)) ? T(-1) : T(1);  // the sign rule: w ≥ 0
+  // The sign rule: the first non-zero component positive (w ≥ 0; at w = ±0, x, then y).
+  const T lead = w0 != T(0) ? w0 : x0 != T(0) ? x0 : y0 != T(0) ? y0 : z0;
+  const T sign = lead < T(0) ? T(-1) : T(1);
   w = T(sign * w0);
   x = T(sign * x0);
   y = T(sign * y0);
@@ -139,9 +141,9 @@ HAMILTON_ALWAYS_INLINE void quaternion_from_entries(const T& r00, const T& r01, 
 /// mispredict on rotations in no particular order; batch::from_rotation_matrix's
 /// vectorised loop has no branches).
 ///
-/// Sign rule: the result has w ≥ 0. (At an exact half turn, w = 0, the chosen
-/// option's component is positive.) Ties between options go to the first of w, x, y, z
-/// among the largest t_i. Every path (plain code, AVX2 and AVX-512 kernels,
+/// Sign rule: the first non-zero of w, x, y, z is positive, so w ≥ 0, and at a half turn
+/// (w = 0) x ≥ 0, and so on. Ties between options go to the first of w, x, y, z among the
+/// largest t_i (the sign rule does not depend on the option). Every path (plain code, AVX2 and AVX-512 kernels,
 /// batch::from_rotation_matrix at any index and alignment) gives bit-identical results
 /// for equal matrices.
 /// Precondition: R is a rotation matrix to rounding (orthonormal, det +1). Nothing is
@@ -238,7 +240,8 @@ Quaternion<typename Derived::Scalar> checked_from_rotation_matrix(
 /// 2000): trace(Mᵀ R(q)) = qᵀ K q for the symmetric 4×4 K below, so q is the
 /// eigenvector of K's largest eigenvalue (found by Jacobi rotations). For measured or
 /// rounded matrices.
-/// Sign rule: w ≥ 0. Throws std::invalid_argument for a non-finite entry. For a
+/// Sign rule: w ≥ 0 (the first non-zero component positive, as from_rotation_matrix).
+/// Throws std::invalid_argument for a non-finite entry. For a
 /// matrix of rank ≤ 1 the nearest rotation is not unique and one of them is returned
 /// (the identity for the zero matrix). Scale invariant: M is first scaled so that its
 /// largest entry is in [½, 1) (by a power of two for float, double and long double, so
@@ -276,9 +279,10 @@ Quaternion<typename Derived::Scalar> nearest_rotation(const Eigen::MatrixBase<De
   K(1, 2) = K(2, 1) = T(m(0, 1) + m(1, 0));
   K(1, 3) = K(3, 1) = T(m(0, 2) + m(2, 0));
   K(2, 3) = K(3, 2) = T(m(1, 2) + m(2, 1));
-  Eigen::Matrix<T, 4, 1> v = detail::dominant_eigenvector<T, 4>(K);
-  if (v(0) < T(0)) v = -v;
-  return Quaternion<T>(v);
+  const Eigen::Matrix<T, 4, 1> v = detail::dominant_eigenvector<T, 4>(K);
+  // The sign rule of from_rotation_matrix: the first non-zero component positive.
+  const T lead = v(0) != T(0) ? v(0) : v(1) != T(0) ? v(1) : v(2) != T(0) ? v(2) : v(3);
+  return Quaternion<T>(lead < T(0) ? Eigen::Matrix<T, 4, 1>(-v) : v);
 }
 
 }  // namespace hamilton

@@ -83,7 +83,7 @@ class AttitudeTrajectory {
   /// The attitude at time t: SLERP between the samples that bracket t.
   /// Outside the span: std::out_of_range naming t and the span, unless the options chose
   /// an extrapolation (clamp holds the end attitudes out to ±∞; constant_velocity throws
-  /// std::out_of_range for ±∞ and for times so far out that (t − t_i)/Δt overflows). A NaN
+  /// std::out_of_range for ±∞ and for times so far out that the rotation angle overflows). A NaN
   /// time throws std::invalid_argument.
   Quaternion<T> at(const T& t) const {
     if (detail::is_nan(t)) fail("query time is NaN");
@@ -295,7 +295,8 @@ class AttitudeTrajectory {
       case Extrapolation::constant_velocity: {
         const Segment& s = t < start_time() ? segments_.front() : segments_.back();
         const T tau = T((t - s.t0) * s.inverse_duration);
-        if (!detail::is_finite(tau)) {
+        const T angle = T(tau * s.theta);
+        if (!detail::is_finite(tau) || !detail::is_finite(angle)) {
           std::ostringstream os;
           os << "hamilton::AttitudeTrajectory::at: time " << t << " is too far outside the span ["
              << start_time() << ", " << end_time() << "] to extrapolate at constant velocity";
@@ -303,7 +304,7 @@ class AttitudeTrajectory {
         }
         T sn;
         T cs;
-        detail::sine_cosine(T(tau * s.theta), sn, cs);
+        detail::sine_cosine(angle, sn, cs);
         return cs * s.start + sn * s.unit_perp;
       }
       case Extrapolation::none:

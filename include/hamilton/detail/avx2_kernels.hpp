@@ -11,6 +11,7 @@
 #include <immintrin.h>
 
 #include <cstdint>
+#include <limits>
 
 #define HAMILTON_HAVE_AVX2_KERNELS 1
 
@@ -57,18 +58,28 @@ HAMILTON_ALWAYS_INLINE __m256d largest_option(const double* m, unsigned& k) {
   return _mm256_add_pd(top, _mm256_set1_pd(1));
 }
 
+/// The sign rule on the four lanes (w, x, y, z) of a mask of non-zero (or NaN) lanes and a
+/// mask of negative ones: flip every component when the first non-zero lane is negative.
+inline bool flip_for_sign_rule(int nonzero, int negative) {
+  const unsigned first = static_cast<unsigned>(__builtin_ctz(static_cast<unsigned>(nonzero) | 16u));
+  return ((static_cast<unsigned>(negative) >> first) & 1u) != 0;
+}
+
 /// From option k's raw row (4 q_k q_j, 0 in the pivot's lane) and 1 + max t: q_k = √(1 + max t) / 2,
-/// the others raw / (4 q_k), every component flipped when raw w < 0 (the sign rule w ≥ 0).
+/// the others raw / (4 q_k), then the sign rule (the first non-zero component positive).
 HAMILTON_ALWAYS_INLINE void finish_option(__m256d raw, __m256d top, unsigned k, double* out) {
   const __m256d pivot = _mm256_castsi256_pd(_mm256_load_si256(reinterpret_cast<const __m256i*>(pivot_lane_d[k])));
-  const __m256d flip = _mm256_permute4x64_pd(
-      _mm256_and_pd(_mm256_cmp_pd(raw, _mm256_setzero_pd(), _CMP_LT_OQ), _mm256_set1_pd(-0.0)), 0);
   const __m128d a = _mm256_castpd256_pd128(top);
   const __m128d root = _mm_sqrt_sd(a, a);                              // 2 |q_k|
   const __m128d f = _mm_div_sd(_mm_set_sd(1), _mm_add_sd(root, root));  // 1 / (4 q_k)
-  const __m256d fs = _mm256_xor_pd(_mm256_broadcastsd_pd(f), flip);
-  const __m256d qk = _mm256_xor_pd(_mm256_broadcastsd_pd(_mm_mul_sd(root, _mm_set_sd(0.5))), flip);
-  _mm256_storeu_pd(out, _mm256_blendv_pd(_mm256_mul_pd(raw, fs), qk, pivot));
+  const __m256d qk = _mm256_broadcastsd_pd(_mm_mul_sd(root, _mm_set_sd(0.5)));
+  const __m256d q = _mm256_blendv_pd(_mm256_mul_pd(raw, _mm256_broadcastsd_pd(f)), qk, pivot);
+  const __m256d zero = _mm256_setzero_pd();
+  const bool flip = flip_for_sign_rule(_mm256_movemask_pd(_mm256_cmp_pd(q, zero, _CMP_NEQ_UQ)),
+                                       _mm256_movemask_pd(_mm256_cmp_pd(q, zero, _CMP_LT_OQ)));
+  // The sign bits as an integer constant: -ffast-math (no signed zeros) may treat −0.0 as 0.
+  const __m256i sign_bits = _mm256_set1_epi64x(flip ? std::numeric_limits<std::int64_t>::min() : 0);
+  _mm256_storeu_pd(out, _mm256_xor_pd(q, _mm256_castsi256_pd(sign_bits)));
 }
 
 HAMILTON_ALWAYS_INLINE __m128 largest_option(const float* m, unsigned& k) {
@@ -83,13 +94,15 @@ HAMILTON_ALWAYS_INLINE __m128 largest_option(const float* m, unsigned& k) {
 
 HAMILTON_ALWAYS_INLINE void finish_option(__m128 raw, __m128 top, unsigned k, float* out) {
   const __m128 pivot = _mm_castsi128_ps(_mm_load_si128(reinterpret_cast<const __m128i*>(pivot_lane_f[k])));
-  const __m128 flip =
-      _mm_permute_ps(_mm_and_ps(_mm_cmp_ps(raw, _mm_setzero_ps(), _CMP_LT_OQ), _mm_set1_ps(-0.0f)), 0);
   const __m128 root = _mm_sqrt_ss(top);
   const __m128 f = _mm_div_ss(_mm_set_ss(1), _mm_add_ss(root, root));
-  const __m128 fs = _mm_xor_ps(_mm_permute_ps(f, 0), flip);
-  const __m128 qk = _mm_xor_ps(_mm_permute_ps(_mm_mul_ss(root, _mm_set_ss(0.5f)), 0), flip);
-  _mm_storeu_ps(out, _mm_blendv_ps(_mm_mul_ps(raw, fs), qk, pivot));
+  const __m128 qk = _mm_permute_ps(_mm_mul_ss(root, _mm_set_ss(0.5f)), 0);
+  const __m128 q = _mm_blendv_ps(_mm_mul_ps(raw, _mm_permute_ps(f, 0)), qk, pivot);
+  const __m128 zero = _mm_setzero_ps();
+  const bool flip = flip_for_sign_rule(_mm_movemask_ps(_mm_cmp_ps(q, zero, _CMP_NEQ_UQ)),
+                                       _mm_movemask_ps(_mm_cmp_ps(q, zero, _CMP_LT_OQ)));
+  const __m128i sign_bits = _mm_set1_epi32(flip ? std::numeric_limits<std::int32_t>::min() : 0);
+  _mm_storeu_ps(out, _mm_xor_ps(q, _mm_castsi128_ps(sign_bits)));
 }
 
 inline void quaternion_from_matrix(const double* m, double* out) {

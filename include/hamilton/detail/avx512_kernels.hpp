@@ -107,7 +107,7 @@ using avx2::largest_option;
 
 /// For option k: which of D = (wx, wy, wz, 0) (indices 0-3) and S = (yz, xz, xy, ·)
 /// (indices 4-7), the off-diagonal sums and differences, goes into lanes w, x, y, z; the
-/// pivot's own lane takes D's 0 (so that the sign test sees +0 there).
+/// pivot's own lane takes D's 0 (finish_option puts q_k there).
 alignas(32) inline constexpr std::int64_t from_matrix_lanes_d[4][4] = {
     {3, 0, 1, 2}, {0, 3, 6, 5}, {1, 6, 3, 4}, {2, 5, 4, 3}};
 alignas(16) inline constexpr std::int32_t from_matrix_lanes_f[4][4] = {

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <type_traits>
 
 namespace hamilton {
@@ -63,8 +64,7 @@ HAMILTON_ALWAYS_INLINE std::int32_t nearest_int32(double v) {
 ///    |x' − x| ≤ 2^-52 |x|, i.e. no worse than the rounding of x itself (the
 ///    product t·θ that SLERP forms is already rounded by 2^-53 |x|);
 ///  - larger finite |x| (ulp(x) ≥ 1 rad: x carries no angle): sin 0 and cos 0;
-///  - NaN and ±∞: NaN (without -ffinite-math-only, which lets the compiler assume neither
-///    occurs).
+///  - NaN and ±∞: NaN (told from the bits, so under -ffast-math too).
 /// Always |s|, |c| ≤ 1 with s² + c² = 1 to rounding. k is found by two float-to-int32
 /// conversions (high and low parts), which -ffast-math cannot reassociate and which are
 /// defined for every input (NaN and huge values are replaced by 0 before converting).
@@ -86,8 +86,9 @@ HAMILTON_ALWAYS_INLINE void fast_sin_cos(double x, double& s, double& c) {
   const std::int32_t kl = nearest_int32(vc - khf);
   const double kf = khf + static_cast<double>(kl);
   const double y0 = ((x - kf * pio2_1) - kf * pio2_2) - kf * pio2_3;
-  // Out of range: y = x − x, which is 0 for finite x and NaN for NaN or ±∞.
-  const double y = in_range ? y0 : x - x;
+  // Out of range: y = 0 for finite x; NaN for NaN or ±∞, told from the bits so that it holds
+  // under -ffinite-math-only as well.
+  const double y = in_range ? y0 : (ieee_exponent_all_ones(x) ? std::numeric_limits<double>::quiet_NaN() : 0.0);
   double sy, cy;
   sin_cos_kernel(y, sy, cy);
   // Quadrant k mod 4 = kl mod 4 (kh·2^26 is a multiple of 4): sin x = (sy, cy, −sy, −cy)[k],

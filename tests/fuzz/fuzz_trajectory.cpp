@@ -1,0 +1,106 @@
+// Fuzz harness: trajectory.hpp. Invariants: construction either throws std::invalid_argument
+// or gives a trajectory whose attitudes are unit and consecutive ones on one hemisphere; at()
+// returns a finite unit quaternion, attitudes()[i] exactly at t_i, or throws
+// std::out_of_range / std::invalid_argument as documented; sample() agrees with at() element
+// by element and throws (before writing) exactly when some at() would.
+#include <hamilton/trajectory.hpp>
+
+#include "fuzz_support.hpp"
+
+#include <stdexcept>
+#include <vector>
+
+using hamilton_fuzz::finite;
+using hamilton_fuzz::unit;
+
+namespace {
+
+enum class Outcome { value, out_of_range, invalid_argument };
+
+template <typename T>
+Outcome query(const hamilton::AttitudeTrajectory<T>& traj, T t, hamilton::Quaternion<T>& q) {
+  try {
+    q = traj.at(t);
+    return Outcome::value;
+  } catch (const std::out_of_range&) {
+    return Outcome::out_of_range;
+  } catch (const std::invalid_argument&) {
+    return Outcome::invalid_argument;
+  }
+}
+
+template <typename T>
+void run(hamilton_fuzz::Input& in) {
+  using Q = hamilton::Quaternion<T>;
+  const T eps = std::numeric_limits<T>::epsilon();
+  const std::size_t n = in.index(12);
+  std::vector<T> times(n);
+  std::vector<Q> attitudes(n);
+  T t = in.value<T>(T(1e6));
+  for (std::size_t i = 0; i < n; ++i) {
+    times[i] = t;
+    const std::size_t kind = in.index(8);
+    t = kind == 0 ? in.any_value<T>() : T(t + std::abs(in.value<T>(kind == 1 ? T(1e-6) : T(1))));
+    attitudes[i] = in.index(4) == 0 ? in.quaternion<T>() : in.unit_quaternion<T>();
+  }
+  hamilton::TrajectoryOptions<T> options;
+  options.extrapolation = static_cast<hamilton::Extrapolation>(in.index(3));
+  if (in.index(4) == 0) options.norm_tolerance = in.value<T>(T(1));
+  try {
+    const hamilton::AttitudeTrajectory<T> traj(times, attitudes, options);
+    const std::vector<Q>& stored = traj.attitudes();
+    for (std::size_t i = 0; i < stored.size(); ++i) {
+      HAMILTON_FUZZ_CHECK(unit(stored[i], T(4)));
+      if (i > 0) HAMILTON_FUZZ_CHECK(hamilton::dot(stored[i - 1], stored[i]) >= T(0));
+      HAMILTON_FUZZ_CHECK(traj.at(traj.times()[i]) == stored[i]);
+    }
+    const std::size_t m = in.index(40);
+    std::vector<T> ts(m);
+    const T span = T(traj.end_time() - traj.start_time());
+    for (T& x : ts) {
+      const std::size_t kind = in.index(6);
+      x = kind == 0 ? in.any_value<T>()
+                    : kind == 1 ? traj.times()[in.index(traj.size())]
+                                : T(traj.start_time() + span * (in.value<T>() + T(1)) / T(2) * T(kind == 2 ? 3 : 1));
+    }
+    if (in.index(2) == 0) std::sort(ts.begin(), ts.end(), [](T x, T y) { return x < y; });
+    std::vector<Q> single(m);
+    bool any_throws = false;
+    for (std::size_t i = 0; i < m; ++i) {
+      const Outcome o = query(traj, ts[i], single[i]);
+      if (o != Outcome::value) {
+        any_throws = true;
+        if (hamilton::detail::is_nan(ts[i])) HAMILTON_FUZZ_CHECK(o == Outcome::invalid_argument);
+        continue;
+      }
+      HAMILTON_FUZZ_CHECK(finite(single[i]));
+      HAMILTON_FUZZ_CHECK(unit(single[i], T(16)));
+    }
+    std::vector<Q> batch(m, Q(7, 7, 7, 7));
+    try {
+      traj.sample(ts.data(), m, batch.data());
+      HAMILTON_FUZZ_CHECK(!any_throws);
+      for (std::size_t i = 0; i < m; ++i) HAMILTON_FUZZ_CHECK(hamilton::is_approx(batch[i], single[i], T(2) * eps));
+    } catch (const std::out_of_range&) {
+      HAMILTON_FUZZ_CHECK(any_throws);
+      for (const Q& q : batch) HAMILTON_FUZZ_CHECK(q == Q(7, 7, 7, 7));  // nothing written
+    } catch (const std::invalid_argument&) {
+      HAMILTON_FUZZ_CHECK(any_throws);
+      for (const Q& q : batch) HAMILTON_FUZZ_CHECK(q == Q(7, 7, 7, 7));
+    }
+  } catch (const std::invalid_argument&) {
+    // Rejected input: fewer than two samples, bad times or attitudes.
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  hamilton_fuzz::Input in(data, size);
+  if (in.raw<std::uint8_t>() % 2 == 0) {
+    run<double>(in);
+  } else {
+    run<float>(in);
+  }
+  return 0;
+}

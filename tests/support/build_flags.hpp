@@ -1,0 +1,39 @@
+// What the test build's flags allow: under -ffast-math (GCC and Clang define __FAST_MATH__)
+// the compiler may reassociate sums, replace divisions by multiplications with the
+// reciprocal and flush denormals to zero, so tests that hold to the bit under IEEE
+// arithmetic hold to a stated tolerance there. docs/input_policy.md lists every difference.
+#pragma once
+
+#include <cmath>
+#include <limits>
+
+namespace hamilton_test {
+
+#ifdef __FAST_MATH__
+inline constexpr bool fast_math = true;
+#else
+inline constexpr bool fast_math = false;
+#endif
+
+/// Denormal inputs: -ffast-math's start-up code sets flush-to-zero and denormals-are-zero,
+/// under which they read as 0.
+inline bool denormals_work() { return !fast_math; }
+
+/// Equal, or under -ffast-math within `ulps` units in the last place of b.
+template <typename T>
+bool equal_or_within_ulps(T a, T b, int ulps = 1) {
+  if (!fast_math) return a == b;
+  const T spacing = std::abs(b) * std::numeric_limits<T>::epsilon();
+  return std::abs(a - b) <= static_cast<T>(ulps) * (spacing > T(0) ? spacing : std::numeric_limits<T>::min());
+}
+
+/// Coefficient-wise equal_or_within_ulps for quaternions (or anything with operator[] over 4).
+template <typename Q>
+bool equal_or_within_ulps4(const Q& a, const Q& b, int ulps = 1) {
+  for (int i = 0; i < 4; ++i) {
+    if (!equal_or_within_ulps(a[i], b[i], ulps)) return false;
+  }
+  return true;
+}
+
+}  // namespace hamilton_test
