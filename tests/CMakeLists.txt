@@ -15,6 +15,7 @@ set(HAMILTON_TEST_SOURCES
   test_batch.cpp
   test_fast_trig.cpp
   test_edge_cases.cpp
+  test_input_policy.cpp
 )
 
 foreach(src IN LISTS HAMILTON_TEST_SOURCES)

@@ -271,7 +271,7 @@ TEST_CASE("issue 15.6: slerp and sin/cos for unbounded arguments", "[edge][slerp
   const QuatL a_l = a.cast<LD>(), e_l = arc.perp.cast<LD>() / arc.perp.cast<LD>().norm();
   const LD theta_l = std::atan2(arc.perp.cast<LD>().norm(), hamilton::dot(a.cast<LD>(), arc.end.cast<LD>()));
   std::mt19937_64 g(1506);
-  std::uniform_real_distribution<double> expo(6, 15.5);
+  std::uniform_real_distribution<double> expo(6, 15.8);  // up to 2^52·π/2 = 7.07e15
   for (int n = 0; n < 20000; ++n) {
     const double t = std::pow(10.0, expo(g)) / arc.theta;  // tθ from 1e6 to 3e15
     const Quaterniond q = hamilton::slerp(a, b, t);
@@ -280,6 +280,7 @@ TEST_CASE("issue 15.6: slerp and sin/cos for unbounded arguments", "[edge][slerp
     const LD diff = std::abs(std::remainder(phase - exact, 2 * pi_ld()));
     INFO("t = " << t << ", t theta = " << t * arc.theta << ", phase error " << static_cast<double>(diff));
     REQUIRE(diff <= 4 * eps * std::abs(static_cast<LD>(t) * theta_l));
+    REQUIRE(std::abs(q.norm() - 1) <= 2 * eps);  // the reduction's error never leaves the circle
   }
   // NaN with every payload, and ±∞: NaN out, no signed overflow on the bits (UBSan).
   for (const std::uint64_t bits : {0x7FFFFFFFFFFFFFFFull, 0xFFFFFFFFFFFFFFFFull, 0x7FF8000000000000ull,

@@ -125,28 +125,6 @@ constexpr EulerSequence reversed(EulerSequence s) {
   }
 }
 
-/// q times a power of two (exact) that brings its largest coefficient into
-/// [2^(min_exponent/8), 2^(max_exponent/8)] (double: 2^±127), so that products of four
-/// coefficients neither overflow nor underflow; q itself when it is already there, and for
-/// scalars other than float, double and long double.
-template <typename T>
-Quaternion<T> scaled_for_degree_four(const Quaternion<T>& q) {
-  if constexpr (std::is_floating_point_v<T>) {
-    T m = T(0);
-    for (int i = 0; i < 4; ++i) m = std::max(m, std::abs(q[i]));
-    const T hi = std::ldexp(T(1), std::numeric_limits<T>::max_exponent / 8);
-    const T lo = std::ldexp(T(1), std::numeric_limits<T>::min_exponent / 8);
-    if (m > hi || (m < lo && m > T(0))) {
-      int ex = 0;
-      (void)std::frexp(m, &ex);
-      Quaternion<T> s;
-      for (int i = 0; i < 4; ++i) s[i] = std::ldexp(q[i], -ex);
-      return s;
-    }
-  }
-  return q;
-}
-
 /// The elementary rotation by `angle` about coordinate axis `axis` (1 = x, 2 = y, 3 = z).
 template <typename T>
 Quaternion<T> axis_rotation(int axis, const T& angle) {
@@ -200,7 +178,7 @@ EulerAngles<T> to_euler(EulerSequence seq, const Quaternion<T>& q_in) {
   const T e = T(ax.parity);
   // The angles are scale invariant, but the products below are of degree four in q: a q far
   // from unit is first scaled by a power of two (exactly) so that none over- or underflows.
-  const Quaternion<T> q = detail::scaled_for_degree_four(q_in);
+  const Quaternion<T> q = detail::scaled_into_safe_range(q_in);
   const T w = q.w(), qi = q[ax.i], qj = q[ax.j], qk = T(e * q[ax.k]);
 
   // Two points on circles: (x+, y+) = r+ (cos s, sin s) and (x−, y−) = r− (cos d, sin d).

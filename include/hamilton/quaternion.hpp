@@ -11,8 +11,11 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -226,6 +229,33 @@ using Quaternionf = Quaternion<float>;
 using Quaterniond = Quaternion<double>;
 using Quaternionld = Quaternion<long double>;
 
+namespace detail {
+/// q times a power of two (exact) that brings its largest coefficient into
+/// [2^(min_exponent/8), 2^(max_exponent/8)] (double: 2^±127), so that products of up to four
+/// coefficients neither overflow nor underflow: for the functions whose result does not
+/// depend on |q| (to_euler, to_axis_angle, to_rotation_vector). q itself when it is already
+/// there, when it is zero or not finite, and for scalars other than float, double and long
+/// double.
+template <typename T>
+Quaternion<T> scaled_into_safe_range(const Quaternion<T>& q) {
+  if constexpr (std::is_floating_point_v<T>) {
+    T m = T(0);
+    for (int i = 0; i < 4; ++i) m = std::max(m, std::abs(q[i]));
+    const T hi = std::ldexp(T(1), std::numeric_limits<T>::max_exponent / 8);
+    const T lo = std::ldexp(T(1), std::numeric_limits<T>::min_exponent / 8);
+    if ((m > hi && m <= std::numeric_limits<T>::max()) || (m < lo && m > T(0))) {
+      int ex = 0;
+      (void)std::frexp(m, &ex);
+      Quaternion<T> s;
+      for (int i = 0; i < 4; ++i) s[i] = std::ldexp(q[i], -ex);
+      return s;
+    }
+  }
+  return q;
+}
+
+}  // namespace detail
+
 /// The 4-D dot product a·b = a0 b0 + ax bx + ay by + az bz (the seed's "." operator).
 /// For unit quaternions a·b = cos(φ/2), φ the angle of the rotation a* b.
 template <typename T>
@@ -258,11 +288,13 @@ bool is_same_rotation(const Quaternion<T>& a, const Quaternion<T>& b,
 }
 
 /// True when a and b agree coefficient-wise to within `tolerance` in the ∞-norm
-/// (no sign freedom: this compares quaternions, not rotations).
+/// (no sign freedom: this compares quaternions, not rotations). False when a coefficient
+/// or the tolerance is NaN.
 template <typename T>
 bool is_approx(const Quaternion<T>& a, const Quaternion<T>& b, const detail::type_identity_t<T>& tolerance) {
   for (int i = 0; i < 4; ++i) {
-    if (!(detail::abs_value(T(a[i] - b[i])) <= tolerance)) return false;
+    const T d = detail::abs_value(T(a[i] - b[i]));
+    if (detail::is_nan(d) || !(d <= tolerance)) return false;  // NaN from the bits: -ffast-math too
   }
   return true;
 }

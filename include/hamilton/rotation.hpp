@@ -11,6 +11,9 @@
 #include <Eigen/Core>
 
 #include <cassert>
+#include <cmath>
+#include <limits>
+#include <type_traits>
 
 namespace hamilton {
 
@@ -22,19 +25,27 @@ struct AxisAngle {
 };
 
 /// q = cos(θ/2) + sin(θ/2) u, the rotation by θ = `angle` about the direction of `axis`.
-/// The axis is normalised here, so it need not be unit. Precondition: axis ≠ 0 (assert).
+/// The axis is normalised here (after scaling by its largest component, so any finite
+/// non-zero axis works, denormal or huge). Precondition: axis ≠ 0 (assert).
 template <typename Derived>
 Quaternion<typename Derived::Scalar> from_axis_angle(const Eigen::MatrixBase<Derived>& axis,
                                                      const typename Derived::Scalar& angle) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 3)
   using T = typename Derived::Scalar;
-  const T n = axis.norm();
-  assert(n > T(0) && "hamilton::from_axis_angle: the axis must not be the zero vector");
+  const T m = axis.cwiseAbs().maxCoeff();
+  assert(m > T(0) && "hamilton::from_axis_angle: the axis must not be the zero vector");
+  Eigen::Matrix<T, 3, 1> u = axis;
+  if constexpr (std::is_floating_point_v<T>) {
+    // Where the squares would over- or underflow: the axis scaled by its largest component.
+    const T hi = std::ldexp(T(1), std::numeric_limits<T>::max_exponent / 4);
+    if (detail::is_finite(m) && (m > hi || m < T(1) / hi)) u = axis / m;
+  }
+  const T n = u.norm();
   T s;
   T c;
   detail::sine_cosine(T(angle / T(2)), s, c);
   const T k = T(s / n);
-  return Quaternion<T>(c, T(k * axis(0)), T(k * axis(1)), T(k * axis(2)));
+  return Quaternion<T>(c, T(k * u(0)), T(k * u(1)), T(k * u(2)));
 }
 
 /// The same, from an AxisAngle.
@@ -46,10 +57,12 @@ Quaternion<T> from_axis_angle(const AxisAngle<T>& aa) {
 /// The axis and angle of the rotation q, with the angle in [0, π] and the axis unit.
 /// θ = 2·atan2(|v|, |w|) after putting q on the w ≥ 0 hemisphere: accurate near 0
 /// and near π, where 2·acos(w) is not. For the identity the axis is (1, 0, 0).
-/// q need not be unit (the angle is scale invariant); precondition: q ≠ 0.
+/// q need not be unit (the angle is scale invariant; any finite scale, scaled by a power of
+/// two first where |q|² would over- or underflow); precondition: q ≠ 0.
 template <typename T>
 AxisAngle<T> to_axis_angle(const Quaternion<T>& q) {
-  const Quaternion<T> p = q.w() < T(0) ? -q : q;
+  const Quaternion<T> s0 = detail::scaled_into_safe_range(q);  // any finite scale
+  const Quaternion<T> p = s0.w() < T(0) ? -s0 : s0;
   const Eigen::Matrix<T, 3, 1> v = p.vec();
   const T s = v.norm();
   AxisAngle<T> out;
@@ -69,10 +82,11 @@ AxisAngle<T> to_axis_angle(const Quaternion<T>& q) {
 /// The rotation vector θu of q (θ in [0, π]): the logarithm map, twice the
 /// vector part of log q. Stable down to the zero rotation: θ/|v| = 2·atan2(|v|, w)/|v|
 /// keeps full relative accuracy for tiny |v|, and is 2/w at |v| = 0.
-/// q need not be unit; precondition: q ≠ 0.
+/// q need not be unit (any finite scale, as to_axis_angle); precondition: q ≠ 0.
 template <typename T>
 Eigen::Matrix<T, 3, 1> to_rotation_vector(const Quaternion<T>& q) {
-  const Quaternion<T> p = q.w() < T(0) ? -q : q;
+  const Quaternion<T> s0 = detail::scaled_into_safe_range(q);  // any finite scale
+  const Quaternion<T> p = s0.w() < T(0) ? -s0 : s0;
   const Eigen::Matrix<T, 3, 1> v = p.vec();
   const T s = v.norm();
   const T k = s > T(0) ? T(T(2) * detail::arc_tangent2(s, p.w()) / s) : T(T(2) / p.w());
@@ -86,7 +100,14 @@ template <typename Derived>
 Quaternion<typename Derived::Scalar> from_rotation_vector(const Eigen::MatrixBase<Derived>& rv) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 3)
   using T = typename Derived::Scalar;
-  const T theta = rv.norm();
+  T theta = rv.norm();
+  if constexpr (std::is_floating_point_v<T>) {
+    // Where the squares would over- or underflow (|rv| beyond 2^±(max_exponent/4)): |rv|
+    // from rv scaled by its largest component.
+    const T m = rv.cwiseAbs().maxCoeff();
+    const T hi = std::ldexp(T(1), std::numeric_limits<T>::max_exponent / 4);
+    if (m > T(0) && detail::is_finite(m) && (m > hi || m < T(1) / hi)) theta = T(m * (rv / m).norm());
+  }
   T s;
   T c;
   detail::sine_cosine(T(theta / T(2)), s, c);

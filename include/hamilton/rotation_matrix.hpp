@@ -217,7 +217,7 @@ Quaternion<typename Derived::Scalar> checked_from_rotation_matrix(
     }
   }
   const T err = orthonormality_error(m);
-  if (!(err <= tolerance)) {
+  if (detail::is_nan(tolerance) || !(err <= tolerance)) {  // a NaN tolerance accepts nothing
     std::ostringstream os;
     os << "hamilton::checked_from_rotation_matrix: matrix is not orthonormal: max |R^T R - I| = " << err
        << " exceeds the tolerance " << tolerance << " (use nearest_rotation() for noisy data)";

@@ -43,10 +43,8 @@ template <typename T>
 HAMILTON_ALWAYS_INLINE T angle_at(const T& t, const T& theta) {
   const T x = T(t * theta);
   if constexpr (std::is_floating_point_v<T>) {
-    const T big = std::numeric_limits<T>::max();
-    const T ax = x < T(0) ? T(-x) : x;
-    const T at = t < T(0) ? T(-t) : t;
-    return (ax > big && at <= big) ? T(0) : x;
+    // From the bits, so that it holds under -ffast-math as well.
+    return (!is_finite(x) && is_finite(t)) ? T(0) : x;
   } else {
     return x;
   }
@@ -113,7 +111,8 @@ template <typename T, typename W>
 HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_on(const GreatCircle<W>& arc, const T& t) {
   const Quaternion<T> q = arc.at(static_cast<W>(t)).template cast<T>();
   const Quaternion<T> end = arc.end.template cast<T>();  // ±q2 exactly
-  const bool at_end = t == T(1);
+  // (With the NaN test from the bits: under -ffinite-math-only t == 1 holds for NaN.)
+  const bool at_end = t == T(1) && !is_nan(t);
   Quaternion<T> out;
   for (int i = 0; i < 4; ++i) out[i] = at_end ? end[i] : q[i];
   return out;

@@ -257,6 +257,7 @@ class AttitudeTrajectory {
         }
       }
     }
+    if (detail::is_nan(options_.norm_tolerance)) fail("the norm tolerance is NaN: no attitude would be accepted");
     for (std::size_t i = 0; i < attitudes_.size(); ++i) {
       Quaternion<T>& q = attitudes_[i];
       bool finite = true;

@@ -34,7 +34,8 @@ void run(hamilton_fuzz::Input& in) {
   // C_a b = a b = C̄_b a, for moderate finite inputs (the products stay finite).
   if (finite(a) && finite(b) && largest(a) <= T(1e15) && largest(b) <= T(1e15)) {
     const Q p = a * b;
-    const T scale = largest(a) * largest(b);
+    // Relative to the products' size, plus what denormal results round by.
+    const T scale = largest(a) * largest(b) + std::numeric_limits<T>::denorm_min() / eps;
     const Eigen::Matrix<T, 4, 1> left = hamilton::left_matrix(a) * b.coeffs();
     const Eigen::Matrix<T, 4, 1> right = hamilton::right_matrix(b) * a.coeffs();
     for (int i = 0; i < 4; ++i) {

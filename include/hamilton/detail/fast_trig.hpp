@@ -85,7 +85,13 @@ HAMILTON_ALWAYS_INLINE void fast_sin_cos(double x, double& s, double& c) {
   const double khf = static_cast<double>(kh) * two_26;
   const std::int32_t kl = nearest_int32(vc - khf);
   const double kf = khf + static_cast<double>(kl);
-  const double y0 = ((x - kf * pio2_1) - kf * pio2_2) - kf * pio2_3;
+  const double y1 = ((x - kf * pio2_1) - kf * pio2_2) - kf * pio2_3;
+  // Beyond 2^20·π/2 the product kf·pio2_1 rounds, by up to 2^-53 |x|, which can take y past
+  // π/4 by as much: clamping it to ±0.9 (where the kernel is still exact) moves it by no
+  // more than that error, so the result stays the sine and cosine of an x' that close to x,
+  // and stays on the unit circle. NaN passes through the selects.
+  constexpr double y_limit = 0.9;
+  const double y0 = y1 > y_limit ? y_limit : (y1 < -y_limit ? -y_limit : y1);
   // Out of range: y = 0 for finite x; NaN for NaN or ±∞, told from the bits so that it holds
   // under -ffinite-math-only as well.
   const double y = in_range ? y0 : (ieee_exponent_all_ones(x) ? std::numeric_limits<double>::quiet_NaN() : 0.0);
