@@ -50,25 +50,36 @@ void rows(const char* type, const std::vector<RotationCase>& cases) {
               matrix_round_trip_error<T>(cases, e_to, e_from));
 }
 
-// Euler angles: worst |R(angles) − R| over rotations near and at gimbal lock, and over
-// random rotations, all twelve sequences; Eigen's R.eulerAngles on the same rotations.
+// Euler angles: worst |R(angles) − R| over rotations near and at gimbal lock (where no lock
+// is reported, and where one is: there the split rule drops the vanishing pair, so the row
+// is the excess over lock_distance), and over random rotations, all twelve sequences;
+// Eigen's R.eulerAngles on the same rotations.
 void euler_rows() {
-  double h_lock = 0, e_lock = 0, h_rand = 0, e_rand = 0;
+  double h_near = 0, e_near = 0, h_locked = 0, e_locked = 0, h_rand = 0, e_rand = 0;
   std::mt19937_64 g(5);
   for (const hamilton::EulerSequence s : all_sequences()) {
     const auto l = letters(s);
-    auto measure = [&](const hamilton::Quaterniond& q, double& h, double& e) {
+    auto measure = [&](const hamilton::Quaterniond& q, double& h, double& e, double* h_lock, double* e_lock) {
       const Mat3L ref = reference_matrix(q);
       const hamilton::EulerAngles<double> r = hamilton::to_euler(s, q);
-      h = std::max(h, in_eps<double>(max_abs_diff(product_of_elementary(s, r[0], r[1], r[2]), ref)));
+      const double err = in_eps<double>(max_abs_diff(product_of_elementary(s, r[0], r[1], r[2]), ref));
       const Eigen::Vector3d a = hamilton::to_rotation_matrix(q).eulerAngles(l[0], l[1], l[2]);
-      e = std::max(e, in_eps<double>(max_abs_diff(product_of_elementary(s, a(0), a(1), a(2)), ref)));
+      const double eigen_err = in_eps<double>(max_abs_diff(product_of_elementary(s, a(0), a(1), a(2)), ref));
+      if (r.gimbal_lock && h_lock != nullptr) {
+        *h_lock = std::max(*h_lock, err - in_eps<double>(r.lock_distance));
+        *e_lock = std::max(*e_lock, eigen_err);
+      } else {
+        h = std::max(h, err);
+        e = std::max(e, eigen_err);
+      }
     };
-    for (const hamilton::Quaterniond& q : near_lock_rotations(s, 400, 63)) measure(q, h_lock, e_lock);
-    for (int n = 0; n < 20000; ++n) measure(to<double>(haar_quaternion(g)), h_rand, e_rand);
+    for (const hamilton::Quaterniond& q : near_lock_rotations(s, 400, 63)) measure(q, h_near, e_near, &h_locked, &e_locked);
+    for (int n = 0; n < 20000; ++n) measure(to<double>(haar_quaternion(g)), h_rand, e_rand, nullptr, nullptr);
   }
-  std::printf("| Euler angles → R, abs(R(angles) − R), near and at lock, 12 sequences (double) | %.2f | %.2f | 4 |\n",
-              h_lock, e_lock);
+  std::printf("| Euler angles → R, abs(R(angles) − R), near lock, no lock reported, 12 sequences (double) | %.2f | %.2f | 4 |\n",
+              h_near, e_near);
+  std::printf("| Euler angles → R, abs(R(angles) − R) − lock_distance, lock reported, 12 sequences (double) | %.2f | %.2f (no split) | 3 |\n",
+              h_locked, e_locked);
   std::printf("| Euler angles → R, abs(R(angles) − R), random rotations, 12 sequences (double) | %.2f | %.2f | 4 |\n",
               h_rand, e_rand);
 }
