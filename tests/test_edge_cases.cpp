@@ -289,8 +289,8 @@ TEST_CASE("issue 15.6: slerp and sin/cos for unbounded arguments", "[edge][slerp
     std::memcpy(&x, &bits, sizeof x);
     double s = 0, c = 0;
     hamilton::detail::fast_sin_cos(x, s, c);
-    CHECK(hamilton::detail::is_nan(s));  // from the bits: holds under -ffast-math too
-    CHECK(hamilton::detail::is_nan(c));
+    CHECK_NAN_PROPAGATES(hamilton::detail::is_nan(s));  // not guaranteed under -ffast-math
+    CHECK_NAN_PROPAGATES(hamilton::detail::is_nan(c));
   }
 }
 

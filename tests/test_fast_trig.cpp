@@ -43,8 +43,8 @@ TEST_CASE("fast sin and cos: absolute error <= 1 eps up to |x| = 1e5, exact at 0
   // behaviour by the flag's own rules; NaN from data is what the check is for).
   volatile double opaque_nan = std::nan("");
   hamilton::detail::fast_sin_cos(opaque_nan, s, c);
-  CHECK(hamilton::detail::is_nan(s));  // from the bits: holds under -ffast-math too
-  CHECK(hamilton::detail::is_nan(c));
+  CHECK_NAN_PROPAGATES(hamilton::detail::is_nan(s));  // not guaranteed under -ffast-math
+  CHECK_NAN_PROPAGATES(hamilton::detail::is_nan(c));
 }
 
 TEST_CASE("fast first-quadrant atan2: absolute error <= 1.1 eps", "[fast_trig]") {

@@ -36,13 +36,13 @@ bool any_nan(const Quaterniond& q) { return is_nan(q.w()) || is_nan(q.x()) || is
 
 TEST_CASE("policy: arithmetic propagates NaN and infinity as IEEE does, unchecked", "[policy]") {
   const Quaterniond a(nan_, 0, 0, 0), b(1, 2, 3, 4);
-  CHECK(any_nan(a * b));
-  CHECK(any_nan(a + b));
-  CHECK(is_nan(hamilton::dot(a, b)));
-  CHECK(any_nan(Quaterniond(hamilton::left_matrix(a) * b.coeffs())));
+  CHECK_NAN_PROPAGATES(any_nan(a * b));
+  CHECK_NAN_PROPAGATES(any_nan(a + b));
+  CHECK_NAN_PROPAGATES(is_nan(hamilton::dot(a, b)));
+  CHECK_NAN_PROPAGATES(any_nan(Quaterniond(hamilton::left_matrix(a) * b.coeffs())));
   std::vector<Quaterniond> x(3, a), y(3, b), out(3);
   hamilton::batch::multiply(x.data(), y.data(), out.data(), 3);
-  CHECK(any_nan(out[2]));
+  CHECK_NAN_PROPAGATES(any_nan(out[2]));
   // Huge values overflow to ∞ as the IEEE products do.
   CHECK(!is_finite((Quaterniond(huge, 0, 0, 0) * Quaterniond(huge, 0, 0, 0)).w()));
 }
@@ -50,7 +50,7 @@ TEST_CASE("policy: arithmetic propagates NaN and infinity as IEEE does, unchecke
 TEST_CASE("policy: norm and squared_norm over- and underflow beyond sqrt(max) and sqrt(min)", "[policy]") {
   CHECK(!is_finite(Quaterniond(huge, 0, 0, 0).norm()));
   CHECK(Quaterniond(1e-200, 0, 0, 0).squared_norm() == 0.0);
-  CHECK(is_nan(Quaterniond(nan_, 0, 0, 0).norm()));
+  CHECK_NAN_PROPAGATES(is_nan(Quaterniond(nan_, 0, 0, 0).norm()));
 }
 
 TEST_CASE("policy: checked_normalized throws for zero, NaN, infinity; any finite scale works", "[policy]") {
@@ -83,13 +83,13 @@ TEST_CASE("policy: unit preconditions are asserts; NaN quaternions give NaN wher
   // (Not under -ffast-math: it may fold NaN·0 to 0, docs/input_policy.md.)
   const Quaterniond q(fast_math ? 1.0 : nan_, 0, 0, 0);
   if (!fast_math) {
-  CHECK(is_nan(hamilton::rotate(q, Eigen::Vector3d(1, 0, 0))(0)));
-  CHECK(is_nan(hamilton::to_rotation_matrix(q)(0, 0)));
-  CHECK(is_nan(hamilton::angular_distance(q, unit_q)));
+  CHECK_NAN_PROPAGATES(is_nan(hamilton::rotate(q, Eigen::Vector3d(1, 0, 0))(0)));
+  CHECK_NAN_PROPAGATES(is_nan(hamilton::to_rotation_matrix(q)(0, 0)));
+  CHECK_NAN_PROPAGATES(is_nan(hamilton::angular_distance(q, unit_q)));
   CHECK_FALSE(hamilton::is_same_rotation(q, unit_q, 1.0));
   }
 #endif
-  CHECK(is_nan(hamilton::rotate(unit_q, Eigen::Vector3d(nan_, 0, 0))(1)));
+  CHECK_NAN_PROPAGATES(is_nan(hamilton::rotate(unit_q, Eigen::Vector3d(nan_, 0, 0))(1)));
   const double n1 = v_nan, n2 = v_nan;  // two loads: -ffast-math folds x - x to 0 for one value
   CHECK_FALSE(hamilton::is_approx(Quaterniond(n1, 0, 0, 0), Quaterniond(n2, 0, 0, 0), 1.0));
 }
@@ -105,8 +105,8 @@ TEST_CASE("policy: from_axis_angle takes any finite non-zero axis; NaN or infini
   const Quaterniond q = hamilton::from_axis_angle(Eigen::Vector3d(1, 2, 3), 0.7);
   CHECK(hamilton::is_approx(hamilton::from_axis_angle(Eigen::Vector3d(1e300, 2e300, 3e300), 0.7), q, 2 * eps));
   CHECK(hamilton::is_approx(hamilton::from_axis_angle(Eigen::Vector3d(1e-300, 2e-300, 3e-300), 0.7), q, 2 * eps));
-  CHECK(any_nan(hamilton::from_axis_angle(Eigen::Vector3d(1, 0, 0), nan_)));
-  CHECK(any_nan(hamilton::from_axis_angle(Eigen::Vector3d(1, 0, 0), inf_)));
+  CHECK_NAN_PROPAGATES(any_nan(hamilton::from_axis_angle(Eigen::Vector3d(1, 0, 0), nan_)));
+  CHECK_NAN_PROPAGATES(any_nan(hamilton::from_axis_angle(Eigen::Vector3d(1, 0, 0), inf_)));
   // Huge finite angles: the sine and cosine of the half angle, whatever it is.
   CHECK(std::abs(hamilton::from_axis_angle(Eigen::Vector3d(1, 0, 0), 1e300).norm() - 1) <= 2 * eps);
 }
@@ -124,7 +124,7 @@ TEST_CASE("policy: to_axis_angle and to_rotation_vector take any finite non-zero
   // The identity: angle 0, axis x.
   CHECK(hamilton::to_axis_angle(Quaterniond(2, 0, 0, 0)).angle == 0);
   CHECK(hamilton::to_axis_angle(Quaterniond(2, 0, 0, 0)).axis == Eigen::Vector3d::UnitX());
-  CHECK(is_nan(hamilton::to_axis_angle(Quaterniond(nan_, 0, 0, 0)).angle));
+  CHECK_NAN_PROPAGATES(is_nan(hamilton::to_axis_angle(Quaterniond(nan_, 0, 0, 0)).angle));
 }
 
 TEST_CASE("policy: from_rotation_vector: any finite vector; NaN gives NaN", "[policy]") {
@@ -133,7 +133,7 @@ TEST_CASE("policy: from_rotation_vector: any finite vector; NaN gives NaN", "[po
   CHECK(hamilton::is_approx(hamilton::from_rotation_vector(Eigen::Vector3d(1e-300, 0, 0)),
                             Quaterniond(1, 0.5e-300, 0, 0), 1e-310));
   CHECK(std::abs(hamilton::from_rotation_vector(Eigen::Vector3d(1e200, 1e200, 0)).norm() - 1) <= 4 * eps);
-  CHECK(any_nan(hamilton::from_rotation_vector(Eigen::Vector3d(nan_, 0, 0))));
+  CHECK_NAN_PROPAGATES(any_nan(hamilton::from_rotation_vector(Eigen::Vector3d(nan_, 0, 0))));
   CHECK(hamilton::is_approx(hamilton::from_rotation_vector(rv),
                             hamilton::from_axis_angle(rv, rv.norm()), 2 * eps));
 }
@@ -141,7 +141,7 @@ TEST_CASE("policy: from_rotation_vector: any finite vector; NaN gives NaN", "[po
 TEST_CASE("policy: from_rotation_matrix: unchecked, NaN in gives NaN out, never UB", "[policy]") {
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   R(1, 2) = nan_;
-  CHECK(any_nan(hamilton::from_rotation_matrix(R)));
+  CHECK_NAN_PROPAGATES(any_nan(hamilton::from_rotation_matrix(R)));
   R(1, 2) = inf_;
   CHECK(!hamilton::detail::is_finite(hamilton::from_rotation_matrix(R).norm()));
   // Not a rotation: a quaternion comes back, checked_from_rotation_matrix says why not.
@@ -150,7 +150,7 @@ TEST_CASE("policy: from_rotation_matrix: unchecked, NaN in gives NaN out, never 
   ms[17](0, 0) = nan_;
   std::vector<Quaterniond> out(20);
   hamilton::batch::from_rotation_matrix(ms.data(), out.data(), 20);
-  CHECK(any_nan(out[17]));
+  CHECK_NAN_PROPAGATES(any_nan(out[17]));
   CHECK(out[16] == Quaterniond::identity());
 }
 
@@ -192,7 +192,7 @@ TEST_CASE("policy: orthonormality_error propagates NaN", "[policy]") {
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   CHECK(hamilton::orthonormality_error(R) == 0);
   R(2, 0) = nan_;
-  CHECK(is_nan(hamilton::orthonormality_error(R)));
+  CHECK_NAN_PROPAGATES(is_nan(hamilton::orthonormality_error(R)));
 }
 
 TEST_CASE("policy: slerp: any finite t gives a unit quaternion; NaN or infinite t gives NaN", "[policy]") {
@@ -201,8 +201,8 @@ TEST_CASE("policy: slerp: any finite t gives a unit quaternion; NaN or infinite 
     INFO("t = " << t);
     CHECK(std::abs(hamilton::slerp(unit_q, b, t).norm() - 1) <= 2 * eps);
   }
-  CHECK(any_nan(hamilton::slerp(unit_q, b, nan_)));
-  CHECK(any_nan(hamilton::slerp(unit_q, b, inf_)));
+  CHECK_NAN_PROPAGATES(any_nan(hamilton::slerp(unit_q, b, nan_)));
+  CHECK_NAN_PROPAGATES(any_nan(hamilton::slerp(unit_q, b, inf_)));
   CHECK(hamilton::slerp(unit_q, b, 0.0) == unit_q);
   // Antipodal ends: the shorter arc is either; the result is unit and ends at -b = ±b.
   CHECK(hamilton::slerp(unit_q, Quaterniond(-unit_q), 1.0) == unit_q);
@@ -247,8 +247,8 @@ TEST_CASE("policy: AttitudeTrajectory queries: NaN invalid, outside the span as 
 
 TEST_CASE("policy: from_euler: NaN or infinite angles give NaN; huge ones their sine and cosine", "[policy]") {
   using hamilton::EulerSequence;
-  CHECK(any_nan(hamilton::from_euler(EulerSequence::ZYX, nan_, 0.0, 0.0)));
-  CHECK(any_nan(hamilton::from_euler(EulerSequence::XYZ, 0.0, inf_, 0.0)));
+  CHECK_NAN_PROPAGATES(any_nan(hamilton::from_euler(EulerSequence::ZYX, nan_, 0.0, 0.0)));
+  CHECK_NAN_PROPAGATES(any_nan(hamilton::from_euler(EulerSequence::XYZ, 0.0, inf_, 0.0)));
   CHECK(std::abs(hamilton::from_euler(EulerSequence::XYX, 1e300, 0.2, -1e300).norm() - 1) <= 4 * eps);
 }
 
@@ -260,8 +260,8 @@ TEST_CASE("policy: to_euler: any finite non-zero scale; NaN gives NaN angles, no
     for (std::size_t i = 0; i < 3; ++i) CHECK(std::abs(rs[i] - r[i]) <= 8 * eps);
   }
   const hamilton::EulerAngles<double> n = hamilton::to_euler(EulerSequence::ZYX, Quaterniond(nan_, 0, 0, 0));
-  CHECK(is_nan(n[0]));
-  CHECK_FALSE(n.gimbal_lock);
+  CHECK_NAN_PROPAGATES(is_nan(n[0]));
+  if (nan_propagates) CHECK_FALSE(n.gimbal_lock);
   // The zero quaternion (a precondition): finite angles, meaningless.
   const hamilton::EulerAngles<double> z = hamilton::to_euler(EulerSequence::ZYX, Quaterniond(0, 0, 0, 0));
   for (std::size_t i = 0; i < 3; ++i) CHECK(is_finite(z[i]));
@@ -277,5 +277,5 @@ TEST_CASE("policy: batch functions: n = 0 writes nothing; elements as the scalar
   CHECK(out[0] == Quaterniond(7, 7, 7, 7));
   t[0] = nan_;
   hamilton::batch::slerp(unit_q, unit_q, t.data(), out.data(), 1);
-  CHECK(any_nan(out[0]));
+  CHECK_NAN_PROPAGATES(any_nan(out[0]));
 }

@@ -3,6 +3,7 @@
 #include <hamilton/rotation.hpp>
 #include <hamilton/slerp.hpp>
 
+#include "support/build_flags.hpp"
 #include "support/slerp_reference.hpp"
 
 #include <Eigen/Geometry>
@@ -28,6 +29,10 @@ void check_accuracy() {
     T t = static_cast<T>(U(g));
     if (n % 64 == 0) t = 0;
     if (n % 64 == 1) t = 1;
+    // Ends a half turn apart have two shortest arcs; the long-double reference picks the one
+    // nearer the result, a choice its own comparisons make unreliably when it is built with
+    // -ffast-math (they may be reordered), so those pairs are left out there.
+    if (fast_math && std::abs(static_cast<double>(hamilton::dot(a, b))) < 1e-6) continue;
     const hamilton::Quaternion<T> r = hamilton::slerp(a, b, t);
     worst = std::max(worst, quaternion_error(r, reference_slerp(a.template cast<LD>(), b.template cast<LD>(), t,
                                                                 r.template cast<LD>())));

@@ -18,23 +18,18 @@ namespace hamilton {
 
 namespace detail {
 
-/// |p| also where |p|² underflows (|p| below 1e-154 in double, 1e-19 in float: SLERP and
-/// trajectory segments between attitudes that close): p is then scaled by a power of two
-/// first, so that p/|p| is unit to rounding. Written with selects, so that loops vectorise.
+/// The power of two by which vectors whose squared norm would underflow are scaled (in
+/// GreatCircle: attitudes closer than 2^-450 rad in double, 2^-50 in float), and its
+/// inverse; not used for scalars whose range needs none.
 template <typename T>
-HAMILTON_ALWAYS_INLINE T norm_without_underflow(const Quaternion<T>& p) {
-  const T n2 = p.squared_norm();
-  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, float>) {
-    constexpr T tiny = std::is_same_v<T, double> ? T(0x1p-900) : T(0x1p-100);
-    constexpr T up = std::is_same_v<T, double> ? T(0x1p+600) : T(0x1p+60);
-    constexpr T down = std::is_same_v<T, double> ? T(0x1p-600) : T(0x1p-60);
-    const bool small = n2 < tiny;
-    const Quaternion<T> ps = p * (small ? up : T(1));
-    return T(square_root(ps.squared_norm()) * (small ? down : T(1)));
-  } else {
-    return square_root(n2);
-  }
-}
+struct UnderflowScale {
+  static constexpr bool applies = std::is_same_v<T, double> || std::is_same_v<T, float>;
+  static T tiny() { return std::is_same_v<T, double> ? T(0x1p-900) : T(0x1p-100); }
+  // Scaled, the smallest denormal's square is normal (double: 2^-1074 → 2^-474, float:
+  // 2^-149 → 2^-49), and |v| just below the threshold squares to well below the maximum.
+  static T up() { return std::is_same_v<T, double> ? T(0x1p+600) : T(0x1p+100); }
+  static T down() { return std::is_same_v<T, double> ? T(0x1p-600) : T(0x1p-100); }
+};
 
 /// t·θ, except 0 where a finite t makes it overflow to ±∞: there sin_cos would give NaN,
 /// while every |t·θ| beyond 2^52·π/2 carries no angle (sin_cos gives sin 0 and cos 0 for
@@ -52,37 +47,46 @@ HAMILTON_ALWAYS_INLINE T angle_at(const T& t, const T& theta) {
 
 /// The great circle through unit q1 and the unit q2 on its hemisphere, in the form
 /// q(t) = cos(tθ) q1 + sin(tθ) e with e ⊥ q1 unit: what slerp and the trajectory
-/// segments evaluate. e is kept unnormalised as p = q2 − (q1·q2) q1, |p| = sin θ.
+/// segments evaluate. e is kept unnormalised as p = q1 (0; v), |p| = sin θ, where
+/// (cos θ; v) = q1* q2 is the rotation from q1 to q2 (q1·q2 = its scalar part).
 ///
-/// p is orthogonalised twice (classical Gram–Schmidt with one reorthogonalisation, each
-/// pass projecting with 1/|q1|²): q2 − (q1·q2) q1 alone is orthogonal to q1 only for
-/// |q1| = 1, and a q1 off unit by δ (rounding: δ ~ eps) leaves p a component δ·q1 along
-/// q1, which for nearly equal ends is as large as p itself: the circle then leaves the
-/// unit sphere, slerp(a, a, t) ≈ (1 + tδ) a. After the second pass p ⊥ q1 to rounding of
-/// p's own size, and |q(t)| stays within rounding of |q1| for every t.
+/// p is formed from the relative rotation rather than as q2 − (q1·q2) q1: for nearly equal or
+/// antipodal ends the latter is a difference of nearly equal quaternions whose rounding
+/// residue, for a q1 off unit by rounding, lies along q1 (no number of Gram–Schmidt passes
+/// removes it reliably); the circle then leaves the unit sphere, slerp(a, a, t) ≈
+/// (1 + t(1 − |a|²)) a. The vector part of q1* q2 has no such cancellation (for q2 = q1 it
+/// is exactly 0), and q1 (0; v) is orthogonal to q1 to rounding of its own size whatever
+/// |v|, so |q(t)| stays within rounding of |q1| for every t.
 template <typename T>
 struct GreatCircle {
   Quaternion<T> start;  ///< q1
   Quaternion<T> end;    ///< ±q2, on q1's hemisphere
-  Quaternion<T> perp;   ///< p ⊥ q1, |p| = sin θ
-  T sin_theta;          ///< |p|
-  T theta;              ///< atan2(|p|, q1·end) ∈ [0, π/2]
+  Quaternion<T> perp;   ///< p = q1 (0; v) ⊥ q1 (v scaled by a power of two where |v|² underflows)
+  T perp_norm;          ///< |v| as scaled for perp: p / perp_norm is e, unit to rounding
+  T sin_theta;          ///< |v|
+  T theta;              ///< atan2(|v|, q1·end) ∈ [0, π/2]
 
   HAMILTON_ALWAYS_INLINE GreatCircle(const Quaternion<T>& q1, const Quaternion<T>& q2) : start(q1) {
     // Written with selects rather than branches, so that loops over slerp vectorise.
-    const T d0 = dot(q1, q2);
-    const T sign = d0 < T(0) ? T(-1) : T(1);
-    const T d = T(sign * d0);
+    const Quaternion<T> r0 = q1.conjugate() * q2;  // scalar part: q1·q2
+    const T sign = r0.w() < T(0) ? T(-1) : T(1);
     end = sign * q2;
-    // Both passes project with 1/|q1|², not 1: for q2 parallel to q1 (equal or antipodal
-    // ends) p is then pure rounding in no particular direction, which the second pass makes
-    // orthogonal to q1; projecting with 1 would only shrink it by (1 − |q1|²) a pass and
-    // leave it along q1.
-    const T inv_n1 = T(T(1) / dot(q1, q1));
-    const Quaternion<T> p1 = end - (d * inv_n1) * q1;
-    perp = p1 - (dot(q1, p1) * inv_n1) * q1;
-    sin_theta = norm_without_underflow(perp);
-    // atan2 of |p| and d, not acos(d): accurate for θ near 0, where acos loses half
+    const T d = T(sign * r0.w());
+    const Quaternion<T> v(T(0), T(sign * r0.x()), T(sign * r0.y()), T(sign * r0.z()));
+    if constexpr (UnderflowScale<T>::applies) {
+      // Ends closer than |v|² can hold: v scaled up first, so that p's direction keeps all
+      // its digits (no denormal products) and p / |p| is unit.
+      const bool small = v.squared_norm() < UnderflowScale<T>::tiny();
+      const Quaternion<T> vs = v * (small ? UnderflowScale<T>::up() : T(1));
+      perp = q1 * vs;
+      perp_norm = vs.norm();
+      sin_theta = T(perp_norm * (small ? UnderflowScale<T>::down() : T(1)));
+    } else {
+      perp = q1 * v;
+      perp_norm = v.norm();
+      sin_theta = perp_norm;
+    }
+    // atan2 of |v| and d, not acos(d): accurate for θ near 0, where acos loses half
     // the digits, and near π/2.
     theta = atan2_first_quadrant(sin_theta, d);
   }
@@ -93,9 +97,9 @@ struct GreatCircle {
     T s;
     T c;
     sin_cos(angle_at(t, theta), s, c);
-    // sin(tθ)/sin θ. Where |p| underflows to 0 (θ below 1e-154 in double) θ = 0 and
-    // sin(tθ) = 0, so dividing by 1 instead keeps k·p = 0, the right answer to rounding.
-    const T k = T(s / (sin_theta > T(0) ? sin_theta : T(1)));
+    // sin(tθ)/sin θ, with p and |v| scaled alike. Where v = 0 (equal ends) θ = 0 and
+    // sin(tθ) = 0, so dividing by 1 instead keeps k·p = 0, the right answer.
+    const T k = T(s / (perp_norm > T(0) ? perp_norm : T(1)));
     return c * start + k * perp;
   }
 };
@@ -124,8 +128,8 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_on(const GreatCircle<W>& arc, const T
 ///
 /// - q2 is negated when q1·q2 < 0, so the result at t = 1 is exactly ±q2 (whichever is
 ///   on q1's hemisphere) and at t = 0 exactly q1.
-/// - Stable for every angle: θ = atan2(|q2 − (q1·q2) q1|, q1·q2), and the coefficient
-///   sin(tθ)/sin θ never divides by a vanishing sin θ computed from cos θ.
+/// - Stable for every angle: θ = atan2(|v|, q1·q2) for (q1·q2; v) = q1* q2, and the
+///   coefficient sin(tθ)/sin θ never divides by a vanishing sin θ computed from cos θ.
 /// - For t outside [0, 1] the result continues along the same great circle at the same
 ///   angular rate (extrapolation).
 /// Precondition: q1 and q2 are unit (the result is then unit to rounding).

@@ -173,8 +173,9 @@ class AttitudeTrajectory {
       theta = arc.theta;
       start = arc.start;
       end = arc.end;
-      // e = p/|p|; where |p| underflows, p itself is negligible and e = 0 keeps q = q_i.
-      unit_perp = arc.sin_theta > T(0) ? Quaternion<T>(arc.perp / arc.sin_theta) : Quaternion<T>(T(0), T(0), T(0), T(0));
+      // e = p/|p| (both scaled alike where |p|² would underflow); for equal ends p = 0 and
+      // e = 0 keeps q = q_i.
+      unit_perp = arc.perp_norm > T(0) ? Quaternion<T>(arc.perp / arc.perp_norm) : Quaternion<T>(T(0), T(0), T(0), T(0));
     }
 
     /// q(τ) for t in the segment, branch-free so that a loop over queries vectorises.

@@ -15,6 +15,12 @@ inline constexpr bool fast_math = true;
 inline constexpr bool fast_math = false;
 #endif
 
+/// NaN propagation through the unchecked functions (arithmetic, conversions, SLERP, Euler
+/// angles): IEEE arithmetic guarantees it; -ffinite-math-only lets the compiler assume no
+/// NaN and fold it away (x·0 → 0, NaN constants as poison). The checks that throw read the
+/// bits and hold under every flag; these do not, and are skipped there (docs/input_policy.md).
+inline constexpr bool nan_propagates = !fast_math;
+
 /// Denormal inputs: -ffast-math's start-up code sets flush-to-zero and denormals-are-zero,
 /// under which they read as 0.
 inline bool denormals_work() { return !fast_math; }
@@ -37,3 +43,11 @@ bool equal_or_within_ulps4(const Q& a, const Q& b, int ulps = 1) {
 }
 
 }  // namespace hamilton_test
+
+/// CHECK(condition) where NaN propagation is guaranteed (not under -ffast-math).
+#define CHECK_NAN_PROPAGATES(condition)              \
+  do {                                               \
+    if (::hamilton_test::nan_propagates) {           \
+      CHECK(condition);                              \
+    }                                                \
+  } while (false)
