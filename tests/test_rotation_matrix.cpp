@@ -216,7 +216,8 @@ TEST_CASE("nearest_rotation agrees with the SVD projection to 1e-12 rad for nois
       REQUIRE(std::abs(qn.norm() - 1) <= 4 * eps);
       const Quaterniond qsvd = hamilton::from_rotation_matrix(Matrix3d(Rsvd.cast<double>()));
       worst = std::max(worst, hamilton::angular_distance(qn, qsvd));
-      worst_plain = std::max(worst_plain, hamilton::angular_distance(hamilton::from_rotation_matrix(M), qsvd));
+      // (normalised: M is no rotation, so the plain extraction is not unit either)
+      worst_plain = std::max(worst_plain, hamilton::angular_distance(hamilton::from_rotation_matrix(M).normalized(), qsvd));
     }
   }
   INFO("nearest_rotation vs SVD: " << worst << " rad; plain four-branch extraction: " << worst_plain << " rad");
