@@ -187,14 +187,16 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
                       T(a.c_[0] * b.c_[2] - a.c_[1] * b.c_[3] + a.c_[2] * b.c_[0] + a.c_[3] * b.c_[1]),
                       T(a.c_[0] * b.c_[3] + a.c_[1] * b.c_[2] - a.c_[2] * b.c_[1] + a.c_[3] * b.c_[0]));
   }
-  friend constexpr Quaternion operator+(Quaternion a, const Quaternion& b) { return a += b; }
-  friend constexpr Quaternion operator-(Quaternion a, const Quaternion& b) { return a -= b; }
+  friend constexpr Quaternion operator+(const Quaternion& a, const Quaternion& b) { Quaternion r = a; return r += b; }
+  friend constexpr Quaternion operator-(const Quaternion& a, const Quaternion& b) { Quaternion r = a; return r -= b; }
   friend constexpr Quaternion operator-(const Quaternion& a) {
     return Quaternion(-a.c_[0], -a.c_[1], -a.c_[2], -a.c_[3]);
   }
-  friend constexpr Quaternion operator*(Quaternion a, const T& s) { return a *= s; }
-  friend constexpr Quaternion operator*(const T& s, Quaternion a) { return a *= s; }
-  friend constexpr Quaternion operator/(Quaternion a, const T& s) { return a /= s; }
+  // Operands by const reference: a 32-byte-aligned double quaternion passed by value makes
+  // GCC print an ABI note in every translation unit that uses these operators.
+  friend constexpr Quaternion operator*(const Quaternion& a, const T& s) { Quaternion r = a; return r *= s; }
+  friend constexpr Quaternion operator*(const T& s, const Quaternion& a) { Quaternion r = a; return r *= s; }
+  friend constexpr Quaternion operator/(const Quaternion& a, const T& s) { Quaternion r = a; return r /= s; }
 
   /// Exact, coefficient-wise equality. q and −q compare unequal here although
   /// they are the same rotation: use is_same_rotation() to compare orientations.
