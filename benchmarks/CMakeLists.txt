@@ -1,9 +1,18 @@
-# Microbenchmarks (Google Benchmark): hamilton beside Eigen, and GLM when installed,
-# in the same binary. Built -O3 -march=native -fno-math-errno -fno-trapping-math (the last two let GCC vectorise
-# loops with square roots, divisions and selects; they change no result, and every library
-# in the comparison gets the same flags)
-# unless HAMILTON_BENCH_NATIVE is OFF.
-option(HAMILTON_BENCH_NATIVE "Build the benchmarks with -march=native" ON)
+# Microbenchmarks (Google Benchmark): hamilton beside Eigen, and GLM when installed, in the
+# same binary. Each benchmark is built once per flag set users build with, every library in
+# a binary getting the same flags:
+#   <name>              -O3: CMake's Release on baseline x86-64 (hamilton's batch loops and
+#                       trajectory sampling dispatch to AVX2 / AVX-512 at run time)
+#   <name>_o2           -O2: RelWithDebInfo, and most distribution packages
+#   <name>_native       -O3 -march=native
+#   <name>_native_fast  -O3 -march=native -fno-math-errno -fno-trapping-math (let GCC
+#                       vectorise every library's square roots, divisions and selects; they
+#                       change no result)
+# HAMILTON_BENCH_VARIANTS lists the variants to build: release alone by default (so that the
+# test build stays short); -DHAMILTON_BENCH_VARIANTS="release;o2;native;native_fast" builds
+# all four for benchmarks/compare.py's side-by-side tables.
+set(HAMILTON_BENCH_VARIANTS "release" CACHE STRING
+    "Flag sets to build the benchmarks at: any of release, o2, native, native_fast")
 find_package(glm QUIET)
 
 set(HAMILTON_BENCHMARKS
@@ -11,15 +20,30 @@ set(HAMILTON_BENCHMARKS
   bench_slerp
 )
 foreach(name IN LISTS HAMILTON_BENCHMARKS)
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE hamilton::hamilton benchmark::benchmark)
-  target_compile_options(${name} PRIVATE -O3)
-  if(HAMILTON_BENCH_NATIVE)
-    target_compile_options(${name} PRIVATE -march=native -fno-math-errno -fno-trapping-math)
-  endif()
-  if(glm_FOUND)
-    target_link_libraries(${name} PRIVATE glm::glm)
-    target_compile_definitions(${name} PRIVATE HAMILTON_BENCH_HAVE_GLM)
-  endif()
-  hamilton_set_warnings(${name})
+  foreach(variant IN LISTS HAMILTON_BENCH_VARIANTS)
+    if(variant STREQUAL "release")
+      set(target ${name})
+      set(flags -O3)
+    elseif(variant STREQUAL "o2")
+      set(target ${name}_o2)
+      set(flags -O2)
+    elseif(variant STREQUAL "native")
+      set(target ${name}_native)
+      set(flags -O3 -march=native)
+    elseif(variant STREQUAL "native_fast")
+      set(target ${name}_native_fast)
+      set(flags -O3 -march=native -fno-math-errno -fno-trapping-math)
+    else()
+      message(FATAL_ERROR "HAMILTON_BENCH_VARIANTS: unknown variant '${variant}'")
+    endif()
+    add_executable(${target} ${name}.cpp)
+    target_link_libraries(${target} PRIVATE hamilton::hamilton benchmark::benchmark)
+    # After the build type's own flags, so that these win (-O2 over Release's -O3).
+    target_compile_options(${target} PRIVATE ${flags})
+    if(glm_FOUND)
+      target_link_libraries(${target} PRIVATE glm::glm)
+      target_compile_definitions(${target} PRIVATE HAMILTON_BENCH_HAVE_GLM)
+    endif()
+    hamilton_set_warnings(${target})
+  endforeach()
 endforeach()

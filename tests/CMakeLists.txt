@@ -117,6 +117,39 @@ hamilton_set_warnings(hamilton_header_check)
 add_subdirectory(packaging)
 add_subdirectory(fuzz)
 
+# A silent build: a user's translation unit using all of <hamilton/hamilton.hpp>, compiled by
+# GCC and Clang (whichever are installed, the build's own compiler first) at -Wall -Wextra
+# -Wpedantic -Wshadow -Wconversion and the flag sets users build with, must print nothing:
+# not a warning, not a note. Eigen comes in as a system header, as CMake's imported target
+# gives it to users; hamilton's headers do not.
+get_target_property(eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+set(silent_compilers ${CMAKE_CXX_COMPILER})
+find_program(HAMILTON_GXX NAMES g++ g++-12)
+find_program(HAMILTON_CLANGXX NAMES clang++ clang++-14)
+foreach(other IN ITEMS ${HAMILTON_GXX} ${HAMILTON_CLANGXX})
+  get_filename_component(a ${other} REALPATH)
+  get_filename_component(b ${CMAKE_CXX_COMPILER} REALPATH)
+  if(NOT a STREQUAL b)
+    list(APPEND silent_compilers ${other})
+  endif()
+endforeach()
+set(silent_common -std=c++17 -Wall -Wextra -Wpedantic -Wshadow -Wconversion -I${PROJECT_SOURCE_DIR}/include)
+foreach(dir IN LISTS eigen_includes)
+  list(APPEND silent_common -isystem ${dir})
+endforeach()
+foreach(compiler IN LISTS silent_compilers)
+  get_filename_component(compiler_name ${compiler} NAME)
+  foreach(flags IN ITEMS "-O2" "-O3" "-O3;-DNDEBUG" "-O2;-g" "-O3;-march=native" "-O0")
+    string(REPLACE ";" " " flags_name "${flags}")
+    string(MAKE_C_IDENTIFIER "${compiler_name}${flags_name}" stem)
+    add_test(NAME "silent build: ${compiler_name} ${flags_name}"
+             COMMAND ${CMAKE_COMMAND} -DCOMPILER=${compiler} "-DFLAGS=${silent_common};${flags}"
+                     -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/silent_build/consumer.cpp
+                     -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/silent_build_${stem}.o
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/silent_build/check_silent.cmake)
+  endforeach()
+endforeach()
+
 # Preconditions checked by assert: each case must stop with its assert's message, so the
 # program is built with asserts on in every build type.
 add_executable(precondition_checks preconditions/precondition_checks.cpp)

@@ -5,12 +5,15 @@
 // the non-temporal-store path as well; and as test_batch_native, the same with
 // -march=native, for the AVX-512 kernels where the machine has them.
 #include <hamilton/batch.hpp>
+#include <hamilton/dispatch.hpp>
+#include <hamilton/trajectory.hpp>
 
 #include "support/build_flags.hpp"
 #include "support/reference.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <initializer_list>
 #include <limits>
 #include <random>
@@ -46,7 +49,7 @@ template <typename T>
 void check_batches(const Data<T>& d, std::size_t n, std::size_t in_offset, std::size_t out_offset) {
   // -ffast-math lets the compiler sum the products of a component in any order, and in
   // another order in the vectorised loop than in the scalar function.
-  const T tol = std::numeric_limits<T>::epsilon() * T(fast_math ? 4 : 1);
+  const T tol = std::numeric_limits<T>::epsilon() * T(fast_math ? 4 : dispatch_eps);
   REQUIRE(d.a.size() >= n + in_offset);
   const hamilton::Quaternion<T>* a = d.a.data() + in_offset;
   const hamilton::Quaternion<T>* b = d.b.data() + in_offset;
@@ -116,3 +119,61 @@ void check_batches() {
 
 TEST_CASE("batch functions equal the scalar ones (double)", "[batch]") { check_batches<double>(); }
 TEST_CASE("batch functions equal the scalar ones (float)", "[batch]") { check_batches<float>(); }
+
+// Every dispatch path (hamilton/dispatch.hpp) that this build compiled in and this CPU runs,
+// forced in turn with set_simd_limit: the batch functions and trajectory sampling equal the
+// scalar functions there too. In a -march=native build there is nothing above the build's
+// own target, and every level runs it.
+namespace {
+
+template <typename T>
+void check_trajectory_sampling() {
+  std::mt19937_64 g(72);
+  std::vector<T> times;
+  std::vector<hamilton::Quaternion<T>> keys;
+  for (int i = 0; i < 40; ++i) {
+    times.push_back(static_cast<T>(0.005 * i));
+    // Neighbours from equal to nearly antipodal, either sign.
+    keys.push_back(i % 5 == 0 && i > 0 ? -keys.back() : to<T>(haar_quaternion(g)));
+  }
+  const hamilton::AttitudeTrajectory<T> trajectory(times, keys);
+  std::vector<T> query;
+  std::uniform_real_distribution<double> u(0, 0.195);
+  for (int i = 0; i < 2000; ++i) query.push_back(static_cast<T>(u(g)));
+  for (const T& t : times) query.push_back(t);
+  std::sort(query.begin(), query.end());
+  std::vector<hamilton::Quaternion<T>> out(query.size());
+  trajectory.sample(query.data(), query.size(), out.data());
+  const T tol = std::numeric_limits<T>::epsilon() * T(fast_math ? 4 : dispatch_eps);
+  for (std::size_t i = 0; i < query.size(); ++i) {
+    INFO("query " << i << " at t = " << query[i]);
+    REQUIRE(hamilton::is_approx(out[i], trajectory.at(query[i]), tol));
+  }
+}
+
+struct SimdLimitReset {
+  ~SimdLimitReset() { hamilton::set_simd_limit(hamilton::SimdLevel::avx512); }
+};
+
+}  // namespace
+
+TEST_CASE("every dispatch path equals the scalar functions", "[batch][dispatch]") {
+  const SimdLimitReset reset;
+  const hamilton::SimdLevel best = hamilton::simd_level();
+  for (const hamilton::SimdLevel level :
+       {hamilton::SimdLevel::baseline, hamilton::SimdLevel::avx2, hamilton::SimdLevel::avx512}) {
+    hamilton::set_simd_limit(level);
+    const hamilton::SimdLevel expected = static_cast<int>(level) < static_cast<int>(best) ? level : best;
+    REQUIRE(hamilton::simd_level() == expected);
+    if (expected != level) {
+      WARN("level " << static_cast<int>(level) << " is not compiled in or not supported here: ran level "
+                    << static_cast<int>(expected));
+      continue;
+    }
+    INFO("simd level " << static_cast<int>(level));
+    check_batches<double>();
+    check_batches<float>();
+    check_trajectory_sampling<double>();
+    check_trajectory_sampling<float>();
+  }
+}

@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -64,4 +65,28 @@ TEST_CASE("fast first-quadrant atan2: absolute error <= 1.1 eps", "[fast_trig]")
   CHECK(hamilton::detail::fast_atan2_first_quadrant(0.0, 1.0) == 0.0);
   CHECK(hamilton::detail::fast_atan2_first_quadrant(1.0, 0.0) == Approx(1.5707963267948966).epsilon(1e-16));
   CHECK(hamilton::detail::atan2_first_quadrant(1.0f, 1.0f) == Approx(0.785398163f).epsilon(1e-7));
+}
+
+// sqrt_normal (detail/scalar.hpp): √x without errno, for SLERP's |v|. Under -fmath-errno
+// (this build's default) Newton's iteration; under -fno-math-errno std::sqrt itself. Against
+// the correctly rounded std::sqrt on every binade of the normal range.
+TEST_CASE("sqrt_normal: within 1 ulp of the correctly rounded root on 0 and normal numbers", "[fast_trig]") {
+  std::mt19937_64 g(15);
+  std::uniform_real_distribution<double> mantissa(1, 2);
+  double worst = 0;
+  for (int e = -1022; e <= 1023; ++e) {
+    for (int k = 0; k < 64; ++k) {
+      const double x = std::ldexp(k == 0 ? 1.0 : (k == 1 ? std::nextafter(2.0, 1.0) : mantissa(g)), e);
+      const double r = hamilton::detail::sqrt_normal(x);
+      const double exact = std::sqrt(x);
+      const double ulp = std::nextafter(exact, 2 * exact + 1) - exact;
+      worst = std::max(worst, std::abs(r - exact) / ulp);
+    }
+  }
+  INFO("worst " << worst << " ulp");
+  CHECK(worst <= 1);
+  CHECK(hamilton::detail::sqrt_normal(0.0) == 0.0);
+  CHECK(hamilton::detail::sqrt_normal(1.0) == 1.0);
+  CHECK(hamilton::detail::sqrt_normal(4.0) == 2.0);
+  CHECK_NAN_PROPAGATES(std::isnan(hamilton::detail::sqrt_normal(std::numeric_limits<double>::quiet_NaN())));
 }

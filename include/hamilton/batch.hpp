@@ -25,6 +25,7 @@
 #include <hamilton/detail/avx512_kernels.hpp>
 #include <hamilton/detail/batch_loop.hpp>
 #include <hamilton/detail/scalar.hpp>
+#include <hamilton/dispatch.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
 #include <hamilton/rotation_matrix.hpp>
@@ -42,22 +43,24 @@ namespace batch {
 template <typename T>
 void multiply(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILTON_RESTRICT b,
               Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
-  const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
-    std::size_t done = 0;
-#if HAMILTON_HAVE_AVX512_KERNELS
-    // Double: GCC's own vectorisation of the loop below shuffles the interleaved
-    // components of each pair of quaternions (0.55-0.6x Eigen's loop); eight at a time in
-    // separate w, x, y, z registers reaches the FMA units' limit (0.45-0.5x).
-    if constexpr (std::is_same_v<T, double>) {
-      done = count - count % 8;
-      for (std::size_t j = 0; j < done; j += 8) {
-        detail::avx512::multiply8(a[first + j].data(), b[first + j].data(), dst[j].data());
+  detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
+    const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) HAMILTON_LAMBDA_INLINE {
+      std::size_t done = 0;
+  #if HAMILTON_HAVE_AVX512_KERNELS
+      // Double: GCC's own vectorisation of the loop below shuffles the interleaved
+      // components of each pair of quaternions (0.55-0.6x Eigen's loop); eight at a time in
+      // separate w, x, y, z registers reaches the FMA units' limit (0.45-0.5x).
+      if constexpr (std::is_same_v<T, double>) {
+        done = count - count % 8;
+        for (std::size_t j = 0; j < done; j += 8) {
+          detail::avx512::multiply8(a[first + j].data(), b[first + j].data(), dst[j].data());
+        }
       }
-    }
-#endif
-    for (std::size_t j = done; j < count; ++j) dst[j] = a[first + j] * b[first + j];
-  };
-  detail::batch_loop<detail::stream_large_outputs>(out, n, fill);
+  #endif
+      for (std::size_t j = done; j < count; ++j) dst[j] = a[first + j] * b[first + j];
+    };
+    detail::batch_loop<detail::stream_large_outputs>(out, n, fill);
+  });
 }
 
 /// out[i] = q v[i] q*, one unit quaternion and many vectors: through R(q) once, 9
@@ -69,35 +72,41 @@ void rotate(const Quaternion<T>& q, const Eigen::Matrix<T, 3, 1>* HAMILTON_RESTR
   const T r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2);
   const T r10 = R(1, 0), r11 = R(1, 1), r12 = R(1, 2);
   const T r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2);
-  const auto fill = [&](Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
-    for (std::size_t j = 0; j < count; ++j) {
-      const T x = v[first + j](0), y = v[first + j](1), z = v[first + j](2);
-      dst[j](0) = T(r00 * x + r01 * y + r02 * z);
-      dst[j](1) = T(r10 * x + r11 * y + r12 * z);
-      dst[j](2) = T(r20 * x + r21 * y + r22 * z);
-    }
-  };
-  detail::batch_loop<detail::stream_large_outputs>(out, n, fill);
+  detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
+    const auto fill = [&](Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) HAMILTON_LAMBDA_INLINE {
+      for (std::size_t j = 0; j < count; ++j) {
+        const T x = v[first + j](0), y = v[first + j](1), z = v[first + j](2);
+        dst[j](0) = T(r00 * x + r01 * y + r02 * z);
+        dst[j](1) = T(r10 * x + r11 * y + r12 * z);
+        dst[j](2) = T(r20 * x + r21 * y + r22 * z);
+      }
+    };
+    detail::batch_loop<detail::stream_large_outputs>(out, n, fill);
+  });
 }
 
 /// out[i] = q[i] v[i] q[i]*, many unit quaternions and as many vectors (rotate()).
 template <typename T>
 void rotate(const Quaternion<T>* HAMILTON_RESTRICT q, const Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT v,
             Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT out, std::size_t n) {
-  const auto fill = [&](Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
-    for (std::size_t j = 0; j < count; ++j) dst[j] = hamilton::rotate(q[first + j], v[first + j]);
-  };
-  detail::batch_loop<detail::stream_large_outputs>(out, n, fill);
+  detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
+    const auto fill = [&](Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) HAMILTON_LAMBDA_INLINE {
+      for (std::size_t j = 0; j < count; ++j) dst[j] = hamilton::rotate(q[first + j], v[first + j]);
+    };
+    detail::batch_loop<detail::stream_large_outputs>(out, n, fill);
+  });
 }
 
 /// out[i] = R(q[i]) for unit quaternions (to_rotation_matrix()).
 template <typename T>
 void to_rotation_matrix(const Quaternion<T>* HAMILTON_RESTRICT q, Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT out,
                         std::size_t n) {
-  const auto fill = [&](Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
-    for (std::size_t j = 0; j < count; ++j) dst[j] = detail::scaled_rotation_matrix(q[first + j]);
-  };
-  detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
+  detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
+    const auto fill = [&](Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) HAMILTON_LAMBDA_INLINE {
+      for (std::size_t j = 0; j < count; ++j) dst[j] = detail::scaled_rotation_matrix(q[first + j]);
+    };
+    detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
+  });
 }
 
 /// out[i] = the quaternion of rotation matrix R[i] (from_rotation_matrix(), w ≥ 0).
@@ -106,35 +115,42 @@ void to_rotation_matrix(const Quaternion<T>* HAMILTON_RESTRICT q, Eigen::Matrix<
 template <typename T>
 void from_rotation_matrix(const Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT R, Quaternion<T>* HAMILTON_RESTRICT out,
                           std::size_t n) {
-  const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
-    constexpr std::size_t block = 16;
-    const std::size_t blocked = count - count % block;
-    for (std::size_t j0 = 0; j0 < blocked; j0 += block) {
-      T e[9][block];
-      for (std::size_t j = 0; j < block; ++j) {
-        const T* m = R[first + j0 + j].data();  // column-major: m[3c + r] = R(r, c)
-        for (int k = 0; k < 9; ++k) e[k][j] = m[k];
+  detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
+    const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) HAMILTON_LAMBDA_INLINE {
+      constexpr std::size_t block = 16;
+      const std::size_t blocked = count - count % block;
+      for (std::size_t j0 = 0; j0 < blocked; j0 += block) {
+        T e[9][block];
+        for (std::size_t j = 0; j < block; ++j) {
+          const T* m = R[first + j0 + j].data();  // column-major: m[3c + r] = R(r, c)
+          for (int k = 0; k < 9; ++k) e[k][j] = m[k];
+        }
+        T w[block], x[block], y[block], z[block];
+        for (std::size_t j = 0; j < block; ++j) {
+          detail::quaternion_from_entries<T>(e[0][j], e[3][j], e[6][j], e[1][j], e[4][j], e[7][j], e[2][j], e[5][j],
+                                             e[8][j], w[j], x[j], y[j], z[j]);
+        }
+        for (std::size_t j = 0; j < block; ++j) dst[j0 + j] = Quaternion<T>(w[j], x[j], y[j], z[j]);
       }
-      T w[block], x[block], y[block], z[block];
-      for (std::size_t j = 0; j < block; ++j) {
-        detail::quaternion_from_entries<T>(e[0][j], e[3][j], e[6][j], e[1][j], e[4][j], e[7][j], e[2][j], e[5][j],
-                                           e[8][j], w[j], x[j], y[j], z[j]);
-      }
-      for (std::size_t j = 0; j < block; ++j) dst[j0 + j] = Quaternion<T>(w[j], x[j], y[j], z[j]);
-    }
-    for (std::size_t j = blocked; j < count; ++j) dst[j] = hamilton::from_rotation_matrix(R[first + j]);
-  };
-  detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
+      for (std::size_t j = blocked; j < count; ++j) dst[j] = hamilton::from_rotation_matrix(R[first + j]);
+    };
+    detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
+  });
 }
 
 /// out[i] = slerp(a[i], b[i], t[i]).
 template <typename T>
 void slerp(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILTON_RESTRICT b,
            const T* HAMILTON_RESTRICT t, Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
-  const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
-    for (std::size_t j = 0; j < count; ++j) dst[j] = hamilton::slerp(a[first + j], b[first + j], t[first + j]);
-  };
-  detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
+  detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
+    const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count)
+                          HAMILTON_LAMBDA_INLINE {
+                            for (std::size_t j = 0; j < count; ++j) {
+                              dst[j] = hamilton::slerp(a[first + j], b[first + j], t[first + j]);
+                            }
+                          };
+    detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
+  });
 }
 
 /// out[i] = slerp(a, b, t[i]): one pair of ends, many parameters; the great circle is set
@@ -146,10 +162,12 @@ void slerp(const Quaternion<T>& a, const Quaternion<T>& b, const T* HAMILTON_RES
   // results are slerp(a, b, t[i])'s.
   using W = detail::slerp_working_type<T>;
   const detail::GreatCircle<W> arc(a.template cast<W>(), b.template cast<W>());
-  const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) {
-    for (std::size_t j = 0; j < count; ++j) dst[j] = detail::slerp_on(arc, t[first + j]);
-  };
-  detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
+  detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
+    const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) HAMILTON_LAMBDA_INLINE {
+      for (std::size_t j = 0; j < count; ++j) dst[j] = detail::slerp_on(arc, t[first + j]);
+    };
+    detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
+  });
 }
 
 }  // namespace batch

@@ -13,3 +13,4 @@
 #include <hamilton/euler.hpp>
 #include <hamilton/trajectory.hpp>
 #include <hamilton/batch.hpp>
+#include <hamilton/dispatch.hpp>

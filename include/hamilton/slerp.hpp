@@ -11,6 +11,7 @@
 #include <hamilton/detail/scalar.hpp>
 #include <hamilton/quaternion.hpp>
 
+#include <cmath>
 #include <limits>
 #include <type_traits>
 
@@ -39,7 +40,8 @@ HAMILTON_ALWAYS_INLINE T angle_at(const T& t, const T& theta) {
   const T x = T(t * theta);
   if constexpr (std::is_floating_point_v<T>) {
     // From the bits, so that it holds under -ffast-math as well.
-    return (!is_finite(x) && is_finite(t)) ? T(0) : x;
+    // ±0 from x's sign rather than the constant 0 (see detail/fast_trig.hpp on selects).
+    return (!is_finite(x) && is_finite(t)) ? T(std::copysign(T(0), x)) : x;
   } else {
     return x;
   }
@@ -67,28 +69,44 @@ struct GreatCircle {
   T theta;              ///< atan2(|v|, q1·end) ∈ [0, π/2]
 
   HAMILTON_ALWAYS_INLINE GreatCircle(const Quaternion<T>& q1, const Quaternion<T>& q2) : start(q1) {
-    // Written with selects rather than branches, so that loops over slerp vectorise.
+    // Written with selects rather than branches, so that loops over slerp vectorise; each
+    // select chooses between values computed anyway, never a constant that folds what
+    // follows (see detail/fast_trig.hpp: that would put arithmetic under a branch).
     const Quaternion<T> r0 = q1.conjugate() * q2;  // scalar part: q1·q2
-    const T sign = r0.w() < T(0) ? T(-1) : T(1);
-    end = sign * q2;
-    const T d = T(sign * r0.w());
-    const Quaternion<T> v(T(0), T(sign * r0.x()), T(sign * r0.y()), T(sign * r0.z()));
+    const bool flip = r0.w() < T(0);
+    for (int i = 0; i < 4; ++i) end[i] = flip ? T(-q2[i]) : q2[i];
+    const T d = flip ? T(-r0.w()) : r0.w();
+    const Quaternion<T> v(T(0), flip ? T(-r0.x()) : r0.x(), flip ? T(-r0.y()) : r0.y(),
+                          flip ? T(-r0.z()) : r0.z());
     if constexpr (UnderflowScale<T>::applies) {
       // Ends closer than |v|² can hold: v scaled up first, so that p's direction keeps all
       // its digits (no denormal products) and p / |p| is unit.
       const bool small = v.squared_norm() < UnderflowScale<T>::tiny();
-      const Quaternion<T> vs = v * (small ? UnderflowScale<T>::up() : T(1));
+      const Quaternion<T> up = v * UnderflowScale<T>::up();
+      Quaternion<T> vs;
+      for (int i = 0; i < 4; ++i) vs[i] = small ? up[i] : v[i];
       perp = q1 * vs;
-      perp_norm = vs.norm();
-      sin_theta = T(perp_norm * (small ? UnderflowScale<T>::down() : T(1)));
+      perp_norm = norm_of(vs);
+      const T down = T(perp_norm * UnderflowScale<T>::down());
+      sin_theta = small ? down : perp_norm;
     } else {
       perp = q1 * v;
-      perp_norm = v.norm();
+      perp_norm = norm_of(v);
       sin_theta = perp_norm;
     }
     // atan2 of |v| and d, not acos(d): accurate for θ near 0, where acos loses half
     // the digits, and near π/2.
     theta = atan2_first_quadrant(sin_theta, d);
+  }
+
+  /// |v|, for double through sqrt_normal (|v|² is 0 or normal here), so that loops over
+  /// slerp vectorise under -fmath-errno too.
+  static HAMILTON_ALWAYS_INLINE T norm_of(const Quaternion<T>& v) {
+    if constexpr (std::is_same_v<T, double>) {
+      return sqrt_normal(v.squared_norm());
+    } else {
+      return v.norm();
+    }
   }
 
   /// The point at parameter t (t = 0: start, t = 1: end), on the same circle for any
@@ -99,7 +117,7 @@ struct GreatCircle {
     sin_cos(angle_at(t, theta), s, c);
     // sin(tθ)/sin θ, with p and |v| scaled alike. Where v = 0 (equal ends) θ = 0 and
     // sin(tθ) = 0, so dividing by 1 instead keeps k·p = 0, the right answer.
-    const T k = T(s / (perp_norm > T(0) ? perp_norm : T(1)));
+    const T k = T(s / T(perp_norm + (perp_norm > T(0) ? T(0) : T(1))));
     return c * start + k * perp;
   }
 };
@@ -113,13 +131,13 @@ using slerp_working_type = std::conditional_t<std::is_same_v<T, float>, double, 
 /// needs no select: sin 0 = 0 and cos 0 = 1 exactly, so q = q1 exactly).
 template <typename T, typename W>
 HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_on(const GreatCircle<W>& arc, const T& t) {
-  const Quaternion<T> q = arc.at(static_cast<W>(t)).template cast<T>();
-  const Quaternion<T> end = arc.end.template cast<T>();  // ±q2 exactly
-  // (With the NaN test from the bits: under -ffinite-math-only t == 1 holds for NaN.)
+  const Quaternion<W> q = arc.at(static_cast<W>(t));
+  // (is_nan as well: under -ffinite-math-only t == 1 may hold for NaN.)
   const bool at_end = t == T(1) && !is_nan(t);
-  Quaternion<T> out;
-  for (int i = 0; i < 4; ++i) out[i] = at_end ? end[i] : q[i];
-  return out;
+  // Selected in W and converted once (a conversion on one arm only would sit under a branch).
+  Quaternion<W> out;
+  for (int i = 0; i < 4; ++i) out[i] = at_end ? arc.end[i] : q[i];
+  return out.template cast<T>();  // ±q2 exactly at t = 1: arc.end is q2 converted exactly
 }
 
 }  // namespace detail

@@ -9,6 +9,7 @@
 
 #include <hamilton/detail/fast_trig.hpp>
 #include <hamilton/detail/scalar.hpp>
+#include <hamilton/dispatch.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
 #include <hamilton/slerp.hpp>
@@ -189,15 +190,18 @@ class AttitudeTrajectory {
     }
 
     /// evaluate() for m times in [t0, t1), into out: the loop the batch sampling runs.
+    /// Runs on the vector instructions simd_level() picks (hamilton/dispatch.hpp).
     void evaluate(const T* HAMILTON_RESTRICT t, Quaternion<T>* HAMILTON_RESTRICT out, std::size_t m) const {
       const T a = t0, inv = inverse_duration, th = theta;
       const Quaternion<T> q0 = start, e = unit_perp;
-      for (std::size_t i = 0; i < m; ++i) {
-        T s;
-        T c;
-        detail::sin_cos(T(T((t[i] - a) * inv) * th), s, c);
-        out[i] = c * q0 + s * e;
-      }
+      detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
+        for (std::size_t i = 0; i < m; ++i) {
+          T s;
+          T c;
+          detail::sin_cos(T(T((t[i] - a) * inv) * th), s, c);
+          out[i] = c * q0 + s * e;
+        }
+      });
     }
 
     /// q(τ), exact at both ends.

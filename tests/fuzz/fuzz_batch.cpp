@@ -73,7 +73,7 @@ void run(hamilton_fuzz::Input& in) {
     if (!hamilton::detail::is_finite(t[i])) t[i] = T(0.5);  // NaN in, NaN out: nothing to compare
   }
   hamilton::batch::multiply(a.data(), b.data(), qo.data(), n);
-  for (std::size_t i = 0; i < n; ++i) HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], a[i] * b[i], T(2) * eps));
+  for (std::size_t i = 0; i < n; ++i) HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], a[i] * b[i], T(hamilton_fuzz::batch_eps) * eps));
   hamilton::batch::rotate(a.data(), v.data(), vo.data(), n);
   for (std::size_t i = 0; i < n; ++i) {
     HAMILTON_FUZZ_CHECK((vo[i] - hamilton::rotate(a[i], v[i])).cwiseAbs().maxCoeff() <= T(4) * eps * (T(1) + v[i].norm()));
@@ -86,7 +86,7 @@ void run(hamilton_fuzz::Input& in) {
   }
   hamilton::batch::to_rotation_matrix(a.data(), mo.data(), n);
   for (std::size_t i = 0; i < n; ++i) {
-    HAMILTON_FUZZ_CHECK((mo[i] - hamilton::to_rotation_matrix(a[i])).cwiseAbs().maxCoeff() <= T(2) * eps);
+    HAMILTON_FUZZ_CHECK((mo[i] - hamilton::to_rotation_matrix(a[i])).cwiseAbs().maxCoeff() <= T(hamilton_fuzz::batch_eps) * eps);
   }
   hamilton::batch::from_rotation_matrix(m.data(), qo.data(), n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -95,12 +95,12 @@ void run(hamilton_fuzz::Input& in) {
   }
   hamilton::batch::slerp(a.data(), b.data(), t.data(), qo.data(), n);
   for (std::size_t i = 0; i < n; ++i) {
-    HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], hamilton::slerp(a[i], b[i], t[i]), T(2) * eps));
+    HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], hamilton::slerp(a[i], b[i], t[i]), T(hamilton_fuzz::batch_eps) * eps));
   }
   if (n > 0) {
     hamilton::batch::slerp(a[0], b[0], t.data(), qo.data(), n);
     for (std::size_t i = 0; i < n; ++i) {
-      HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], hamilton::slerp(a[0], b[0], t[i]), T(2) * eps));
+      HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], hamilton::slerp(a[0], b[0], t[i]), T(hamilton_fuzz::batch_eps) * eps));
     }
   }
 }

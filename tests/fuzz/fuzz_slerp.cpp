@@ -46,8 +46,8 @@ void run(hamilton_fuzz::Input& in) {
   for (std::size_t i = 0; i < n; ++i) {
     if (!hamilton::detail::is_finite(t[i])) continue;
     const Q q = hamilton::slerp(a, b, t[i]);
-    HAMILTON_FUZZ_CHECK(hamilton::is_approx(out[i], q, T(2) * eps));
-    HAMILTON_FUZZ_CHECK(hamilton::is_approx(out1[i], q, T(2) * eps));
+    HAMILTON_FUZZ_CHECK(hamilton::is_approx(out[i], q, T(hamilton_fuzz::batch_eps) * eps));
+    HAMILTON_FUZZ_CHECK(hamilton::is_approx(out1[i], q, T(hamilton_fuzz::batch_eps) * eps));
   }
 }
 

@@ -17,6 +17,16 @@
 
 namespace hamilton_fuzz {
 
+/// How far (in eps) a batch or sampled result may be from the scalar function's: 2 (the loops
+/// may contract multiply-adds differently); 4 under Clang in a baseline build, whose
+/// dispatched AVX2 / AVX-512 clones contract within expressions where the scalar code cannot
+/// (tests/support/build_flags.hpp, dispatch_eps).
+#if defined(__clang__) && !defined(__AVX2__)
+inline constexpr int batch_eps = 4;
+#else
+inline constexpr int batch_eps = 2;
+#endif
+
 /// Reads values from the front of the input; past its end every value is zero.
 class Input {
  public:

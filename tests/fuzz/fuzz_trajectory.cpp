@@ -80,7 +80,7 @@ void run(hamilton_fuzz::Input& in) {
     try {
       traj.sample(ts.data(), m, batch.data());
       HAMILTON_FUZZ_CHECK(!any_throws);
-      for (std::size_t i = 0; i < m; ++i) HAMILTON_FUZZ_CHECK(hamilton::is_approx(batch[i], single[i], T(2) * eps));
+      for (std::size_t i = 0; i < m; ++i) HAMILTON_FUZZ_CHECK(hamilton::is_approx(batch[i], single[i], T(hamilton_fuzz::batch_eps) * eps));
     } catch (const std::out_of_range&) {
       HAMILTON_FUZZ_CHECK(any_throws);
       for (const Q& q : batch) HAMILTON_FUZZ_CHECK(q == Q(7, 7, 7, 7));  // nothing written

@@ -15,6 +15,16 @@ inline constexpr bool fast_math = true;
 inline constexpr bool fast_math = false;
 #endif
 
+/// How far (in eps) a dispatched loop (hamilton/dispatch.hpp) may be from the build's own
+/// scalar function: GCC compiles the clones without contracting multiply-adds, so ≤ 1 eps;
+/// Clang contracts within expressions wherever the clone's target has FMA while the baseline
+/// scalar code cannot, which moves SLERP by up to 2.5 eps (measured; 3 allowed).
+#if defined(__clang__) && !defined(__AVX2__)
+inline constexpr int dispatch_eps = 3;
+#else
+inline constexpr int dispatch_eps = 1;
+#endif
+
 /// NaN propagation through the unchecked functions (arithmetic, conversions, SLERP, Euler
 /// angles): IEEE arithmetic guarantees it; -ffinite-math-only lets the compiler assume no
 /// NaN and fold it away (x·0 → 0, NaN constants as poison). The checks that throw read the

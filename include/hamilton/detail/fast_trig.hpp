@@ -1,8 +1,16 @@
 // hamilton/detail/fast_trig.hpp — branch-free sin/cos and first-quadrant atan2 for
 // float and double, written so that loops over them vectorise (no calls, no branches:
-// only arithmetic, sqrt, division, float-to-int32 conversions and selects). Other scalars
+// only arithmetic, division, float-to-int32 conversions and selects). Other scalars
 // use their own functions. No step relies on the order of floating-point operations, so
 // -ffast-math's reassociation changes roundings, not results beyond them.
+//
+// Vectorising under the default -ftrapping-math (GCC 12, SSE2 and AVX2 alike; AVX-512 can
+// mask its way around it) takes one rule: a select never has an arm that folds whatever
+// is computed from it. GCC evaluates such an expression once per arm (`s * (c ? 1.0 : -1.0)`
+// becomes `c ? s : -s` with the product under a branch; `sin_cos(c ? x : 0.0)` a constant
+// on one arm), and a multiplication, division or conversion under a branch may trap, so the
+// loop is not if-converted and runs scalar. Hence negations instead of factors ±1,
+// den + (c ? 0 : 1) instead of c ? den : 1, and copysign(0, x) instead of 0.
 //
 // Accuracy (measured by tests/test_fast_trig.cpp against long double): ≤ 1 ulp for sin and
 // cos up to |x| = 2^20·π/2 and for atan2; beyond, see fast_sin_cos.
@@ -14,6 +22,7 @@
 
 #include <hamilton/detail/scalar.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -53,7 +62,10 @@ HAMILTON_ALWAYS_INLINE void sin_cos_kernel(double y, double& s, double& c) {
 /// that no compiler flag can reassociate away (unlike adding and subtracting 1.5·2^52,
 /// which -ffast-math folds).
 HAMILTON_ALWAYS_INLINE std::int32_t nearest_int32(double v) {
-  return static_cast<std::int32_t>(v + (v >= 0.0 ? 0.5 : -0.5));
+  // copysign rather than a select: GCC would duplicate the conversion into both arms of a
+  // select, where -ftrapping-math (the default) forbids if-converting it and the loop
+  // stops vectorising.
+  return static_cast<std::int32_t>(v + std::copysign(0.5, v));
 }
 
 /// sin x and cos x for every double x, branch-free. x = k·π/2 + y with π/2 in three parts
@@ -64,7 +76,7 @@ HAMILTON_ALWAYS_INLINE std::int32_t nearest_int32(double v) {
 ///    |x' − x| ≤ 2^-52 |x|, i.e. no worse than the rounding of x itself (the
 ///    product t·θ that SLERP forms is already rounded by 2^-53 |x|);
 ///  - larger finite |x| (ulp(x) ≥ 1 rad: x carries no angle): sin 0 and cos 0;
-///  - NaN and ±∞: NaN (told from the bits, so under -ffast-math too).
+///  - NaN and ±∞: NaN (under -ffinite-math-only told from the bits).
 /// Always |s|, |c| ≤ 1 with s² + c² = 1 to rounding. k is found by two float-to-int32
 /// conversions (high and low parts), which -ffast-math cannot reassociate and which are
 /// defined for every input (NaN and huge values are replaced by 0 before converting).
@@ -73,38 +85,44 @@ HAMILTON_ALWAYS_INLINE void fast_sin_cos(double x, double& s, double& c) {
   constexpr double pio2_1 = 1.5707963267341256;      // π/2, first 33 bits
   constexpr double pio2_2 = 6.077100506303966e-11;   // next 33 bits
   constexpr double pio2_3 = 2.0222662487959506e-21;  // the rest
-  constexpr double limit = 4503599627370496.0;       // 2^52: beyond, |x·2/π| is no angle
   constexpr double two_26 = 67108864.0, two_m26 = 1.0 / 67108864.0;
-  const double v = x * two_over_pi;
-  const double av = v < 0.0 ? -v : v;
-  const bool in_range = av <= limit;  // false for NaN and ±∞ too
-  const double vc = in_range ? v : 0.0;
-  // k = kh·2^26 + kl: both conversions in range (|kh| ≤ 2^26, |kl| ≤ 2^25 + 1), and
+  constexpr double x_limit = 7074237752028440.0;     // 2^52·π/2 rounded down
+  // One select on x, whose other arm is ±0 from x's sign bit rather than the constant 0:
+  // with a constant there GCC evaluates the rest of the function for each arm apart, which
+  // puts the float-to-int conversions under a branch that -ftrapping-math (the default)
+  // forbids it to if-convert, and the loop stops vectorising. NaN fails the test too.
+  const double xc = (x < 0.0 ? -x : x) <= x_limit ? x : std::copysign(0.0, x);
+  const double vc = xc * two_over_pi;  // |vc| ≤ 2^52 (1 + 2^-52)
+  // k = kh·2^26 + kl: both conversions in range (|kh| ≤ 2^26 + 1, |kl| ≤ 2^25 + 2), and
   // vc − kh·2^26 is exact (the two are within a factor of two, or kh = 0).
   const std::int32_t kh = nearest_int32(vc * two_m26);
   const double khf = static_cast<double>(kh) * two_26;
   const std::int32_t kl = nearest_int32(vc - khf);
   const double kf = khf + static_cast<double>(kl);
-  const double y1 = ((x - kf * pio2_1) - kf * pio2_2) - kf * pio2_3;
+  const double y1 = ((xc - kf * pio2_1) - kf * pio2_2) - kf * pio2_3;
   // Beyond 2^20·π/2 the product kf·pio2_1 rounds, by up to 2^-53 |x|, which can take y past
   // π/4 by as much: clamping it to ±0.9 (where the kernel is still exact) moves it by no
   // more than that error, so the result stays the sine and cosine of an x' that close to x,
-  // and stays on the unit circle. NaN passes through the selects.
+  // and stays on the unit circle.
   constexpr double y_limit = 0.9;
-  const double y0 = y1 > y_limit ? y_limit : (y1 < -y_limit ? -y_limit : y1);
-  // Out of range: y = 0 for finite x; NaN for NaN or ±∞, told from the bits so that it holds
-  // under -ffinite-math-only as well.
-  const double y = in_range ? y0 : (ieee_exponent_all_ones(x) ? std::numeric_limits<double>::quiet_NaN() : 0.0);
+  const double y0 = (y1 < 0.0 ? -y1 : y1) > y_limit ? std::copysign(y_limit, y1) : y1;
+  // Out of range: y = 0 for finite x (xc = 0); NaN for NaN or ±∞: x − x is NaN exactly then
+  // and 0 otherwise, except under -ffinite-math-only, which folds it, so there the bits.
+#if HAMILTON_FINITE_MATH_ONLY
+  const double y = ieee_exponent_all_ones(x) ? std::numeric_limits<double>::quiet_NaN() : y0;
+#else
+  const double y = y0 + (x - x);
+#endif
   double sy, cy;
   sin_cos_kernel(y, sy, cy);
   // Quadrant k mod 4 = kl mod 4 (kh·2^26 is a multiple of 4): sin x = (sy, cy, −sy, −cy)[k],
-  // cos x = (cy, −sy, −cy, sy)[k]. The signs are selects between constants, not branches.
+  // cos x = (cy, −sy, −cy, sy)[k]: selects and negations, not branches.
   const auto k = static_cast<std::uint32_t>(kl);
   const bool odd = (k & 1u) != 0;
-  const double sin_sign = (k & 2u) != 0 ? -1.0 : 1.0;
-  const double cos_sign = ((k + 1u) & 2u) != 0 ? -1.0 : 1.0;
-  s = sin_sign * (odd ? cy : sy);
-  c = cos_sign * (odd ? sy : cy);
+  const double s0 = odd ? cy : sy;
+  const double c0 = odd ? sy : cy;
+  s = (k & 2u) != 0 ? -s0 : s0;
+  c = ((k + 1u) & 2u) != 0 ? -c0 : c0;
 }
 
 /// atan2(y, x) for y ≥ 0, x ≥ 0 (the first quadrant, result in [0, π/2]), double,
@@ -120,7 +138,7 @@ HAMILTON_ALWAYS_INLINE double fast_atan2_first_quadrant(double y, double x) {
   const bool shift = mn > tan_pi_8 * mx;
   const double num = shift ? mn - mx : mn;
   const double den = shift ? mn + mx : mx;
-  const double u = num / (den > 0.0 ? den : 1.0);  // den = 0 only when num = 0
+  const double u = num / (den + (den > 0.0 ? 0.0 : 1.0));  // den = 0 only when num = 0
   const double z = u * u;
   double p = -0.01917688711906226;
   p = p * z + 0.03923165829558719;
@@ -137,8 +155,8 @@ HAMILTON_ALWAYS_INLINE double fast_atan2_first_quadrant(double y, double x) {
   // The four cases, each an offset (hi + lo) ± (u + tail), summed small parts first.
   const double off_hi = swap ? (shift ? pio4_hi : pio2_hi) : (shift ? pio4_hi : 0.0);
   const double off_lo = swap ? (shift ? pio4_lo : pio2_lo) : (shift ? pio4_lo : 0.0);
-  const double sign = swap ? -1.0 : 1.0;
-  return off_hi + (off_lo + sign * (u + tail));
+  const double r = u + tail;
+  return off_hi + (off_lo + (swap ? -r : r));
 }
 
 /// sin and cos through the fast kernels for float and double, ADL math otherwise.

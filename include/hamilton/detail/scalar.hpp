@@ -91,12 +91,26 @@ inline unsigned x87_exponent(const long double& x) {
   return (static_cast<unsigned>(bytes[9] & 0x7F) << 8) | bytes[8];
 }
 
-/// True when x is neither infinite nor NaN. For float, double and x87 long double from the
-/// bits, so that it holds under -ffast-math too; ADL isfinite for other scalars.
+/// HAMILTON_FINITE_MATH_ONLY: 1 where the compiler may assume that no value is NaN or
+/// infinite (-ffinite-math-only, part of -ffast-math; GCC and Clang define
+/// __FINITE_MATH_ONLY__ to 1 then) and folds isfinite(x), isnan(x) and x != x to constants.
+#if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
+#define HAMILTON_FINITE_MATH_ONLY 1
+#else
+#define HAMILTON_FINITE_MATH_ONLY 0
+#endif
+
+/// True when x is neither infinite nor NaN. For float and double a floating-point compare
+/// (which vectorises on every x86-64, SSE2 included) where the build honours NaN, the bits
+/// under -ffinite-math-only; x87 long double from its bits; ADL isfinite for other scalars.
 template <typename T>
-inline bool is_finite(const T& x) {
+HAMILTON_ALWAYS_INLINE bool is_finite(const T& x) {
   if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double>) {
+#if HAMILTON_FINITE_MATH_ONLY
     return !ieee_exponent_all_ones(x);
+#else
+    return (x < T(0) ? -x : x) <= std::numeric_limits<T>::max();  // false for NaN
+#endif
   } else if constexpr (has_inspectable_bits<T>) {
     return x87_exponent(x) != 0x7FFF;
   } else {
@@ -105,17 +119,26 @@ inline bool is_finite(const T& x) {
   }
 }
 
-/// True when x is NaN; from the bits for float, double and x87 long double (see is_finite).
+/// True when x is NaN: x != x for float and double where the build honours NaN, the bits
+/// under -ffinite-math-only and for x87 long double (see is_finite).
 template <typename T>
-inline bool is_nan(const T& x) {
+HAMILTON_ALWAYS_INLINE bool is_nan(const T& x) {
   if constexpr (std::is_same_v<T, double>) {
+#if HAMILTON_FINITE_MATH_ONLY
     std::uint64_t b;
     std::memcpy(&b, &x, sizeof b);
     return (b & 0x7FFFFFFFFFFFFFFFull) > 0x7FF0000000000000ull;
+#else
+    return x != x;
+#endif
   } else if constexpr (std::is_same_v<T, float>) {
+#if HAMILTON_FINITE_MATH_ONLY
     std::uint32_t b;
     std::memcpy(&b, &x, sizeof b);
     return (b & 0x7FFFFFFFu) > 0x7F800000u;
+#else
+    return x != x;
+#endif
   } else if constexpr (has_inspectable_bits<T>) {
     // x87: exponent all ones and a mantissa other than the infinity's 0x8000000000000000.
     unsigned char bytes[sizeof(long double)];
@@ -141,6 +164,43 @@ template <typename T>
 HAMILTON_ALWAYS_INLINE T square_root(const T& x) {
   using std::sqrt;
   return T(sqrt(x));
+}
+
+/// HAMILTON_SQRT_SETS_ERRNO: 1 where std::sqrt of a negative number must set errno (GCC's
+/// and Clang's default -fmath-errno; they define __NO_MATH_ERRNO__ under -fno-math-errno
+/// and -ffast-math). There the compilers keep a call to sqrt behind a branch and do not
+/// vectorise a loop containing one.
+#if defined(__NO_MATH_ERRNO__)
+#define HAMILTON_SQRT_SETS_ERRNO 0
+#else
+#define HAMILTON_SQRT_SETS_ERRNO 1
+#endif
+
+/// √x for x = 0 or a normal double x ≥ 0, without touching errno, so that loops containing it
+/// vectorise whatever the math flags: std::sqrt where it cannot set errno, otherwise
+/// Newton's iteration on 1/√x from a seed read off the exponent bits (relative error
+/// ≤ 3.5 %; four iterations take it below 2^-60), then one Newton step on √x itself.
+/// Within 1 ulp of the correctly rounded root (tests/test_fast_trig.cpp); NaN gives NaN.
+/// Precondition: x is 0, NaN or a normal number ≥ 0 (not denormal: the seed would be off
+/// by more than the iterations correct; not +∞).
+HAMILTON_ALWAYS_INLINE double sqrt_normal(double x) {
+#if HAMILTON_SQRT_SETS_ERRNO
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  const std::uint64_t seed_bits = 0x5FE6EB50C7B537A9ull - (b >> 1);
+  double r;
+  std::memcpy(&r, &seed_bits, sizeof r);
+  const double hx = 0.5 * x;
+  r = r * (1.5 - hx * r * r);
+  r = r * (1.5 - hx * r * r);
+  r = r * (1.5 - hx * r * r);
+  r = r * (1.5 - hx * r * r);
+  const double s = x * r;  // x = 0: r is finite (≈ 2^511) and s = 0
+  return s + (0.5 * r) * (x - s * s);
+#else
+  using std::sqrt;
+  return sqrt(x);
+#endif
 }
 
 /// atan2(y, x) through ADL.
