@@ -146,7 +146,7 @@ void slerp(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILT
     const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count)
                           HAMILTON_LAMBDA_INLINE {
                             for (std::size_t j = 0; j < count; ++j) {
-                              dst[j] = hamilton::slerp(a[first + j], b[first + j], t[first + j]);
+                              dst[j] = detail::slerp_vectorisable(a[first + j], b[first + j], t[first + j]);
                             }
                           };
     detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
@@ -161,7 +161,7 @@ void slerp(const Quaternion<T>& a, const Quaternion<T>& b, const T* HAMILTON_RES
   // The circle in the working type of the scalar slerp (double for float), so that the
   // results are slerp(a, b, t[i])'s.
   using W = detail::slerp_working_type<T>;
-  const detail::GreatCircle<W> arc(a.template cast<W>(), b.template cast<W>());
+  const detail::GreatCircle<W, true> arc(a.template cast<W>(), b.template cast<W>());
   detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
     const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) HAMILTON_LAMBDA_INLINE {
       for (std::size_t j = 0; j < count; ++j) dst[j] = detail::slerp_on(arc, t[first + j]);

@@ -41,18 +41,21 @@
 #define HAMILTON_DISPATCH_AVX2 0
 #endif
 
-// The target attributes of the clones. GCC also gets -fno-trapping-math there (an optimize
-// attribute: it changes no result of hamilton's code, which never tests the floating-point
-// exception flags): with it, GCC if-converts the selects of the vectorisable loops for AVX2,
-// which has no masked arithmetic. Clang does not model traps in its vectoriser.
+// The target attributes of the clones. GCC also gets, as optimize attributes: -fno-trapping-math
+// (it changes no result of hamilton's code, which never tests the floating-point exception
+// flags; with it GCC if-converts the selects of the loops for AVX2, which has no masked
+// arithmetic), -ffp-contract=off (so that the clones round as a baseline build does: their
+// results equal the build's own loop's to within 1 eps), and -O3's vectoriser (so that a
+// -O2 build, whose cost model vectorises almost nothing, dispatches as well). Clang does
+// not model traps in its vectoriser and vectorises at -O2.
 #if defined(__clang__)
 #define HAMILTON_TARGET_AVX2 __attribute__((target("avx2,fma")))
 #define HAMILTON_TARGET_AVX512 __attribute__((target("avx512f,avx512vl,avx512dq,avx512bw,avx2,fma")))
 #else
-#define HAMILTON_TARGET_AVX2 __attribute__((target("avx2,fma"), optimize("no-trapping-math", "fp-contract=off")))
+#define HAMILTON_TARGET_AVX2 __attribute__((target("avx2,fma"), optimize("no-trapping-math", "fp-contract=off", "tree-vectorize", "vect-cost-model=dynamic")))
 #define HAMILTON_TARGET_AVX512                                               \
   __attribute__((target("avx512f,avx512vl,avx512dq,avx512bw,avx2,fma"), \
-                 optimize("no-trapping-math", "fp-contract=off")))
+                 optimize("no-trapping-math", "fp-contract=off", "tree-vectorize", "vect-cost-model=dynamic")))
 #endif
 
 /// For lambdas run inside the clones: inlined, so that they are compiled for the clone's

@@ -59,7 +59,17 @@ HAMILTON_ALWAYS_INLINE T angle_at(const T& t, const T& theta) {
 /// (1 + t(1 − |a|²)) a. The vector part of q1* q2 has no such cancellation (for q2 = q1 it
 /// is exactly 0), and q1 (0; v) is orthogonal to q1 to rounding of its own size whatever
 /// |v|, so |q(t)| stays within rounding of |q1| for every t.
-template <typename T>
+/// Whether a per-element slerp computes |v| with sqrt_normal (which lets a loop over it
+/// vectorise under -fmath-errno) rather than std::sqrt (faster in scalar code): where GCC
+/// vectorises such loops at the default flags, AVX-512 targets. The batch functions' loops
+/// always use sqrt_normal (their dispatched clones vectorise).
+#if defined(__AVX512F__)
+inline constexpr bool vectorisable_sqrt_by_default = true;
+#else
+inline constexpr bool vectorisable_sqrt_by_default = false;
+#endif
+
+template <typename T, bool VectorisableSqrt = vectorisable_sqrt_by_default>
 struct GreatCircle {
   Quaternion<T> start;  ///< q1
   Quaternion<T> end;    ///< ±q2, on q1's hemisphere
@@ -99,10 +109,10 @@ struct GreatCircle {
     theta = atan2_first_quadrant(sin_theta, d);
   }
 
-  /// |v|, for double through sqrt_normal (|v|² is 0 or normal here), so that loops over
-  /// slerp vectorise under -fmath-errno too.
+  /// |v|, for double through sqrt_normal (|v|² is 0 or normal here) where VectorisableSqrt,
+  /// so that loops over slerp vectorise under -fmath-errno too.
   static HAMILTON_ALWAYS_INLINE T norm_of(const Quaternion<T>& v) {
-    if constexpr (std::is_same_v<T, double>) {
+    if constexpr (std::is_same_v<T, double> && VectorisableSqrt) {
       return sqrt_normal(v.squared_norm());
     } else {
       return v.norm();
@@ -129,8 +139,8 @@ using slerp_working_type = std::conditional_t<std::is_same_v<T, float>, double, 
 
 /// slerp on a great circle built in slerp_working_type<T>: exactly ±q2 at t = 1 (t = 0
 /// needs no select: sin 0 = 0 and cos 0 = 1 exactly, so q = q1 exactly).
-template <typename T, typename W>
-HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_on(const GreatCircle<W>& arc, const T& t) {
+template <typename T, typename W, bool V>
+HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_on(const GreatCircle<W, V>& arc, const T& t) {
   const Quaternion<W> q = arc.at(static_cast<W>(t));
   // (is_nan as well: under -ffinite-math-only t == 1 may hold for NaN.)
   const bool at_end = t == T(1) && !is_nan(t);
@@ -138,6 +148,13 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_on(const GreatCircle<W>& arc, const T
   Quaternion<W> out;
   for (int i = 0; i < 4; ++i) out[i] = at_end ? arc.end[i] : q[i];
   return out.template cast<T>();  // ±q2 exactly at t = 1: arc.end is q2 converted exactly
+}
+
+/// slerp() with |v| from sqrt_normal: the body of the batch loops.
+template <typename T>
+HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_vectorisable(const Quaternion<T>& q1, const Quaternion<T>& q2, const T& t) {
+  using W = slerp_working_type<T>;
+  return slerp_on(GreatCircle<W, true>(q1.template cast<W>(), q2.template cast<W>()), t);
 }
 
 }  // namespace detail
