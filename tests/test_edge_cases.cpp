@@ -374,8 +374,10 @@ TEST_CASE("issue 15.10: batch::slerp with one pair gives the scalar slerp's resu
     std::vector<Quaternionf> out(t.size());
     hamilton::batch::slerp(a, b, t.data(), out.data(), t.size());
     for (std::size_t i = 0; i < t.size(); ++i) {
-      // Both in double and rounded once; the vectorised loop may contract differently.
-      REQUIRE(hamilton::is_approx(out[i], hamilton::slerp(a, b, t[i]), epsf / 2));
+      // The same circle in the same type (float since issue 14; double and rounded once
+      // before): within the 1 eps (3 under Clang, 4 under -ffast-math) of a dispatched loop, where the batch also
+      // takes |v| from the errno-free root.
+      REQUIRE(hamilton::is_approx(out[i], hamilton::slerp(a, b, t[i]), epsf * float(fast_math ? 4 : dispatch_eps)));
     }
   }
 }

@@ -90,3 +90,51 @@ TEST_CASE("sqrt_normal: within 1 ulp of the correctly rounded root on 0 and norm
   CHECK(hamilton::detail::sqrt_normal(4.0) == 2.0);
   CHECK_NAN_PROPAGATES(std::isnan(hamilton::detail::sqrt_normal(std::numeric_limits<double>::quiet_NaN())));
 }
+
+// The float kernels of SLERP's float path (fast_sin_cos_float, fast_atan2_first_quadrant_float,
+// sqrt_normal(float)) against long double, absolute error in float eps (2^-23).
+TEST_CASE("float kernels: sin and cos <= 1.5 eps to |x| = 1e4, atan2 <= 1.5 eps, sqrt correctly rounded", "[fast_trig]") {
+  constexpr long double feps = std::numeric_limits<float>::epsilon();
+  std::mt19937_64 g(83);
+  std::uniform_real_distribution<float> u(-1, 1);
+  long double worst_sc = 0, worst_at = 0;
+  for (int n = 0; n < 1000000; ++n) {
+    const float scale = n % 3 == 0 ? 1.5707964f : (n % 3 == 1 ? 10.0f : 1e4f);
+    const float x = n % 7 == 0 ? std::ldexp(u(g), -(n % 60)) : scale * u(g);
+    float s, c;
+    hamilton::detail::fast_sin_cos_float(static_cast<double>(x), s, c);
+    worst_sc = std::max({worst_sc, std::abs(s - std::sin(static_cast<long double>(x))),
+                         std::abs(c - std::cos(static_cast<long double>(x)))});
+    float y = std::abs(u(g)), w = std::abs(u(g));
+    if (n % 5 == 0) y *= 1e-6f;
+    if (n % 11 == 0) w *= 1e-5f;
+    const float a = hamilton::detail::fast_atan2_first_quadrant_float(y, w);
+    worst_at = std::max(worst_at, std::abs(a - std::atan2(static_cast<long double>(y), static_cast<long double>(w))));
+  }
+  INFO("sin/cos worst " << static_cast<double>(worst_sc / feps) << " eps, atan2 " << static_cast<double>(worst_at / feps)
+                        << " eps");
+  CHECK(worst_sc <= 1.5 * feps);
+  CHECK(worst_at <= 1.5 * feps);
+  float s, c;
+  hamilton::detail::fast_sin_cos_float(0.0, s, c);
+  CHECK(s == 0.0f);
+  CHECK(c == 1.0f);
+  CHECK(hamilton::detail::fast_atan2_first_quadrant_float(0.0f, 0.0f) == 0.0f);
+  CHECK(hamilton::detail::fast_atan2_first_quadrant_float(0.0f, 1.0f) == 0.0f);
+
+  std::uniform_real_distribution<float> mantissa(1, 2);
+  double worst_sqrt = 0;
+  for (int e = -126; e <= 127; ++e) {
+    for (int k = 0; k < 256; ++k) {
+      const float x = std::ldexp(k == 0 ? 1.0f : (k == 1 ? std::nextafter(2.0f, 1.0f) : mantissa(g)), e);
+      const float r = hamilton::detail::sqrt_normal(x);
+      const float exact = std::sqrt(x);
+      const float ulp = std::nextafter(exact, 2 * exact + 1) - exact;
+      worst_sqrt = std::max(worst_sqrt, static_cast<double>(std::abs(r - exact) / ulp));
+    }
+  }
+  INFO("sqrt worst " << worst_sqrt << " ulp");
+  CHECK(worst_sqrt == 0);  // correctly rounded: the double root rounded to float
+  CHECK(hamilton::detail::sqrt_normal(0.0f) == 0.0f);
+  CHECK(hamilton::detail::sqrt_normal(4.0f) == 2.0f);
+}

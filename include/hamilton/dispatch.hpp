@@ -52,10 +52,10 @@
 #define HAMILTON_TARGET_AVX2 __attribute__((target("avx2,fma")))
 #define HAMILTON_TARGET_AVX512 __attribute__((target("avx512f,avx512vl,avx512dq,avx512bw,avx2,fma")))
 #else
-#define HAMILTON_TARGET_AVX2 __attribute__((target("avx2,fma"), optimize("no-trapping-math", "fp-contract=off", "tree-vectorize", "vect-cost-model=dynamic")))
+#define HAMILTON_TARGET_AVX2 __attribute__((target("avx2,fma"), optimize("no-trapping-math", "fp-contract=off", "tree-vectorize", "vect-cost-model=dynamic", "peel-loops")))
 #define HAMILTON_TARGET_AVX512                                               \
   __attribute__((target("avx512f,avx512vl,avx512dq,avx512bw,avx2,fma"), \
-                 optimize("no-trapping-math", "fp-contract=off", "tree-vectorize", "vect-cost-model=dynamic")))
+                 optimize("no-trapping-math", "fp-contract=off", "tree-vectorize", "vect-cost-model=dynamic", "peel-loops")))
 #endif
 
 /// For lambdas run inside the clones: inlined, so that they are compiled for the clone's

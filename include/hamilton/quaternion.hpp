@@ -161,21 +161,35 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
                          static_cast<U>(c_[3]));
   }
 
-  constexpr Quaternion& operator+=(const Quaternion& b) {
-    for (int i = 0; i < 4; ++i) c_[i] += b.c_[i];
+  // Component by component, written out rather than as loops over four: GCC's -O2 does not
+  // unroll such loops, and a loop over elements that contains them does not vectorise.
+  HAMILTON_ALWAYS_INLINE constexpr Quaternion& operator+=(const Quaternion& b) {
+    c_[0] += b.c_[0];
+    c_[1] += b.c_[1];
+    c_[2] += b.c_[2];
+    c_[3] += b.c_[3];
     return *this;
   }
-  constexpr Quaternion& operator-=(const Quaternion& b) {
-    for (int i = 0; i < 4; ++i) c_[i] -= b.c_[i];
+  HAMILTON_ALWAYS_INLINE constexpr Quaternion& operator-=(const Quaternion& b) {
+    c_[0] -= b.c_[0];
+    c_[1] -= b.c_[1];
+    c_[2] -= b.c_[2];
+    c_[3] -= b.c_[3];
     return *this;
   }
-  constexpr Quaternion& operator*=(const Quaternion& b) { return *this = *this * b; }
-  constexpr Quaternion& operator*=(const T& s) {
-    for (int i = 0; i < 4; ++i) c_[i] *= s;
+  HAMILTON_ALWAYS_INLINE constexpr Quaternion& operator*=(const Quaternion& b) { return *this = *this * b; }
+  HAMILTON_ALWAYS_INLINE constexpr Quaternion& operator*=(const T& s) {
+    c_[0] *= s;
+    c_[1] *= s;
+    c_[2] *= s;
+    c_[3] *= s;
     return *this;
   }
-  constexpr Quaternion& operator/=(const T& s) {
-    for (int i = 0; i < 4; ++i) c_[i] /= s;
+  HAMILTON_ALWAYS_INLINE constexpr Quaternion& operator/=(const T& s) {
+    c_[0] /= s;
+    c_[1] /= s;
+    c_[2] /= s;
+    c_[3] /= s;
     return *this;
   }
 
@@ -187,16 +201,16 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
                       T(a.c_[0] * b.c_[2] - a.c_[1] * b.c_[3] + a.c_[2] * b.c_[0] + a.c_[3] * b.c_[1]),
                       T(a.c_[0] * b.c_[3] + a.c_[1] * b.c_[2] - a.c_[2] * b.c_[1] + a.c_[3] * b.c_[0]));
   }
-  friend constexpr Quaternion operator+(const Quaternion& a, const Quaternion& b) { Quaternion r = a; return r += b; }
-  friend constexpr Quaternion operator-(const Quaternion& a, const Quaternion& b) { Quaternion r = a; return r -= b; }
-  friend constexpr Quaternion operator-(const Quaternion& a) {
+  HAMILTON_ALWAYS_INLINE friend constexpr Quaternion operator+(const Quaternion& a, const Quaternion& b) { Quaternion r = a; return r += b; }
+  HAMILTON_ALWAYS_INLINE friend constexpr Quaternion operator-(const Quaternion& a, const Quaternion& b) { Quaternion r = a; return r -= b; }
+  HAMILTON_ALWAYS_INLINE friend constexpr Quaternion operator-(const Quaternion& a) {
     return Quaternion(-a.c_[0], -a.c_[1], -a.c_[2], -a.c_[3]);
   }
   // Operands by const reference: a 32-byte-aligned double quaternion passed by value makes
   // GCC print an ABI note in every translation unit that uses these operators.
-  friend constexpr Quaternion operator*(const Quaternion& a, const T& s) { Quaternion r = a; return r *= s; }
-  friend constexpr Quaternion operator*(const T& s, const Quaternion& a) { Quaternion r = a; return r *= s; }
-  friend constexpr Quaternion operator/(const Quaternion& a, const T& s) { Quaternion r = a; return r /= s; }
+  HAMILTON_ALWAYS_INLINE friend constexpr Quaternion operator*(const Quaternion& a, const T& s) { Quaternion r = a; return r *= s; }
+  HAMILTON_ALWAYS_INLINE friend constexpr Quaternion operator*(const T& s, const Quaternion& a) { Quaternion r = a; return r *= s; }
+  HAMILTON_ALWAYS_INLINE friend constexpr Quaternion operator/(const Quaternion& a, const T& s) { Quaternion r = a; return r /= s; }
 
   /// Exact, coefficient-wise equality. q and −q compare unequal here although
   /// they are the same rotation: use is_same_rotation() to compare orientations.

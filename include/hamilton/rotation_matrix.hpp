@@ -59,7 +59,7 @@ HAMILTON_ALWAYS_INLINE Eigen::Matrix<T, 3, 3> scaled_rotation_matrix(const Quate
 /// Precondition: q is unit (assert, |‖q‖² − 1| ≤ √eps); for any non-zero q use
 /// to_rotation_matrix_nonunit(). q and −q give the same matrix.
 template <typename T>
-Eigen::Matrix<T, 3, 3> to_rotation_matrix(const Quaternion<T>& q) {
+HAMILTON_ALWAYS_INLINE Eigen::Matrix<T, 3, 3> to_rotation_matrix(const Quaternion<T>& q) {
   assert(detail::is_unit_squared_norm(q.squared_norm()) &&
          "hamilton::to_rotation_matrix: q must be a unit quaternion");
   return detail::scaled_rotation_matrix(q);
@@ -150,7 +150,7 @@ HAMILTON_ALWAYS_INLINE void quaternion_from_entries(const T& r00, const T& r01, 
 /// checked: for data that may not be a rotation use checked_from_rotation_matrix(),
 /// and for noisy measured matrices nearest_rotation().
 template <typename Derived>
-Quaternion<typename Derived::Scalar> from_rotation_matrix(const Eigen::MatrixBase<Derived>& R) {
+HAMILTON_ALWAYS_INLINE Quaternion<typename Derived::Scalar> from_rotation_matrix(const Eigen::MatrixBase<Derived>& R) {
   EIGEN_STATIC_ASSERT_MATRIX_SPECIFIC_SIZE(Derived, 3, 3)
   using T = typename Derived::Scalar;
   Quaternion<T> q;

@@ -84,7 +84,10 @@ struct GreatCircle {
     // follows (see detail/fast_trig.hpp: that would put arithmetic under a branch).
     const Quaternion<T> r0 = q1.conjugate() * q2;  // scalar part: q1·q2
     const bool flip = r0.w() < T(0);
-    for (int i = 0; i < 4; ++i) end[i] = flip ? T(-q2[i]) : q2[i];
+    // (Written out, not as loops over the four components: GCC's -O2 does not unroll those,
+    // and a loop nest does not vectorise.)
+    end = Quaternion<T>(flip ? T(-q2.w()) : q2.w(), flip ? T(-q2.x()) : q2.x(), flip ? T(-q2.y()) : q2.y(),
+                        flip ? T(-q2.z()) : q2.z());
     const T d = flip ? T(-r0.w()) : r0.w();
     const Quaternion<T> v(T(0), flip ? T(-r0.x()) : r0.x(), flip ? T(-r0.y()) : r0.y(),
                           flip ? T(-r0.z()) : r0.z());
@@ -93,8 +96,8 @@ struct GreatCircle {
       // its digits (no denormal products) and p / |p| is unit.
       const bool small = v.squared_norm() < UnderflowScale<T>::tiny();
       const Quaternion<T> up = v * UnderflowScale<T>::up();
-      Quaternion<T> vs;
-      for (int i = 0; i < 4; ++i) vs[i] = small ? up[i] : v[i];
+      const Quaternion<T> vs(small ? up.w() : v.w(), small ? up.x() : v.x(), small ? up.y() : v.y(),
+                             small ? up.z() : v.z());
       perp = q1 * vs;
       perp_norm = norm_of(vs);
       const T down = T(perp_norm * UnderflowScale<T>::down());
@@ -106,13 +109,17 @@ struct GreatCircle {
     }
     // atan2 of |v| and d, not acos(d): accurate for θ near 0, where acos loses half
     // the digits, and near π/2.
-    theta = atan2_first_quadrant(sin_theta, d);
+    if constexpr (std::is_same_v<T, float>) {
+      theta = fast_atan2_first_quadrant_float(sin_theta, d);
+    } else {
+      theta = atan2_first_quadrant(sin_theta, d);
+    }
   }
 
-  /// |v|, for double through sqrt_normal (|v|² is 0 or normal here) where VectorisableSqrt,
+  /// |v|, for float and double through sqrt_normal (|v|² is 0 or normal here) where VectorisableSqrt,
   /// so that loops over slerp vectorise under -fmath-errno too.
   static HAMILTON_ALWAYS_INLINE T norm_of(const Quaternion<T>& v) {
-    if constexpr (std::is_same_v<T, double> && VectorisableSqrt) {
+    if constexpr ((std::is_same_v<T, double> || std::is_same_v<T, float>) && VectorisableSqrt) {
       return sqrt_normal(v.squared_norm());
     } else {
       return v.norm();
@@ -124,7 +131,14 @@ struct GreatCircle {
   HAMILTON_ALWAYS_INLINE Quaternion<T> at(const T& t) const {
     T s;
     T c;
-    sin_cos(angle_at(t, theta), s, c);
+    if constexpr (std::is_same_v<T, float>) {
+      // angle_at's select made on the exact double of t·θ (see fast_sin_cos_float).
+      const float x = t * theta;
+      const double xd = static_cast<double>(x);
+      fast_sin_cos_float((!is_finite(x) && is_finite(t)) ? std::copysign(0.0, xd) : xd, s, c);
+    } else {
+      sin_cos(angle_at(t, theta), s, c);
+    }
     // sin(tθ)/sin θ, with p and |v| scaled alike. Where v = 0 (equal ends) θ = 0 and
     // sin(tθ) = 0, so dividing by 1 instead keeps k·p = 0, the right answer.
     const T k = T(s / T(perp_norm + (perp_norm > T(0) ? T(0) : T(1))));
@@ -132,10 +146,11 @@ struct GreatCircle {
   }
 };
 
-/// The type SLERP computes in: double for float (more accurate, and a loop over it still
-/// vectorises: the conversions stay outside the arithmetic), T itself otherwise.
+/// The type SLERP computes in: T itself. (Float was computed in double until issue 14: 0.5
+/// eps instead of 1.5, but at half the vector width, 0.4–0.6× Eigen's time instead of
+/// 0.26–0.35×; float's own kernels keep it within the 2-eps bound.)
 template <typename T>
-using slerp_working_type = std::conditional_t<std::is_same_v<T, float>, double, T>;
+using slerp_working_type = T;
 
 /// slerp on a great circle built in slerp_working_type<T>: exactly ±q2 at t = 1 (t = 0
 /// needs no select: sin 0 = 0 and cos 0 = 1 exactly, so q = q1 exactly).
@@ -145,8 +160,8 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_on(const GreatCircle<W, V>& arc, cons
   // (is_nan as well: under -ffinite-math-only t == 1 may hold for NaN.)
   const bool at_end = t == T(1) && !is_nan(t);
   // Selected in W and converted once (a conversion on one arm only would sit under a branch).
-  Quaternion<W> out;
-  for (int i = 0; i < 4; ++i) out[i] = at_end ? arc.end[i] : q[i];
+  const Quaternion<W> out(at_end ? arc.end.w() : q.w(), at_end ? arc.end.x() : q.x(), at_end ? arc.end.y() : q.y(),
+                          at_end ? arc.end.z() : q.z());
   return out.template cast<T>();  // ±q2 exactly at t = 1: arc.end is q2 converted exactly
 }
 

@@ -93,14 +93,16 @@ void run(hamilton_fuzz::Input& in) {
     const Q s = hamilton::from_rotation_matrix(m[i]);
     HAMILTON_FUZZ_CHECK(std::memcmp(qo[i].data(), s.data(), sizeof(Q)) == 0);  // one answer on every path
   }
+  // An ulp of θ between the paths moves the angle t·θ by |t| ulps (see fuzz_slerp.cpp).
+  const auto slerp_tol = [&](T x) { return T(hamilton_fuzz::batch_eps) * eps * T(std::abs(x) > T(1) ? 2 * std::abs(x) : 1); };
   hamilton::batch::slerp(a.data(), b.data(), t.data(), qo.data(), n);
   for (std::size_t i = 0; i < n; ++i) {
-    HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], hamilton::slerp(a[i], b[i], t[i]), T(hamilton_fuzz::batch_eps) * eps));
+    HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], hamilton::slerp(a[i], b[i], t[i]), slerp_tol(t[i])));
   }
   if (n > 0) {
     hamilton::batch::slerp(a[0], b[0], t.data(), qo.data(), n);
     for (std::size_t i = 0; i < n; ++i) {
-      HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], hamilton::slerp(a[0], b[0], t[i]), T(hamilton_fuzz::batch_eps) * eps));
+      HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], hamilton::slerp(a[0], b[0], t[i]), slerp_tol(t[i])));
     }
   }
 }

@@ -46,8 +46,12 @@ void run(hamilton_fuzz::Input& in) {
   for (std::size_t i = 0; i < n; ++i) {
     if (!hamilton::detail::is_finite(t[i])) continue;
     const Q q = hamilton::slerp(a, b, t[i]);
-    HAMILTON_FUZZ_CHECK(hamilton::is_approx(out[i], q, T(hamilton_fuzz::batch_eps) * eps));
-    HAMILTON_FUZZ_CHECK(hamilton::is_approx(out1[i], q, T(hamilton_fuzz::batch_eps) * eps));
+    // θ may differ by an ulp between the paths (FMA contraction, the batch loops' errno-free
+    // square root), which moves the angle t·θ by |t| ulps of θ: the bound grows with |t|.
+    const T at = t[i] < T(0) ? T(-t[i]) : t[i];
+    const T tol = T(hamilton_fuzz::batch_eps) * eps * (at > T(1) ? T(2) * at : T(1));
+    HAMILTON_FUZZ_CHECK(hamilton::is_approx(out[i], q, tol));
+    HAMILTON_FUZZ_CHECK(hamilton::is_approx(out1[i], q, tol));
   }
 }
 

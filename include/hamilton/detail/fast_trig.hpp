@@ -68,19 +68,9 @@ HAMILTON_ALWAYS_INLINE std::int32_t nearest_int32(double v) {
   return static_cast<std::int32_t>(v + std::copysign(0.5, v));
 }
 
-/// sin x and cos x for every double x, branch-free. x = k·π/2 + y with π/2 in three parts
-/// (Cody–Waite), k the integer nearest to x·2/π, then the quadrant k mod 4 selects signs
-/// and roles. Accuracy:
-///  - |x| ≤ 2^20·π/2 (1.6·10^6): absolute error ≤ 1 ulp (k·π/2 is exact there);
-///  - up to |x| = 2^52·π/2: backward stable, the sine and cosine of an x' with
-///    |x' − x| ≤ 2^-52 |x|, i.e. no worse than the rounding of x itself (the
-///    product t·θ that SLERP forms is already rounded by 2^-53 |x|);
-///  - larger finite |x| (ulp(x) ≥ 1 rad: x carries no angle): sin 0 and cos 0;
-///  - NaN and ±∞: NaN (under -ffinite-math-only told from the bits).
-/// Always |s|, |c| ≤ 1 with s² + c² = 1 to rounding. k is found by two float-to-int32
-/// conversions (high and low parts), which -ffast-math cannot reassociate and which are
-/// defined for every input (NaN and huge values are replaced by 0 before converting).
-HAMILTON_ALWAYS_INLINE void fast_sin_cos(double x, double& s, double& c) {
+/// The reduction of fast_sin_cos: x = k·π/2 + y, returning y (|y| ≤ 0.9, NaN for NaN and
+/// ±∞, 0 for finite x beyond 2^52·π/2) and k mod 4.
+HAMILTON_ALWAYS_INLINE double reduce_quarter_turns(double x, std::uint32_t& quadrant) {
   constexpr double two_over_pi = 0.6366197723675814;
   constexpr double pio2_1 = 1.5707963267341256;      // π/2, first 33 bits
   constexpr double pio2_2 = 6.077100506303966e-11;   // next 33 bits
@@ -108,16 +98,34 @@ HAMILTON_ALWAYS_INLINE void fast_sin_cos(double x, double& s, double& c) {
   const double y0 = (y1 < 0.0 ? -y1 : y1) > y_limit ? std::copysign(y_limit, y1) : y1;
   // Out of range: y = 0 for finite x (xc = 0); NaN for NaN or ±∞: x − x is NaN exactly then
   // and 0 otherwise, except under -ffinite-math-only, which folds it, so there the bits.
+  // Quadrant k mod 4 = kl mod 4 (kh·2^26 is a multiple of 4).
+  quadrant = static_cast<std::uint32_t>(kl);
 #if HAMILTON_FINITE_MATH_ONLY
-  const double y = ieee_exponent_all_ones(x) ? std::numeric_limits<double>::quiet_NaN() : y0;
+  return ieee_exponent_all_ones(x) ? std::numeric_limits<double>::quiet_NaN() : y0;
 #else
-  const double y = y0 + (x - x);
+  return y0 + (x - x);
 #endif
+}
+
+/// sin x and cos x for every double x, branch-free. x = k·π/2 + y with π/2 in three parts
+/// (Cody–Waite), k the integer nearest to x·2/π, then the quadrant k mod 4 selects signs
+/// and roles. Accuracy:
+///  - |x| ≤ 2^20·π/2 (1.6·10^6): absolute error ≤ 1 ulp (k·π/2 is exact there);
+///  - up to |x| = 2^52·π/2: backward stable, the sine and cosine of an x' with
+///    |x' − x| ≤ 2^-52 |x|, i.e. no worse than the rounding of x itself (the
+///    product t·θ that SLERP forms is already rounded by 2^-53 |x|);
+///  - larger finite |x| (ulp(x) ≥ 1 rad: x carries no angle): sin 0 and cos 0;
+///  - NaN and ±∞: NaN (under -ffinite-math-only told from the bits).
+/// Always |s|, |c| ≤ 1 with s² + c² = 1 to rounding. k is found by two float-to-int32
+/// conversions (high and low parts), which -ffast-math cannot reassociate and which are
+/// defined for every input (NaN and huge values are replaced by 0 before converting).
+HAMILTON_ALWAYS_INLINE void fast_sin_cos(double x, double& s, double& c) {
+  std::uint32_t k;
+  const double y = reduce_quarter_turns(x, k);
   double sy, cy;
   sin_cos_kernel(y, sy, cy);
-  // Quadrant k mod 4 = kl mod 4 (kh·2^26 is a multiple of 4): sin x = (sy, cy, −sy, −cy)[k],
-  // cos x = (cy, −sy, −cy, sy)[k]: selects and negations, not branches.
-  const auto k = static_cast<std::uint32_t>(kl);
+  // sin x = (sy, cy, −sy, −cy)[k], cos x = (cy, −sy, −cy, sy)[k]: selects and negations,
+  // not branches.
   const bool odd = (k & 1u) != 0;
   const double s0 = odd ? cy : sy;
   const double c0 = odd ? sy : cy;
@@ -156,6 +164,70 @@ HAMILTON_ALWAYS_INLINE double fast_atan2_first_quadrant(double y, double x) {
   const double off_hi = swap ? (shift ? pio4_hi : pio2_hi) : (shift ? pio4_hi : 0.0);
   const double off_lo = swap ? (shift ? pio4_lo : pio2_lo) : (shift ? pio4_lo : 0.0);
   const double r = u + tail;
+  return off_hi + (off_lo + (swap ? -r : r));
+}
+
+/// sin y and cos y for |y| ≤ 0.9, float: Taylor to y^9 and y^10 (first neglected terms
+/// below 2^-26 relative there).
+HAMILTON_ALWAYS_INLINE void sin_cos_kernel(float y, float& s, float& c) {
+  const float z = y * y;
+  float p = 1.0f / 362880.0f;
+  p = p * z - 1.0f / 5040.0f;
+  p = p * z + 1.0f / 120.0f;
+  p = p * z - 1.0f / 6.0f;
+  s = y + (y * z) * p;
+  float q = -1.0f / 3628800.0f;
+  q = q * z + 1.0f / 40320.0f;
+  q = q * z - 1.0f / 720.0f;
+  q = q * z + 1.0f / 24.0f;
+  const float hz = 0.5f * z;
+  const float w = 1.0f - hz;
+  c = w + (((1.0f - w) - hz) + (z * z) * q);
+}
+
+/// sin x and cos x of a float x with float arithmetic where it is cheap: the reduction to
+/// |y| ≤ 0.9 in double (fast_sin_cos's, exact for every float x), the polynomials in float.
+/// Within 1.5 ulp of the correctly rounded values (tests/test_fast_trig.cpp); the same
+/// large-argument and NaN behaviour as fast_sin_cos. For SLERP's float path, where the
+/// twice wider float vectors pay; detail::sin_cos<float> stays the rounded-once double
+/// evaluation.
+/// x is passed as the double holding the float exactly (the caller converts before any select
+/// on it: a conversion on one arm of a select would sit under a branch and stop vectorising).
+HAMILTON_ALWAYS_INLINE void fast_sin_cos_float(double x, float& s, float& c) {
+  std::uint32_t k;
+  const float y = static_cast<float>(reduce_quarter_turns(x, k));
+  float sy, cy;
+  sin_cos_kernel(y, sy, cy);
+  const bool odd = (k & 1u) != 0;
+  const float s0 = odd ? cy : sy;
+  const float c0 = odd ? sy : cy;
+  s = (k & 2u) != 0 ? -s0 : s0;
+  c = ((k + 1u) & 2u) != 0 ? -c0 : c0;
+}
+
+/// atan2(y, x) for y, x ≥ 0 in float arithmetic (the same reduction as the double kernel;
+/// atan on |u| ≤ tan(π/8) by a degree-4 polynomial in u², fitted for hamilton at Chebyshev
+/// nodes, relative error 2.5e-9 before rounding: tests/test_fast_trig.cpp bounds the result).
+HAMILTON_ALWAYS_INLINE float fast_atan2_first_quadrant_float(float y, float x) {
+  constexpr float pio4_hi = 0.785398185f, pio4_lo = -2.18556941e-08f;
+  constexpr float pio2_hi = 1.57079637f, pio2_lo = -4.37113883e-08f;
+  constexpr float tan_pi_8 = 0.414213568f;
+  const bool swap = y > x;
+  const float mn = swap ? x : y;
+  const float mx = swap ? y : x;
+  const bool shift = mn > tan_pi_8 * mx;
+  const float num = shift ? mn - mx : mn;
+  const float den = shift ? mn + mx : mx;
+  const float u = num / (den + (den > 0.0f ? 0.0f : 1.0f));
+  const float z = u * u;
+  float p = -0.0645192816f;
+  p = p * z + 0.107437315f;
+  p = p * z - 0.142639556f;
+  p = p * z + 0.199995405f;
+  p = p * z - 0.333333318f;
+  const float r = u + (u * z) * p;
+  const float off_hi = swap ? (shift ? pio4_hi : pio2_hi) : (shift ? pio4_hi : 0.0f);
+  const float off_lo = swap ? (shift ? pio4_lo : pio2_lo) : (shift ? pio4_lo : 0.0f);
   return off_hi + (off_lo + (swap ? -r : r));
 }
 

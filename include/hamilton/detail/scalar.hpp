@@ -203,6 +203,16 @@ HAMILTON_ALWAYS_INLINE double sqrt_normal(double x) {
 #endif
 }
 
+/// sqrt_normal for float, correctly rounded: the double root of the (exactly converted) x,
+/// within 1 ulp of double, rounded to float. That is always the correctly rounded float root:
+/// √x of a float x is never closer than about 2^-49 (relative) to a midpoint between two
+/// floats, far more than the double root's error. So it equals std::sqrt(float) bit for bit
+/// (tests/test_fast_trig.cpp), and SLERP's float results do not depend on which root a path
+/// took. Precondition: x is 0, NaN or a normal float ≥ 0.
+HAMILTON_ALWAYS_INLINE float sqrt_normal(float x) {
+  return static_cast<float>(sqrt_normal(static_cast<double>(x)));
+}
+
 /// atan2(y, x) through ADL.
 template <typename T>
 inline T arc_tangent2(const T& y, const T& x) {
