@@ -93,18 +93,22 @@ TEST_CASE("sqrt_normal: within 1 ulp of the correctly rounded root on 0 and norm
 
 // The float kernels of SLERP's float path (fast_sin_cos_float, fast_atan2_first_quadrant_float,
 // sqrt_normal(float)) against long double, absolute error in float eps (2^-23).
-TEST_CASE("float kernels: sin and cos <= 1.5 eps to |x| = 1e4, atan2 <= 1.5 eps, sqrt correctly rounded", "[fast_trig]") {
+TEST_CASE("float kernels: sin and cos <= 1.5 eps to |x| = 1e4, atan2 <= 1.5 eps, sqrt <= 1 ulp", "[fast_trig]") {
   constexpr long double feps = std::numeric_limits<float>::epsilon();
   std::mt19937_64 g(83);
   std::uniform_real_distribution<float> u(-1, 1);
-  long double worst_sc = 0, worst_at = 0;
+  long double worst_sc = 0, worst_excess = 0, worst_at = 0;
   for (int n = 0; n < 1000000; ++n) {
     const float scale = n % 3 == 0 ? 1.5707964f : (n % 3 == 1 ? 10.0f : 1e4f);
     const float x = n % 7 == 0 ? std::ldexp(u(g), -(n % 60)) : scale * u(g);
     float s, c;
-    hamilton::detail::fast_sin_cos_float(static_cast<double>(x), s, c);
-    worst_sc = std::max({worst_sc, std::abs(s - std::sin(static_cast<long double>(x))),
-                         std::abs(c - std::cos(static_cast<long double>(x)))});
+    hamilton::detail::fast_sin_cos_float(x, s, c);
+    const long double err = std::max(std::abs(s - std::sin(static_cast<long double>(x))),
+                                     std::abs(c - std::cos(static_cast<long double>(x))));
+    // Under -ffast-math the three Cody–Waite steps may merge into one product with π/2
+    // rounded to float: backward stable, the error grows as |x|·2^-23 (as in the double test).
+    if (std::abs(x) <= 3.14f || !hamilton_test::fast_math) worst_sc = std::max(worst_sc, err);
+    worst_excess = std::max(worst_excess, err - (hamilton_test::fast_math ? std::abs(x) * feps : 0));
     float y = std::abs(u(g)), w = std::abs(u(g));
     if (n % 5 == 0) y *= 1e-6f;
     if (n % 11 == 0) w *= 1e-5f;
@@ -114,11 +118,22 @@ TEST_CASE("float kernels: sin and cos <= 1.5 eps to |x| = 1e4, atan2 <= 1.5 eps,
   INFO("sin/cos worst " << static_cast<double>(worst_sc / feps) << " eps, atan2 " << static_cast<double>(worst_at / feps)
                         << " eps");
   CHECK(worst_sc <= 1.5 * feps);
+  CHECK(worst_excess <= 1.5 * feps);
   CHECK(worst_at <= 1.5 * feps);
   float s, c;
-  hamilton::detail::fast_sin_cos_float(0.0, s, c);
+  hamilton::detail::fast_sin_cos_float(0.0f, s, c);
   CHECK(s == 0.0f);
   CHECK(c == 1.0f);
+  // Beyond 2^23·π/2 a float carries no angle (ulp ≥ 1 rad): sin 0 and cos 0; NaN and ±∞ give NaN.
+  hamilton::detail::fast_sin_cos_float(1e8f, s, c);
+  CHECK(s == 0.0f);
+  CHECK(c == 1.0f);
+  for (const float bad : {std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity()}) {
+    volatile float opaque = bad;
+    hamilton::detail::fast_sin_cos_float(opaque, s, c);
+    CHECK_NAN_PROPAGATES(std::isnan(s));
+    CHECK_NAN_PROPAGATES(std::isnan(c));
+  }
   CHECK(hamilton::detail::fast_atan2_first_quadrant_float(0.0f, 0.0f) == 0.0f);
   CHECK(hamilton::detail::fast_atan2_first_quadrant_float(0.0f, 1.0f) == 0.0f);
 
@@ -134,7 +149,7 @@ TEST_CASE("float kernels: sin and cos <= 1.5 eps to |x| = 1e4, atan2 <= 1.5 eps,
     }
   }
   INFO("sqrt worst " << worst_sqrt << " ulp");
-  CHECK(worst_sqrt == 0);  // correctly rounded: the double root rounded to float
+  CHECK(worst_sqrt <= 1);
   CHECK(hamilton::detail::sqrt_normal(0.0f) == 0.0f);
   CHECK(hamilton::detail::sqrt_normal(4.0f) == 2.0f);
 }

@@ -116,10 +116,11 @@ struct GreatCircle {
     }
   }
 
-  /// |v|, for float and double through sqrt_normal (|v|² is 0 or normal here) where VectorisableSqrt,
-  /// so that loops over slerp vectorise under -fmath-errno too.
+  /// |v| through sqrt_normal (|v|² is 0 or normal here), so that loops over slerp vectorise
+  /// under -fmath-errno too: for double where VectorisableSqrt, for float always (every path
+  /// then takes the same root; see sqrt_normal(float)).
   static HAMILTON_ALWAYS_INLINE T norm_of(const Quaternion<T>& v) {
-    if constexpr ((std::is_same_v<T, double> || std::is_same_v<T, float>) && VectorisableSqrt) {
+    if constexpr ((std::is_same_v<T, double> && VectorisableSqrt) || std::is_same_v<T, float>) {
       return sqrt_normal(v.squared_norm());
     } else {
       return v.norm();
@@ -132,10 +133,7 @@ struct GreatCircle {
     T s;
     T c;
     if constexpr (std::is_same_v<T, float>) {
-      // angle_at's select made on the exact double of t·θ (see fast_sin_cos_float).
-      const float x = t * theta;
-      const double xd = static_cast<double>(x);
-      fast_sin_cos_float((!is_finite(x) && is_finite(t)) ? std::copysign(0.0, xd) : xd, s, c);
+      fast_sin_cos_float(angle_at(t, theta), s, c);
     } else {
       sin_cos(angle_at(t, theta), s, c);
     }

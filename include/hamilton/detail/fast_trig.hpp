@@ -185,17 +185,37 @@ HAMILTON_ALWAYS_INLINE void sin_cos_kernel(float y, float& s, float& c) {
   c = w + (((1.0f - w) - hz) + (z * z) * q);
 }
 
-/// sin x and cos x of a float x with float arithmetic where it is cheap: the reduction to
-/// |y| ≤ 0.9 in double (fast_sin_cos's, exact for every float x), the polynomials in float.
-/// Within 1.5 ulp of the correctly rounded values (tests/test_fast_trig.cpp); the same
-/// large-argument and NaN behaviour as fast_sin_cos. For SLERP's float path, where the
-/// twice wider float vectors pay; detail::sin_cos<float> stays the rounded-once double
+/// The float reduction x = k·π/2 + y, |y| ≤ 0.9, in float arithmetic: π/2 in three parts
+/// of 8, 11 and 24 bits (Cody–Waite), so that k·P1 and k·P2 are exact for |k| < 2^13: y is
+/// then within an ulp of its own size (|x| up to 1.2·10^4; absolute error of sin and cos
+/// ≤ 1.5 eps); beyond, up to |x| = 2^23·π/2, backward stable (an x' within an ulp of x);
+/// larger finite |x| (ulp(x) ≥ 1 rad: no angle) y = 0; NaN and ±∞ NaN.
+HAMILTON_ALWAYS_INLINE float reduce_quarter_turns(float x, std::uint32_t& quadrant) {
+  constexpr float two_over_pi = 0.636619747f;
+  constexpr float p1 = 1.5703125f, p2 = 4.83751297e-4f, p3 = 7.54979013e-8f;
+  constexpr float x_limit = 13176794.0f;  // 2^23·π/2 rounded down
+  const float xc = (x < 0.0f ? -x : x) <= x_limit ? x : std::copysign(0.0f, x);  // see fast_sin_cos
+  const float v = xc * two_over_pi;
+  const auto k = static_cast<std::int32_t>(v + std::copysign(0.5f, v));  // |k| ≤ 2^23 + 1
+  const float kf = static_cast<float>(k);
+  const float y1 = ((xc - kf * p1) - kf * p2) - kf * p3;
+  constexpr float y_limit = 0.9f;
+  const float y0 = (y1 < 0.0f ? -y1 : y1) > y_limit ? std::copysign(y_limit, y1) : y1;
+  quadrant = static_cast<std::uint32_t>(k);
+#if HAMILTON_FINITE_MATH_ONLY
+  return ieee_exponent_all_ones(x) ? std::numeric_limits<float>::quiet_NaN() : y0;
+#else
+  return y0 + (x - x);
+#endif
+}
+
+/// sin x and cos x of a float x in float arithmetic (SLERP's float path, where the twice
+/// wider float vectors pay): reduce_quarter_turns(float) and float polynomials; bounds there
+/// and in tests/test_fast_trig.cpp. detail::sin_cos<float> stays the rounded-once double
 /// evaluation.
-/// x is passed as the double holding the float exactly (the caller converts before any select
-/// on it: a conversion on one arm of a select would sit under a branch and stop vectorising).
-HAMILTON_ALWAYS_INLINE void fast_sin_cos_float(double x, float& s, float& c) {
+HAMILTON_ALWAYS_INLINE void fast_sin_cos_float(float x, float& s, float& c) {
   std::uint32_t k;
-  const float y = static_cast<float>(reduce_quarter_turns(x, k));
+  const float y = reduce_quarter_turns(x, k);
   float sy, cy;
   sin_cos_kernel(y, sy, cy);
   const bool odd = (k & 1u) != 0;

@@ -203,14 +203,28 @@ HAMILTON_ALWAYS_INLINE double sqrt_normal(double x) {
 #endif
 }
 
-/// sqrt_normal for float, correctly rounded: the double root of the (exactly converted) x,
-/// within 1 ulp of double, rounded to float. That is always the correctly rounded float root:
-/// √x of a float x is never closer than about 2^-49 (relative) to a midpoint between two
-/// floats, far more than the double root's error. So it equals std::sqrt(float) bit for bit
-/// (tests/test_fast_trig.cpp), and SLERP's float results do not depend on which root a path
-/// took. Precondition: x is 0, NaN or a normal float ≥ 0.
+/// sqrt_normal for float: the same method in float, three iterations from the float seed
+/// (3.5 % → below 2^-30), then the step on √x; within 1 ulp of std::sqrt
+/// (tests/test_fast_trig.cpp); std::sqrt where it cannot set errno. SLERP's float code takes
+/// this root on every path (a 1-ulp difference in |v| would move its result by 2 eps). Same
+/// precondition.
 HAMILTON_ALWAYS_INLINE float sqrt_normal(float x) {
-  return static_cast<float>(sqrt_normal(static_cast<double>(x)));
+#if !HAMILTON_SQRT_SETS_ERRNO
+  using std::sqrt;
+  return sqrt(x);
+#else
+  std::uint32_t b;
+  std::memcpy(&b, &x, sizeof b);
+  const std::uint32_t seed_bits = 0x5F375A86u - (b >> 1);
+  float r;
+  std::memcpy(&r, &seed_bits, sizeof r);
+  const float hx = 0.5f * x;
+  r = r * (1.5f - hx * r * r);
+  r = r * (1.5f - hx * r * r);
+  r = r * (1.5f - hx * r * r);
+  const float s = x * r;  // x = 0: r is finite (≈ 2^63) and s = 0
+  return s + (0.5f * r) * (x - s * s);
+#endif
 }
 
 /// atan2(y, x) through ADL.
