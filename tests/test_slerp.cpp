@@ -129,3 +129,16 @@ TEST_CASE("slerp agrees with Eigen's slerp", "[slerp]") {
     REQUIRE(hamilton::is_same_rotation(hamilton::slerp(a, b, t), Quaterniond(e.w(), e.x(), e.y(), e.z()), 1e-13));
   }
 }
+
+TEST_CASE("slerp in float: t·θ beyond 2^23·π/2 (no angle in float) gives q1, and stays unit below", "[slerp]") {
+  const Quaternionf a = Quaternionf(0.9f, 0.1f, -0.3f, 0.2f).normalized();
+  const Quaternionf b = Quaternionf(0.8f, 0.3f, -0.2f, 0.4f).normalized();
+  for (const float t : {1e9f, -1e9f, 3e38f}) {
+    INFO("t = " << t);
+    CHECK(hamilton::slerp(a, b, t) == a);
+  }
+  for (const float t : {1e3f, 1e5f, 1e7f, -1e6f}) {
+    INFO("t = " << t);
+    CHECK(std::abs(hamilton::slerp(a, b, t).norm() - 1) <= 2 * std::numeric_limits<float>::epsilon());
+  }
+}

@@ -1,16 +1,16 @@
 // hamilton/batch.hpp — the hot operations over contiguous arrays.
 //
 // Each function is a plain loop over non-aliasing arrays (n elements, pointers to the
-// first), written so that the compiler can vectorise across elements at -O3 with the
-// target's widest vectors (AVX2, AVX-512 under -march=native): no calls, no branches, only
-// arithmetic, square roots, divisions and selects. Checked with GCC 12 (-fopt-info-vec):
-// multiply, both rotates, slerp and the conversion step of from_rotation_matrix vectorise;
-// to_rotation_matrix does not (nine-strided stores). Clang 14 vectorises fewer of them.
-// Results equal the scalar functions' (the same formulas, element by element; ≤ 1 eps
-// apart where the compiler contracts multiplies and adds into FMAs differently). Square
-// roots and divisions vectorise only when the compiler may drop errno and trap semantics
-// for them (-fno-math-errno -fno-trapping-math, which change no result); without them
-// these loops run scalar.
+// first), written so that the compiler can vectorise across elements: no calls, no branches,
+// only arithmetic, square roots that cannot set errno (detail::sqrt_normal), divisions and
+// selects that GCC can if-convert. Each loop is compiled for the build's own target and, on
+// x86-64, again for AVX2 + FMA and AVX-512 where those are above it; the CPU picks one at
+// run time (hamilton/dispatch.hpp), so a baseline build runs them with AVX2 or AVX-512 on CPUs
+// that have them, whatever its math flags. Checked with GCC 12 (-fopt-info-vec): multiply,
+// both rotates, slerp and the conversion step of from_rotation_matrix vectorise in the clones
+// at -O2 and -O3; to_rotation_matrix does not (nine-strided stores). Results equal the scalar
+// functions' (the same formulas, element by element; within 1 eps where the compiler
+// contracts multiplies and adds into FMAs differently, 3 eps for Clang's clones).
 //
 // Every loop runs under detail::batch_loop (hamilton/detail/batch_loop.hpp): the few
 // elements before the output's first 64-byte boundary first, so that vector stores do not
