@@ -95,11 +95,14 @@ void run(hamilton_fuzz::Input& in) {
   }
   // An ulp of θ between the paths moves the angle t·θ by |t| ulps (see fuzz_slerp.cpp).
   const auto slerp_tol = [&](T x) { return T(hamilton_fuzz::batch_eps) * eps * T(std::abs(x) > T(1) ? 2 * std::abs(x) : 1); };
+  // Ends a half turn apart: which of the two arcs is a rounding decision (see fuzz_slerp.cpp).
+  const auto ambiguous = [&](const Q& p, const Q& q) { return std::abs(hamilton::dot(p, q)) <= T(8) * eps; };
   hamilton::batch::slerp(a.data(), b.data(), t.data(), qo.data(), n);
   for (std::size_t i = 0; i < n; ++i) {
+    if (ambiguous(a[i], b[i])) continue;
     HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], hamilton::slerp(a[i], b[i], t[i]), slerp_tol(t[i])));
   }
-  if (n > 0) {
+  if (n > 0 && !ambiguous(a[0], b[0])) {
     hamilton::batch::slerp(a[0], b[0], t.data(), qo.data(), n);
     for (std::size_t i = 0; i < n; ++i) {
       HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], hamilton::slerp(a[0], b[0], t[i]), slerp_tol(t[i])));

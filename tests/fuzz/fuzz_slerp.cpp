@@ -43,7 +43,11 @@ void run(hamilton_fuzz::Input& in) {
   const std::vector<Q> as(n, a), bs(n, b);
   hamilton::batch::slerp(as.data(), bs.data(), t.data(), out.data(), n);
   hamilton::batch::slerp(a, b, t.data(), out1.data(), n);
-  for (std::size_t i = 0; i < n; ++i) {
+  // Ends a half turn apart (q1·q2 within rounding of 0) have two shortest arcs, and which
+  // one a path takes is the sign of a rounded q1·q2, which FMA contraction can flip: the
+  // paths are compared only where the choice is not a rounding decision.
+  const bool ambiguous = hamilton::detail::abs_value(hamilton::dot(a, b)) <= T(8) * eps;
+  for (std::size_t i = 0; i < n && !ambiguous; ++i) {
     if (!hamilton::detail::is_finite(t[i])) continue;
     const Q q = hamilton::slerp(a, b, t[i]);
     // θ may differ by an ulp between the paths (FMA contraction, the batch loops' errno-free
