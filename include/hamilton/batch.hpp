@@ -46,7 +46,7 @@ void multiply(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAM
   detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
     const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) HAMILTON_LAMBDA_INLINE {
       std::size_t done = 0;
-  #if HAMILTON_HAVE_AVX512_KERNELS
+#if HAMILTON_HAVE_AVX512_KERNELS
       // Double: GCC's own vectorisation of the loop below shuffles the interleaved
       // components of each pair of quaternions (0.55-0.6x Eigen's loop); eight at a time in
       // separate w, x, y, z registers reaches the FMA units' limit (0.45-0.5x).
@@ -56,7 +56,7 @@ void multiply(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAM
           detail::avx512::multiply8(a[first + j].data(), b[first + j].data(), dst[j].data());
         }
       }
-  #endif
+#endif
       for (std::size_t j = done; j < count; ++j) dst[j] = a[first + j] * b[first + j];
     };
     detail::batch_loop<detail::stream_large_outputs>(out, n, fill);
@@ -158,8 +158,8 @@ void slerp(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILT
 template <typename T>
 void slerp(const Quaternion<T>& a, const Quaternion<T>& b, const T* HAMILTON_RESTRICT t,
            Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
-  // The circle in the working type of the scalar slerp (double for float), so that the
-  // results are slerp(a, b, t[i])'s.
+  // The circle as the scalar slerp builds it, so that the results are slerp(a, b, t[i])'s
+  // (to within the 1 eps of a dispatched loop).
   using W = detail::slerp_working_type<T>;
   const detail::GreatCircle<W, true> arc(a.template cast<W>(), b.template cast<W>());
   detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {

@@ -6,8 +6,9 @@
 // each such loop is compiled once more inside a function with GCC/Clang's target attribute,
 // and the first call asks the CPU (__builtin_cpu_supports) which one to run; the answer is
 // cached. Header-only: nothing is linked but the compiler's own runtime (libgcc's or
-// compiler-rt's CPU model). The paths give the same results to within 1 eps (they contract
-// multiplies and adds into FMAs differently).
+// compiler-rt's CPU model). With GCC the clones round as the baseline code does (no FMA
+// contraction): results within 1 eps of the build's own loop; Clang contracts inside them,
+// within 3 eps (tests/test_batch.cpp, "every dispatch path …").
 //
 // Compiled-in paths: those above what the build's own target already has (-march=native on
 // an AVX-512 CPU leaves nothing to dispatch to), on x86-64 with GCC or Clang.
@@ -52,10 +53,11 @@
 #define HAMILTON_TARGET_AVX2 __attribute__((target("avx2,fma")))
 #define HAMILTON_TARGET_AVX512 __attribute__((target("avx512f,avx512vl,avx512dq,avx512bw,avx2,fma")))
 #else
-#define HAMILTON_TARGET_AVX2 __attribute__((target("avx2,fma"), optimize("no-trapping-math", "fp-contract=off", "tree-vectorize", "vect-cost-model=dynamic", "peel-loops")))
-#define HAMILTON_TARGET_AVX512                                               \
-  __attribute__((target("avx512f,avx512vl,avx512dq,avx512bw,avx2,fma"), \
-                 optimize("no-trapping-math", "fp-contract=off", "tree-vectorize", "vect-cost-model=dynamic", "peel-loops")))
+#define HAMILTON_CLONE_OPTIMIZE \
+  optimize("no-trapping-math", "fp-contract=off", "tree-vectorize", "vect-cost-model=dynamic", "peel-loops")
+#define HAMILTON_TARGET_AVX2 __attribute__((target("avx2,fma"), HAMILTON_CLONE_OPTIMIZE))
+#define HAMILTON_TARGET_AVX512 \
+  __attribute__((target("avx512f,avx512vl,avx512dq,avx512bw,avx2,fma"), HAMILTON_CLONE_OPTIMIZE))
 #endif
 
 /// For lambdas run inside the clones: inlined, so that they are compiled for the clone's

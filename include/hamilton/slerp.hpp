@@ -39,13 +39,23 @@ template <typename T>
 HAMILTON_ALWAYS_INLINE T angle_at(const T& t, const T& theta) {
   const T x = T(t * theta);
   if constexpr (std::is_floating_point_v<T>) {
-    // From the bits, so that it holds under -ffast-math as well.
-    // ±0 from x's sign rather than the constant 0 (see detail/fast_trig.hpp on selects).
+    // (is_finite reads the bits under -ffinite-math-only.) ±0 from x's sign rather than the
+    // constant 0 (see detail/fast_trig.hpp on selects).
     return (!is_finite(x) && is_finite(t)) ? T(std::copysign(T(0), x)) : x;
   } else {
     return x;
   }
 }
+
+/// Whether a per-element slerp computes |v| with sqrt_normal (which lets a loop over it
+/// vectorise under -fmath-errno) rather than std::sqrt (faster in scalar code): where GCC
+/// vectorises such loops at the default flags, AVX-512 targets. The batch functions' loops
+/// always use sqrt_normal (their dispatched clones vectorise).
+#if defined(__AVX512F__)
+inline constexpr bool vectorisable_sqrt_by_default = true;
+#else
+inline constexpr bool vectorisable_sqrt_by_default = false;
+#endif
 
 /// The great circle through unit q1 and the unit q2 on its hemisphere, in the form
 /// q(t) = cos(tθ) q1 + sin(tθ) e with e ⊥ q1 unit: what slerp and the trajectory
@@ -59,16 +69,6 @@ HAMILTON_ALWAYS_INLINE T angle_at(const T& t, const T& theta) {
 /// (1 + t(1 − |a|²)) a. The vector part of q1* q2 has no such cancellation (for q2 = q1 it
 /// is exactly 0), and q1 (0; v) is orthogonal to q1 to rounding of its own size whatever
 /// |v|, so |q(t)| stays within rounding of |q1| for every t.
-/// Whether a per-element slerp computes |v| with sqrt_normal (which lets a loop over it
-/// vectorise under -fmath-errno) rather than std::sqrt (faster in scalar code): where GCC
-/// vectorises such loops at the default flags, AVX-512 targets. The batch functions' loops
-/// always use sqrt_normal (their dispatched clones vectorise).
-#if defined(__AVX512F__)
-inline constexpr bool vectorisable_sqrt_by_default = true;
-#else
-inline constexpr bool vectorisable_sqrt_by_default = false;
-#endif
-
 template <typename T, bool VectorisableSqrt = vectorisable_sqrt_by_default>
 struct GreatCircle {
   Quaternion<T> start;  ///< q1
@@ -163,7 +163,7 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_on(const GreatCircle<W, V>& arc, cons
   return out.template cast<T>();  // ±q2 exactly at t = 1: arc.end is q2 converted exactly
 }
 
-/// slerp() with |v| from sqrt_normal: the body of the batch loops.
+/// slerp() with |v| from sqrt_normal for double too: the body of the batch loops.
 template <typename T>
 HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_vectorisable(const Quaternion<T>& q1, const Quaternion<T>& q2, const T& t) {
   using W = slerp_working_type<T>;
