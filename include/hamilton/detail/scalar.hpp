@@ -179,7 +179,8 @@ HAMILTON_ALWAYS_INLINE T square_root(const T& x) {
 /// √x for x = 0 or a normal double x ≥ 0, without touching errno, so that loops containing it
 /// vectorise whatever the math flags: std::sqrt where it cannot set errno, otherwise
 /// Newton's iteration on 1/√x from a seed read off the exponent bits (relative error
-/// ≤ 3.5 %; four iterations take it below 2^-60), then one Newton step on √x itself.
+/// ≤ 3.5 %; three iterations take it to 4·10^-11), then one Newton step on √x itself, which
+/// squares that error (below 10^-20).
 /// Within 1 ulp of the correctly rounded root (tests/test_fast_trig.cpp); NaN gives NaN.
 /// Precondition: x is 0, NaN or a normal number ≥ 0 (not denormal: the seed would be off
 /// by more than the iterations correct; not +∞).
@@ -194,7 +195,6 @@ HAMILTON_ALWAYS_INLINE double sqrt_normal(double x) {
   r = r * (1.5 - hx * r * r);
   r = r * (1.5 - hx * r * r);
   r = r * (1.5 - hx * r * r);
-  r = r * (1.5 - hx * r * r);
   const double s = x * r;  // x = 0: r is finite (≈ 2^511) and s = 0
   return s + (0.5 * r) * (x - s * s);
 #else
@@ -203,8 +203,8 @@ HAMILTON_ALWAYS_INLINE double sqrt_normal(double x) {
 #endif
 }
 
-/// sqrt_normal for float: the same method in float, three iterations from the float seed
-/// (3.5 % → below 2^-30), then the step on √x; within 1 ulp of std::sqrt
+/// sqrt_normal for float: the same method in float, two iterations from the float seed
+/// (3.5 % → 5·10^-6), then the step on √x (→ 10^-11); within 1 ulp of std::sqrt
 /// (tests/test_fast_trig.cpp); std::sqrt where it cannot set errno. SLERP's float code takes
 /// this root on every path (a 1-ulp difference in |v| would move its result by 2 eps). Same
 /// precondition.
@@ -219,7 +219,6 @@ HAMILTON_ALWAYS_INLINE float sqrt_normal(float x) {
   float r;
   std::memcpy(&r, &seed_bits, sizeof r);
   const float hx = 0.5f * x;
-  r = r * (1.5f - hx * r * r);
   r = r * (1.5f - hx * r * r);
   r = r * (1.5f - hx * r * r);
   const float s = x * r;  // x = 0: r is finite (≈ 2^63) and s = 0
