@@ -11,6 +11,7 @@
 
 #include <limits>
 #include <random>
+#include <type_traits>
 
 using hamilton::Quaterniond;
 using hamilton::Quaternionf;
@@ -44,7 +45,10 @@ void check_accuracy() {
   }
   INFO("slerp: worst " << in_eps<T>(worst) << " eps, norm " << in_eps<T>(worst_norm) << " eps, |t| <= 2: "
                        << in_eps<T>(worst_extra) << " eps");
-  CHECK(in_eps<T>(worst) <= 2);
+  // Under -ffast-math the float reduction's three Cody–Waite steps may merge into one product
+  // with π/2 rounded to float (0.37 eps at t·θ near π/2): 2.15 eps seen with Clang
+  // (docs/input_policy.md, "-ffast-math").
+  CHECK(in_eps<T>(worst) <= (fast_math && std::is_same_v<T, float> ? 2.5 : 2));
   CHECK(in_eps<T>(worst_norm) <= 2);
   CHECK(in_eps<T>(worst_extra) <= 5);
 }
