@@ -160,8 +160,7 @@ void slerp(const Quaternion<T>& a, const Quaternion<T>& b, const T* HAMILTON_RES
            Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
   // The circle as the scalar slerp builds it, so that the results are slerp(a, b, t[i])'s
   // (to within the 1 eps of a dispatched loop).
-  using W = detail::slerp_working_type<T>;
-  const detail::GreatCircle<W, true> arc(a.template cast<W>(), b.template cast<W>());
+  const detail::GreatCircle<T, true> arc(a, b);
   detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
     const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) HAMILTON_LAMBDA_INLINE {
       for (std::size_t j = 0; j < count; ++j) dst[j] = detail::slerp_on(arc, t[first + j]);

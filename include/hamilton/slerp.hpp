@@ -144,30 +144,22 @@ struct GreatCircle {
   }
 };
 
-/// The type SLERP computes in: T itself. (Float was computed in double until issue 14: 0.5
-/// eps instead of 1.5, but at half the vector width, 0.4–0.6× Eigen's time instead of
-/// 0.26–0.35×; float's own kernels keep it within the 2-eps bound.)
-template <typename T>
-using slerp_working_type = T;
-
-/// slerp on a great circle built in slerp_working_type<T>: exactly ±q2 at t = 1 (t = 0
-/// needs no select: sin 0 = 0 and cos 0 = 1 exactly, so q = q1 exactly).
-template <typename T, typename W, bool V>
-HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_on(const GreatCircle<W, V>& arc, const T& t) {
-  const Quaternion<W> q = arc.at(static_cast<W>(t));
+/// slerp on a great circle: exactly ±q2 at t = 1 (t = 0 needs no select: sin 0 = 0 and
+/// cos 0 = 1 exactly, so q = q1 exactly). Float computes in float since issue 14 (before, in
+/// double: 0.5 eps instead of 1.4, at half the vector width and twice the time).
+template <typename T, bool V>
+HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_on(const GreatCircle<T, V>& arc, const T& t) {
+  const Quaternion<T> q = arc.at(t);
   // (is_nan as well: under -ffinite-math-only t == 1 may hold for NaN.)
   const bool at_end = t == T(1) && !is_nan(t);
-  // Selected in W and converted once (a conversion on one arm only would sit under a branch).
-  const Quaternion<W> out(at_end ? arc.end.w() : q.w(), at_end ? arc.end.x() : q.x(), at_end ? arc.end.y() : q.y(),
-                          at_end ? arc.end.z() : q.z());
-  return out.template cast<T>();  // ±q2 exactly at t = 1: arc.end is q2 converted exactly
+  return Quaternion<T>(at_end ? arc.end.w() : q.w(), at_end ? arc.end.x() : q.x(), at_end ? arc.end.y() : q.y(),
+                       at_end ? arc.end.z() : q.z());
 }
 
 /// slerp() with |v| from sqrt_normal for double too: the body of the batch loops.
 template <typename T>
 HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_vectorisable(const Quaternion<T>& q1, const Quaternion<T>& q2, const T& t) {
-  using W = slerp_working_type<T>;
-  return slerp_on(GreatCircle<W, true>(q1.template cast<W>(), q2.template cast<W>()), t);
+  return slerp_on(GreatCircle<T, true>(q1, q2), t);
 }
 
 }  // namespace detail
@@ -183,8 +175,7 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_vectorisable(const Quaternion<T>& q1,
 /// Precondition: q1 and q2 are unit (the result is then unit to rounding).
 template <typename T>
 HAMILTON_ALWAYS_INLINE Quaternion<T> slerp(const Quaternion<T>& q1, const Quaternion<T>& q2, const detail::type_identity_t<T>& t) {
-  using W = detail::slerp_working_type<T>;
-  return detail::slerp_on(detail::GreatCircle<W>(q1.template cast<W>(), q2.template cast<W>()), t);
+  return detail::slerp_on(detail::GreatCircle<T>(q1, q2), t);
 }
 
 }  // namespace hamilton

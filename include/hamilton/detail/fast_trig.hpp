@@ -107,31 +107,6 @@ HAMILTON_ALWAYS_INLINE double reduce_quarter_turns(double x, std::uint32_t& quad
 #endif
 }
 
-/// sin x and cos x for every double x, branch-free. x = k·π/2 + y with π/2 in three parts
-/// (Cody–Waite), k the integer nearest to x·2/π, then the quadrant k mod 4 selects signs
-/// and roles. Accuracy:
-///  - |x| ≤ 2^20·π/2 (1.6·10^6): absolute error ≤ 1 ulp (k·π/2 is exact there);
-///  - up to |x| = 2^52·π/2: backward stable, the sine and cosine of an x' with
-///    |x' − x| ≤ 2^-52 |x|, i.e. no worse than the rounding of x itself (the
-///    product t·θ that SLERP forms is already rounded by 2^-53 |x|);
-///  - larger finite |x| (ulp(x) ≥ 1 rad: x carries no angle): sin 0 and cos 0;
-///  - NaN and ±∞: NaN (under -ffinite-math-only told from the bits).
-/// Always |s|, |c| ≤ 1 with s² + c² = 1 to rounding. k is found by two float-to-int32
-/// conversions (high and low parts), which -ffast-math cannot reassociate and which are
-/// defined for every input (NaN and huge values are replaced by 0 before converting).
-HAMILTON_ALWAYS_INLINE void fast_sin_cos(double x, double& s, double& c) {
-  std::uint32_t k;
-  const double y = reduce_quarter_turns(x, k);
-  double sy, cy;
-  sin_cos_kernel(y, sy, cy);
-  // sin x = (sy, cy, −sy, −cy)[k], cos x = (cy, −sy, −cy, sy)[k]: selects and negations,
-  // not branches.
-  const bool odd = (k & 1u) != 0;
-  const double s0 = odd ? cy : sy;
-  const double c0 = odd ? sy : cy;
-  s = (k & 2u) != 0 ? -s0 : s0;
-  c = ((k + 1u) & 2u) != 0 ? -c0 : c0;
-}
 
 /// atan2(y, x) for y ≥ 0, x ≥ 0 (the first quadrant, result in [0, π/2]), double,
 /// branch-free. atan2(0, 0) = 0.
@@ -209,21 +184,41 @@ HAMILTON_ALWAYS_INLINE float reduce_quarter_turns(float x, std::uint32_t& quadra
 #endif
 }
 
+/// The body of fast_sin_cos and fast_sin_cos_float: x = k·π/2 + y by the type's reduction,
+/// sin y and cos y by its kernel, then sin x = (sy, cy, −sy, −cy)[k] and
+/// cos x = (cy, −sy, −cy, sy)[k] by selects and negations, not branches.
+template <typename F>
+HAMILTON_ALWAYS_INLINE void sin_cos_by_quadrant(F x, F& s, F& c) {
+  std::uint32_t k;
+  const F y = reduce_quarter_turns(x, k);
+  F sy, cy;
+  sin_cos_kernel(y, sy, cy);
+  const bool odd = (k & 1u) != 0;
+  const F s0 = odd ? cy : sy;
+  const F c0 = odd ? sy : cy;
+  s = (k & 2u) != 0 ? -s0 : s0;
+  c = ((k + 1u) & 2u) != 0 ? -c0 : c0;
+}
+
+/// sin x and cos x for every double x, branch-free. x = k·π/2 + y with π/2 in three parts
+/// (Cody–Waite), k the integer nearest to x·2/π, then the quadrant k mod 4 selects signs
+/// and roles. Accuracy:
+///  - |x| ≤ 2^20·π/2 (1.6·10^6): absolute error ≤ 1 ulp (k·π/2 is exact there);
+///  - up to |x| = 2^52·π/2: backward stable, the sine and cosine of an x' with
+///    |x' − x| ≤ 2^-52 |x|, i.e. no worse than the rounding of x itself (the
+///    product t·θ that SLERP forms is already rounded by 2^-53 |x|);
+///  - larger finite |x| (ulp(x) ≥ 1 rad: x carries no angle): sin 0 and cos 0;
+///  - NaN and ±∞: NaN (under -ffinite-math-only told from the bits).
+/// Always |s|, |c| ≤ 1 with s² + c² = 1 to rounding. k is found by two float-to-int32
+/// conversions (high and low parts), which -ffast-math cannot reassociate and which are
+/// defined for every input (NaN and huge values are replaced by 0 before converting).
+HAMILTON_ALWAYS_INLINE void fast_sin_cos(double x, double& s, double& c) { sin_cos_by_quadrant(x, s, c); }
+
 /// sin x and cos x of a float x in float arithmetic (SLERP's float path, where the twice
 /// wider float vectors pay): reduce_quarter_turns(float) and float polynomials; bounds there
 /// and in tests/test_fast_trig.cpp. detail::sin_cos<float> stays the rounded-once double
 /// evaluation.
-HAMILTON_ALWAYS_INLINE void fast_sin_cos_float(float x, float& s, float& c) {
-  std::uint32_t k;
-  const float y = reduce_quarter_turns(x, k);
-  float sy, cy;
-  sin_cos_kernel(y, sy, cy);
-  const bool odd = (k & 1u) != 0;
-  const float s0 = odd ? cy : sy;
-  const float c0 = odd ? sy : cy;
-  s = (k & 2u) != 0 ? -s0 : s0;
-  c = ((k + 1u) & 2u) != 0 ? -c0 : c0;
-}
+HAMILTON_ALWAYS_INLINE void fast_sin_cos_float(float x, float& s, float& c) { sin_cos_by_quadrant(x, s, c); }
 
 /// atan2(y, x) for y, x ≥ 0 in float arithmetic (the same reduction as the double kernel;
 /// atan on |u| ≤ tan(π/8) by a degree-4 polynomial in u², fitted for hamilton at Chebyshev
