@@ -375,9 +375,14 @@ TEST_CASE("issue 15.10: batch::slerp with one pair gives the scalar slerp's resu
     hamilton::batch::slerp(a, b, t.data(), out.data(), t.size());
     for (std::size_t i = 0; i < t.size(); ++i) {
       // The same circle in the same type (float since issue 14; double and rounded once
-      // before): within the 1 eps (3 under Clang, 4 under -ffast-math) of a dispatched loop, where the batch also
-      // takes |v| from the errno-free root.
-      REQUIRE(hamilton::is_approx(out[i], hamilton::slerp(a, b, t[i]), epsf * float(fast_math ? 4 : dispatch_eps)));
+      // before): within the 1 eps (3 under Clang, 4 under -ffast-math) of a dispatched loop
+      // of the scalar code with the batch's errno-free root...
+      REQUIRE(hamilton::is_approx(out[i], hamilton::detail::slerp_vectorisable(a, b, t[i]),
+                                  epsf * float(fast_math ? 4 : dispatch_eps)));
+      // ...and within 2 eps more of slerp(), whose root in scalar builds is std::sqrt: the
+      // roots differ by up to 1 ulp, which moves the result by up to 1.5 eps for t in [0, 1]
+      // and 2.25 measured at t = 1.24 (each of the two within its own 2-eps bound).
+      REQUIRE(hamilton::is_approx(out[i], hamilton::slerp(a, b, t[i]), epsf * float(fast_math ? 6 : dispatch_eps + 2)));
     }
   }
 }

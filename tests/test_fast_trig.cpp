@@ -48,7 +48,7 @@ TEST_CASE("fast sin and cos: absolute error <= 1 eps up to |x| = 1e5, exact at 0
   CHECK_NAN_PROPAGATES(hamilton::detail::is_nan(c));
 }
 
-TEST_CASE("fast first-quadrant atan2: absolute error <= 1.1 eps", "[fast_trig]") {
+TEST_CASE("fast first-quadrant atan2: absolute error <= 1.1 eps (1.25 under -ffast-math)", "[fast_trig]") {
   std::mt19937_64 g(82);
   std::uniform_real_distribution<double> u(0, 1);
   long double worst = 0;
@@ -60,7 +60,9 @@ TEST_CASE("fast first-quadrant atan2: absolute error <= 1.1 eps", "[fast_trig]")
     worst = std::max(worst, std::abs(a - std::atan2(static_cast<long double>(y), static_cast<long double>(x))));
   }
   INFO("worst absolute error " << static_cast<double>(worst / eps) << " eps");
-  CHECK(worst <= 1.1 * eps);
+  // Under -ffast-math the compiler may add π/4's or π/2's low part (up to 0.28 eps) to its
+  // high part first, where it rounds away: 1.12 eps measured there, hence 1.25.
+  CHECK(worst <= (hamilton_test::fast_math ? 1.25 : 1.1) * eps);
   CHECK(hamilton::detail::fast_atan2_first_quadrant(0.0, 0.0) == 0.0);
   CHECK(hamilton::detail::fast_atan2_first_quadrant(0.0, 1.0) == 0.0);
   CHECK(hamilton::detail::fast_atan2_first_quadrant(1.0, 0.0) == Approx(1.5707963267948966).epsilon(1e-16));

@@ -47,10 +47,20 @@ HAMILTON_ALWAYS_INLINE T angle_at(const T& t, const T& theta) {
   }
 }
 
-/// Whether a per-element slerp computes |v| with sqrt_normal (which lets a loop over it
-/// vectorise under -fmath-errno) rather than std::sqrt (faster in scalar code): where GCC
-/// vectorises such loops at the default flags, AVX-512 targets. The batch functions' loops
-/// always use sqrt_normal (their dispatched clones vectorise).
+/// q (0; x, y, z): the Hamilton product with a pure quaternion, written without the
+/// products by its zero scalar part (which the compiler may not drop: 0·∞ is NaN). The same
+/// value as q * Quaternion(0, x, y, z) but for the sign of zero components.
+template <typename T>
+HAMILTON_ALWAYS_INLINE Quaternion<T> times_pure(const Quaternion<T>& q, const T& x, const T& y, const T& z) {
+  return Quaternion<T>(T(-(q.x() * x) - q.y() * y - q.z() * z), T(q.w() * x + q.y() * z - q.z() * y),
+                       T(q.w() * y - q.x() * z + q.z() * x), T(q.w() * z + q.x() * y - q.y() * x));
+}
+
+/// Whether a per-element slerp is written for vectorised loops (|v| by sqrt_normal, which
+/// lets a loop vectorise under -fmath-errno; no branch) rather than for scalar code
+/// (std::sqrt; a predictable branch that spares t ∈ [0, 1] the angle reduction): vectorised
+/// where GCC vectorises such loops at the default flags, AVX-512 targets. The batch
+/// functions' loops always take the vectorised form (their dispatched clones vectorise).
 #if defined(__AVX512F__)
 inline constexpr bool vectorisable_sqrt_by_default = true;
 #else
@@ -98,12 +108,12 @@ struct GreatCircle {
       const Quaternion<T> up = v * UnderflowScale<T>::up();
       const Quaternion<T> vs(small ? up.w() : v.w(), small ? up.x() : v.x(), small ? up.y() : v.y(),
                              small ? up.z() : v.z());
-      perp = q1 * vs;
+      perp = times_pure(q1, vs.x(), vs.y(), vs.z());
       perp_norm = norm_of(vs);
       const T down = T(perp_norm * UnderflowScale<T>::down());
       sin_theta = small ? down : perp_norm;
     } else {
-      perp = q1 * v;
+      perp = times_pure(q1, v.x(), v.y(), v.z());
       perp_norm = norm_of(v);
       sin_theta = perp_norm;
     }
@@ -116,11 +126,13 @@ struct GreatCircle {
     }
   }
 
-  /// |v| through sqrt_normal (|v|² is 0 or normal here), so that loops over slerp vectorise
-  /// under -fmath-errno too: for double where VectorisableSqrt, for float always (every path
-  /// then takes the same root; see sqrt_normal(float)).
+  /// |v| through sqrt_normal (|v|² is 0 or normal here) where VectorisableSqrt, so that loops
+  /// over slerp vectorise under -fmath-errno too; std::sqrt (correctly rounded, and faster in
+  /// scalar code) otherwise. The two differ by up to 1 ulp, which moves the result by up to
+  /// 1.5 eps for t in [0, 1] (2.25 measured at t = 1.24): batch results are within that of
+  /// a scalar build's slerp(), each within its own bound.
   static HAMILTON_ALWAYS_INLINE T norm_of(const Quaternion<T>& v) {
-    if constexpr ((std::is_same_v<T, double> && VectorisableSqrt) || std::is_same_v<T, float>) {
+    if constexpr ((std::is_same_v<T, double> || std::is_same_v<T, float>) && VectorisableSqrt) {
       return sqrt_normal(v.squared_norm());
     } else {
       return v.norm();
@@ -132,7 +144,18 @@ struct GreatCircle {
   HAMILTON_ALWAYS_INLINE Quaternion<T> at(const T& t) const {
     T s;
     T c;
-    if constexpr (std::is_same_v<T, float>) {
+    if constexpr (!VectorisableSqrt && (std::is_same_v<T, float> || std::is_same_v<T, double>)) {
+      // Scalar code (loops over it do not vectorise anyway): a branch, predictable in
+      // practice, spares interpolation the reduction that extrapolation needs; the same
+      // results either way.
+      if (t >= T(0) && t <= T(1)) {
+        sin_cos_quarter_turn(T(t * theta), s, c);
+      } else if constexpr (std::is_same_v<T, float>) {
+        fast_sin_cos_float(angle_at(t, theta), s, c);
+      } else {
+        sin_cos(angle_at(t, theta), s, c);
+      }
+    } else if constexpr (std::is_same_v<T, float>) {
       fast_sin_cos_float(angle_at(t, theta), s, c);
     } else {
       sin_cos(angle_at(t, theta), s, c);

@@ -34,28 +34,25 @@ namespace detail {
 /// sin y and cos y for |y| ≤ π/4 (a little beyond is fine), double.
 HAMILTON_ALWAYS_INLINE void sin_cos_kernel(double y, double& s, double& c) {
   const double z = y * y;
-  // sin y = y + y z P(z)
-  double p = 1.0 / 355687428096000.0;
-  p = p * z - 1.0 / 1307674368000.0;
-  p = p * z + 1.0 / 6227020800.0;
-  p = p * z - 1.0 / 39916800.0;
-  p = p * z + 1.0 / 362880.0;
-  p = p * z - 1.0 / 5040.0;
-  p = p * z + 1.0 / 120.0;
-  p = p * z - 1.0 / 6.0;
+  // sin y = y + y z P(z), cos y = 1 − z/2 + z² Q(z); P and Q by Estrin's scheme (pairs,
+  // then pairs of pairs in z², z⁴), which shortens the dependency chain of Horner's rule
+  // from seven multiply-adds to three: scalar code is latency-bound here.
+  const double z2 = z * z;
+  const double z4 = z2 * z2;
+  const double p01 = -1.0 / 6.0 + z * (1.0 / 120.0);
+  const double p23 = -1.0 / 5040.0 + z * (1.0 / 362880.0);
+  const double p45 = -1.0 / 39916800.0 + z * (1.0 / 6227020800.0);
+  const double p67 = -1.0 / 1307674368000.0 + z * (1.0 / 355687428096000.0);
+  const double p = (p01 + z2 * p23) + z4 * (p45 + z2 * p67);
   s = y + (y * z) * p;
-  // cos y = 1 − z/2 + z² Q(z), with the 1 − z/2 step carried exactly: w = 1 − z/2
-  // rounded, and its rounding error ((1 − w) − z/2) added back with the tail.
-  double q = 1.0 / 20922789888000.0;
-  q = q * z - 1.0 / 87178291200.0;
-  q = q * z + 1.0 / 479001600.0;
-  q = q * z - 1.0 / 3628800.0;
-  q = q * z + 1.0 / 40320.0;
-  q = q * z - 1.0 / 720.0;
-  q = q * z + 1.0 / 24.0;
+  const double q01 = 1.0 / 24.0 - z * (1.0 / 720.0);
+  const double q23 = 1.0 / 40320.0 - z * (1.0 / 3628800.0);
+  const double q45 = 1.0 / 479001600.0 - z * (1.0 / 87178291200.0);
+  const double q6 = 1.0 / 20922789888000.0;
+  const double q = (q01 + z2 * q23) + z4 * (q45 + z2 * q6);
   const double hz = 0.5 * z;
   const double w = 1.0 - hz;
-  c = w + (((1.0 - w) - hz) + (z * z) * q);
+  c = w + (((1.0 - w) - hz) + z2 * q);
 }
 
 /// The integer nearest to v for |v| ≤ 2^30 (halves may round either way), by a conversion
@@ -119,21 +116,23 @@ HAMILTON_ALWAYS_INLINE double fast_atan2_first_quadrant(double y, double x) {
   const double mx = swap ? y : x;
   // r = mn/mx ∈ [0, 1]; above tan(π/8) use atan r = π/4 + atan((r − 1)/(r + 1)).
   const bool shift = mn > tan_pi_8 * mx;
-  const double num = shift ? mn - mx : mn;
-  const double den = shift ? mn + mx : mx;
+  // (±0 from the other operand's sign rather than the constant 0, which would leave the sum
+  // under a branch: a misprediction in scalar code, see the top of this file on vector code.)
+  const double num = mn - (shift ? mx : std::copysign(0.0, mx));
+  const double den = mx + (shift ? mn : std::copysign(0.0, mn));
   const double u = num / (den + (den > 0.0 ? 0.0 : 1.0));  // den = 0 only when num = 0
   const double z = u * u;
-  double p = -0.01917688711906226;
-  p = p * z + 0.03923165829558719;
-  p = p * z - 0.0508544973794026;
-  p = p * z + 0.0585814891280221;
-  p = p * z - 0.06664511447381948;
-  p = p * z + 0.07692183190826087;
-  p = p * z - 0.09090904578123903;
-  p = p * z + 0.11111111015256361;
-  p = p * z - 0.14285714284666542;
-  p = p * z + 0.1999999999999552;
-  p = p * z - 0.3333333333333333;
+  // The degree-10 polynomial by Estrin's scheme (see sin_cos_kernel).
+  const double z2 = z * z;
+  const double z4 = z2 * z2;
+  const double z8 = z4 * z4;
+  const double a01 = -0.3333333333333333 + z * 0.1999999999999552;
+  const double a23 = -0.14285714284666542 + z * 0.11111111015256361;
+  const double a45 = -0.09090904578123903 + z * 0.07692183190826087;
+  const double a67 = -0.06664511447381948 + z * 0.0585814891280221;
+  const double a89 = -0.0508544973794026 + z * 0.03923165829558719;
+  const double a10 = -0.01917688711906226;
+  const double p = ((a01 + z2 * a23) + z4 * (a45 + z2 * a67)) + z8 * (a89 + z2 * a10);
   const double tail = (u * z) * p;  // atan u = u + tail
   // The four cases, each an offset (hi + lo) ± (u + tail), summed small parts first.
   const double off_hi = swap ? (shift ? pio4_hi : pio2_hi) : (shift ? pio4_hi : 0.0);
@@ -200,6 +199,34 @@ HAMILTON_ALWAYS_INLINE void sin_cos_by_quadrant(F x, F& s, F& c) {
   c = ((k + 1u) & 2u) != 0 ? -c0 : c0;
 }
 
+/// sin x and cos x for x ∈ [0, π/2] (SLERP's angles for t ∈ [0, 1]), bit-identical to
+/// sin_cos_by_quadrant there but without its reduction, whose float-to-int conversions are
+/// the longest latency in scalar code: above π/4 (where the general reduction picks
+/// quadrant 1, tested the same way) the kernel takes π/2 − x by the same Cody–Waite steps
+/// negated (the first exact, the others rounding symmetrically), and sine and cosine swap.
+HAMILTON_ALWAYS_INLINE void sin_cos_quarter_turn(double x, double& s, double& c) {
+  constexpr double two_over_pi = 0.6366197723675814;
+  constexpr double pio2_1 = 1.5707963267341256, pio2_2 = 6.077100506303966e-11, pio2_3 = 2.0222662487959506e-21;
+  const bool fold = x * two_over_pi + 0.5 >= 1.0;
+  const double folded = ((pio2_1 - x) + pio2_2) + pio2_3;
+  double sy, cy;
+  sin_cos_kernel(fold ? folded : x, sy, cy);
+  s = fold ? cy : sy;
+  c = fold ? sy : cy;
+}
+
+/// sin_cos_quarter_turn for float, bit-identical to fast_sin_cos_float on [0, π/2].
+HAMILTON_ALWAYS_INLINE void sin_cos_quarter_turn(float x, float& s, float& c) {
+  constexpr float two_over_pi = 0.636619747f;
+  constexpr float p1 = 1.5703125f, p2 = 4.83751297e-4f, p3 = 7.54979013e-8f;
+  const bool fold = x * two_over_pi + 0.5f >= 1.0f;
+  const float folded = ((p1 - x) + p2) + p3;
+  float sy, cy;
+  sin_cos_kernel(fold ? folded : x, sy, cy);
+  s = fold ? cy : sy;
+  c = fold ? sy : cy;
+}
+
 /// sin x and cos x for every double x, branch-free. x = k·π/2 + y with π/2 in three parts
 /// (Cody–Waite), k the integer nearest to x·2/π, then the quadrant k mod 4 selects signs
 /// and roles. Accuracy:
@@ -231,8 +258,8 @@ HAMILTON_ALWAYS_INLINE float fast_atan2_first_quadrant_float(float y, float x) {
   const float mn = swap ? x : y;
   const float mx = swap ? y : x;
   const bool shift = mn > tan_pi_8 * mx;
-  const float num = shift ? mn - mx : mn;
-  const float den = shift ? mn + mx : mx;
+  const float num = mn - (shift ? mx : std::copysign(0.0f, mx));
+  const float den = mx + (shift ? mn : std::copysign(0.0f, mn));
   const float u = num / (den + (den > 0.0f ? 0.0f : 1.0f));
   const float z = u * u;
   float p = -0.0645192816f;
