@@ -93,26 +93,28 @@ void to_euler_eigen(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
-// A 200 Hz INS trajectory over 5 s (smooth random motion) and 10^6 sorted LiDAR times.
+// A 200 Hz INS trajectory over 5 s (smooth random motion) and 10^6 sorted LiDAR times,
+// times in double whatever T (as the trajectory keeps them since issue 10).
 template <typename T>
 struct LidarJob {
-  std::vector<T> key_t;
+  using Time = hamilton::default_time_t<T>;
+  std::vector<Time> key_t;
   std::vector<hamilton::Quaternion<T>> key_q;
-  bench::Array<T> query_t;
+  bench::Array<Time> query_t;
   explicit LidarJob(std::size_t queries) {
     std::mt19937_64 g(6);
     std::normal_distribution<double> d(0, 1);
     hamilton::Quaternion<double> q = hamilton::Quaternion<double>::identity();
     Eigen::Vector3d rate(0.2, -0.1, 0.5);
     for (int i = 0; i <= 1000; ++i) {
-      key_t.push_back(static_cast<T>(i / 200.0));
+      key_t.push_back(static_cast<Time>(i / 200.0));
       key_q.push_back(q.cast<T>());
       rate += 0.05 * Eigen::Vector3d(d(g), d(g), d(g));
       q = (q * hamilton::from_rotation_vector(Eigen::Vector3d(rate / 200.0))).normalized();
     }
     std::uniform_real_distribution<double> u(0, 5);
     query_t.resize(queries);
-    for (T& t : query_t) t = static_cast<T>(u(g));
+    for (Time& t : query_t) t = static_cast<Time>(u(g));
     std::sort(query_t.begin(), query_t.end());
   }
 };
@@ -138,11 +140,11 @@ void lidar_eigen(benchmark::State& state) {
   auto out = bench::output<Eigen::Quaternion<T>>(job.query_t.size());
   for (auto _ : state) {
     for (std::size_t n = 0; n < job.query_t.size(); ++n) {
-      const T t = job.query_t[n];
+      const auto t = job.query_t[n];
       const auto it = std::upper_bound(job.key_t.begin(), job.key_t.end(), t);
       std::size_t i = it == job.key_t.begin() ? 0 : static_cast<std::size_t>(it - job.key_t.begin()) - 1;
       i = std::min(i, job.key_t.size() - 2);
-      const T s = (t - job.key_t[i]) / (job.key_t[i + 1] - job.key_t[i]);
+      const T s = static_cast<T>((t - job.key_t[i]) / (job.key_t[i + 1] - job.key_t[i]));
       out[n] = keys[i].slerp(s, keys[i + 1]);
     }
     benchmark::DoNotOptimize(out.data());

@@ -133,19 +133,20 @@ namespace {
 
 template <typename T>
 void check_trajectory_sampling() {
+  using Time = typename hamilton::AttitudeTrajectory<T>::TimeType;
   std::mt19937_64 g(72);
-  std::vector<T> times;
+  std::vector<Time> times;
   std::vector<hamilton::Quaternion<T>> keys;
   for (int i = 0; i < 40; ++i) {
-    times.push_back(static_cast<T>(0.005 * i));
+    times.push_back(static_cast<Time>(0.005 * i));
     // Neighbours from equal to nearly antipodal, either sign.
     keys.push_back(i % 5 == 0 && i > 0 ? -keys.back() : to<T>(haar_quaternion(g)));
   }
   const hamilton::AttitudeTrajectory<T> trajectory(times, keys);
-  std::vector<T> query;
+  std::vector<Time> query;
   std::uniform_real_distribution<double> u(0, 0.195);
-  for (int i = 0; i < 2000; ++i) query.push_back(static_cast<T>(u(g)));
-  for (const T& t : times) query.push_back(t);
+  for (int i = 0; i < 2000; ++i) query.push_back(static_cast<Time>(u(g)));
+  for (const Time& t : times) query.push_back(t);
   std::sort(query.begin(), query.end());
   std::vector<hamilton::Quaternion<T>> out(query.size());
   trajectory.sample(query.data(), query.size(), out.data());

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <limits>
 #include <random>
+#include <type_traits>
 
 using hamilton::AttitudeTrajectory;
 using hamilton::Extrapolation;
@@ -200,4 +201,90 @@ TEST_CASE("trajectory: float and long double", "[trajectory]") {
   CHECK(hamilton::is_same_rotation(tld.at(0.5L),
                                    hamilton::from_axis_angle(Eigen::Matrix<long double, 3, 1>::UnitZ(), pi_ld() / 2),
                                    1e-18L));
+}
+
+// Issue 10, item 1: time has a type of its own. Loggers keep attitudes in float and time in
+// double (GPS seconds of week ~3.5·10^5 s, Unix time ~1.7·10^9 s), where float times are
+// 0.03 s and 128 s apart and a 200 Hz stream cannot even be stored strictly increasing.
+static_assert(std::is_same_v<AttitudeTrajectory<float>::TimeType, double>);
+static_assert(std::is_same_v<AttitudeTrajectory<double>::TimeType, double>);
+static_assert(std::is_same_v<AttitudeTrajectory<long double>::TimeType, long double>);
+static_assert(std::is_same_v<AttitudeTrajectory<float, float>::TimeType, float>);
+
+namespace {
+// 2 s of a 200 Hz INS stream starting at `epoch`: a motion turning at up to ~1.5 rad/s,
+// float attitudes, double times epoch + i/200; and 4000 query times epoch + u, u uniform.
+struct Epoch200Hz {
+  std::vector<double> key_t, query_t;
+  std::vector<hamilton::Quaternionf> key_q;
+  explicit Epoch200Hz(double epoch) {
+    for (int i = 0; i <= 400; ++i) {
+      const double s = i / 200.0;
+      key_t.push_back(epoch + s);
+      const Vector3d w(0.3 * std::sin(3.0 * s), 0.2 * s, 0.5 * std::cos(2.0 * s));
+      key_q.push_back(hamilton::from_rotation_vector(w).cast<float>());
+    }
+    std::mt19937_64 g(10);
+    std::uniform_real_distribution<double> u(0, 2);
+    for (int j = 0; j < 4000; ++j) query_t.push_back(epoch + u(g));
+    std::sort(query_t.begin(), query_t.end());
+    query_t.push_back(epoch + 2.0);  // the last key
+  }
+};
+}  // namespace
+
+TEST_CASE("issue 10: float attitudes on double GPS and Unix time interpolate as at epoch 0", "[trajectory][time]") {
+  const float feps = std::numeric_limits<float>::epsilon();
+  for (const double epoch : {345600.0, 1.7e9}) {
+    INFO("epoch " << epoch);
+    const Epoch200Hz at_epoch(epoch);
+    // The same stream on times counted from the epoch: t − epoch is exact in double
+    // (Sterbenz), so these are the same instants, and so are the queries.
+    Epoch200Hz from_zero(0.0);
+    for (std::size_t i = 0; i < from_zero.key_t.size(); ++i) from_zero.key_t[i] = at_epoch.key_t[i] - epoch;
+    for (std::size_t j = 0; j < from_zero.query_t.size(); ++j) from_zero.query_t[j] = at_epoch.query_t[j] - epoch;
+    const AttitudeTrajectory<float> traj(at_epoch.key_t, at_epoch.key_q);
+    const AttitudeTrajectory<float> ref(from_zero.key_t, from_zero.key_q);
+    const std::vector<hamilton::Quaternionf> batch = traj.sample(at_epoch.query_t);
+    const std::vector<hamilton::Quaternionf> batch_ref = ref.sample(from_zero.query_t);
+    float worst = 0;
+    for (std::size_t j = 0; j < at_epoch.query_t.size(); ++j) {
+      const hamilton::Quaternionf a = traj.at(at_epoch.query_t[j]), b = ref.at(from_zero.query_t[j]);
+      worst = std::max({worst, (a.coeffs() - b.coeffs()).cwiseAbs().maxCoeff(),
+                        (batch[j].coeffs() - batch_ref[j].coeffs()).cwiseAbs().maxCoeff()});
+    }
+    INFO("worst difference " << worst / feps << " eps(float)");
+    CHECK(worst <= 2 * feps);
+    CHECK(traj.at(epoch + 2.0) == traj.attitudes().back());
+    // Float time cannot hold this stream: consecutive keys round to the same float (the
+    // failure that issue 10 reports), and the trajectory says so.
+    const std::vector<float> times_in_float(at_epoch.key_t.begin(), at_epoch.key_t.end());
+    CHECK_THROWS_WITH((AttitudeTrajectory<float, float>(times_in_float, at_epoch.key_q)),
+                      Catch::Contains("times must be strictly increasing"));
+  }
+}
+
+TEST_CASE("issue 10: times in the attitudes' scalar still construct and sample", "[trajectory][time]") {
+  // Before issue 10 AttitudeTrajectory<float> took float times; they convert to double
+  // exactly, so the results are the same as with the double times.
+  const std::vector<float> tf = {0.f, 0.005f, 0.01f};
+  const std::vector<double> td(tf.begin(), tf.end());
+  const std::vector<hamilton::Quaternionf> q = {
+      hamilton::Quaternionf::identity(), hamilton::from_axis_angle(Eigen::Vector3f::UnitX(), 0.02f),
+      hamilton::from_axis_angle(Eigen::Vector3f::UnitX(), 0.05f)};
+  const AttitudeTrajectory<float> from_float(tf, q, Extrapolation::clamp), from_double(td, q, Extrapolation::clamp);
+  const std::vector<float> query = {-1.f, 0.f, 0.0025f, 0.0075f, 0.01f, 2.f};
+  const std::vector<double> query_d(query.begin(), query.end());
+  const std::vector<hamilton::Quaternionf> a = from_float.sample(query), b = from_double.sample(query_d);
+  for (std::size_t j = 0; j < query.size(); ++j) {
+    CHECK(a[j] == b[j]);
+    CHECK(from_float.at(query[j]) == b[j]);
+  }
+  // Against the exact rotation about x: 0.01 rad at t = 0.0025 (halfway to 0.02).
+  CHECK(hamilton::is_same_rotation(a[2], hamilton::from_axis_angle(Eigen::Vector3f::UnitX(), 0.01f), 1e-6f));
+  // Extrapolating at constant velocity from a time far beyond float's range of τ: a clear
+  // out_of_range, no conversion overflow.
+  const AttitudeTrajectory<float> cv(td, q, Extrapolation::constant_velocity);
+  CHECK_THROWS_AS(cv.at(1e300), std::out_of_range);
+  CHECK_THROWS_WITH(cv.at(1e300), Catch::Contains("too far outside the span"));
 }

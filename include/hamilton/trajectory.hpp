@@ -18,9 +18,11 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace hamilton {
@@ -31,6 +33,13 @@ enum class Extrapolation {
   clamp,              ///< hold the first or last attitude
   constant_velocity,  ///< continue the first or last segment at its angular velocity
 };
+
+/// The default time type of a trajectory whose attitudes are T: double for float and
+/// double attitudes (GPS seconds of week, ~3.5·10^5 s, or Unix time, ~1.7·10^9 s, keep
+/// their sub-microsecond steps, which float's 0.03 s and 128 s spacing there do not), T
+/// itself for wider scalars (long double, multiprecision), which double would narrow.
+template <typename T>
+using default_time_t = std::conditional_t<std::is_floating_point_v<T> && sizeof(T) <= sizeof(double), double, T>;
 
 /// Options of an AttitudeTrajectory.
 template <typename T>
@@ -44,13 +53,19 @@ struct TrajectoryOptions {
 /// Attitudes q_i at strictly increasing times t_i (body → world, active: v_world = q v_body q*),
 /// interpolated by SLERP between the bracketing samples.
 ///
+/// T is the attitudes' scalar, Time the times' (default_time_t<T>: double for float
+/// attitudes). The interpolation parameter τ = (t − t_i)·(1/(t_{i+1} − t_i)) is formed in
+/// Time and only then rounded to T, so an epoch of 1.7·10^9 s loses nothing that Time can
+/// resolve.
+///
 /// On construction the attitudes are normalised and each is put on the hemisphere of its
 /// predecessor (q_{i+1} → −q_{i+1} when q_i·q_{i+1} < 0), so every segment takes the
 /// shorter arc; attitudes() returns them so. at(t_i) returns attitudes()[i] exactly.
-template <typename T>
+template <typename T, typename Time = default_time_t<T>>
 class AttitudeTrajectory {
  public:
   using Scalar = T;
+  using TimeType = Time;
   using Vector3 = Eigen::Matrix<T, 3, 1>;
 
   /// Validates and precomputes. Throws std::invalid_argument, naming the sample, for:
@@ -59,7 +74,7 @@ class AttitudeTrajectory {
   /// reciprocal is not finite (closer than 1/max() or farther apart than max()), a zero
   /// or non-finite attitude, or an attitude whose norm is farther than
   /// options.norm_tolerance from 1.
-  AttitudeTrajectory(std::vector<T> times, std::vector<Quaternion<T>> attitudes,
+  AttitudeTrajectory(std::vector<Time> times, std::vector<Quaternion<T>> attitudes,
                      TrajectoryOptions<T> options = TrajectoryOptions<T>())
       : times_(std::move(times)), attitudes_(std::move(attitudes)), options_(options) {
     validate_and_normalise();
@@ -70,13 +85,25 @@ class AttitudeTrajectory {
   }
 
   /// Convenience: the extrapolation policy alone.
-  AttitudeTrajectory(std::vector<T> times, std::vector<Quaternion<T>> attitudes, Extrapolation extrapolation)
+  AttitudeTrajectory(std::vector<Time> times, std::vector<Quaternion<T>> attitudes, Extrapolation extrapolation)
       : AttitudeTrajectory(std::move(times), std::move(attitudes), options_with(extrapolation)) {}
 
+  /// Times given in the attitudes' scalar where Time is another type (before issue 10 the
+  /// two were one): converted to Time, exactly when Time is the wider type. (A template, so
+  /// that a braced list of times picks the constructors above.)
+  template <typename U, std::enable_if_t<std::is_same_v<U, T> && !std::is_same_v<U, Time>, int> = 0>
+  AttitudeTrajectory(const std::vector<U>& times, std::vector<Quaternion<T>> attitudes,
+                     TrajectoryOptions<T> options = TrajectoryOptions<T>())
+      : AttitudeTrajectory(std::vector<Time>(times.begin(), times.end()), std::move(attitudes), options) {}
+  template <typename U, std::enable_if_t<std::is_same_v<U, T> && !std::is_same_v<U, Time>, int> = 0>
+  AttitudeTrajectory(const std::vector<U>& times, std::vector<Quaternion<T>> attitudes, Extrapolation extrapolation)
+      : AttitudeTrajectory(std::vector<Time>(times.begin(), times.end()), std::move(attitudes),
+                           options_with(extrapolation)) {}
+
   std::size_t size() const { return times_.size(); }
-  const T& start_time() const { return times_.front(); }
-  const T& end_time() const { return times_.back(); }
-  const std::vector<T>& times() const { return times_; }
+  const Time& start_time() const { return times_.front(); }
+  const Time& end_time() const { return times_.back(); }
+  const std::vector<Time>& times() const { return times_; }
   /// The attitudes as stored: normalised, consecutive ones on the same hemisphere.
   const std::vector<Quaternion<T>>& attitudes() const { return attitudes_; }
   Extrapolation extrapolation() const { return options_.extrapolation; }
@@ -86,7 +113,7 @@ class AttitudeTrajectory {
   /// an extrapolation (clamp holds the end attitudes out to ±∞; constant_velocity throws
   /// std::out_of_range for ±∞ and for times so far out that the rotation angle overflows). A NaN
   /// time throws std::invalid_argument.
-  Quaternion<T> at(const T& t) const {
+  Quaternion<T> at(const Time& t) const {
     if (detail::is_nan(t)) fail("query time is NaN");
     if (!(t >= start_time() && t <= end_time())) return outside(t);
     return segments_[segment_index(t)].at(t);
@@ -98,11 +125,11 @@ class AttitudeTrajectory {
   /// results are at()'s, element by element, to within 1 eps (a vectorised loop may contract
   /// multiply-adds differently), and exact at the sample times. Throws as at() does, for the
   /// first offending time, before writing anything.
-  void sample(const T* query_times, std::size_t n, Quaternion<T>* out) const {
+  void sample(const Time* query_times, std::size_t n, Quaternion<T>* out) const {
     if (n == 0) return;
     bool sorted = true;
     for (std::size_t i = 0; i < n; ++i) {
-      const T& t = query_times[i];
+      const Time& t = query_times[i];
       if (detail::is_nan(t)) fail("query time is NaN");
       if (!(t >= start_time() && t <= end_time())) (void)outside(t);  // throws if at() would
       if (i > 0 && t < query_times[i - 1]) sorted = false;
@@ -134,15 +161,27 @@ class AttitudeTrajectory {
   }
 
   /// Samples at every time of `query_times`; see the pointer form.
-  std::vector<Quaternion<T>> sample(const std::vector<T>& query_times) const {
+  std::vector<Quaternion<T>> sample(const std::vector<Time>& query_times) const {
     std::vector<Quaternion<T>> out(query_times.size());
     sample(query_times.data(), query_times.size(), out.data());
     return out;
   }
 
+  /// Query times in the attitudes' scalar where Time is another type: converted to Time
+  /// first (a copy; pass Time to avoid it).
+  template <typename U, std::enable_if_t<std::is_same_v<U, T> && !std::is_same_v<U, Time>, int> = 0>
+  void sample(const U* query_times, std::size_t n, Quaternion<T>* out) const {
+    const std::vector<Time> converted(query_times, query_times + n);
+    sample(converted.data(), n, out);
+  }
+  template <typename U, std::enable_if_t<std::is_same_v<U, T> && !std::is_same_v<U, Time>, int> = 0>
+  std::vector<Quaternion<T>> sample(const std::vector<U>& query_times) const {
+    return sample(std::vector<Time>(query_times.begin(), query_times.end()));
+  }
+
   /// The index i of the segment [t_i, t_{i+1}] used for time t (clamped to the first or
   /// last segment outside the span); a time equal to t_i uses segment i (i < size − 1).
-  std::size_t segment_index(const T& t) const {
+  std::size_t segment_index(const Time& t) const {
     const auto it = std::upper_bound(times_.begin(), times_.end(), t);
     const std::size_t i = it == times_.begin() ? 0 : static_cast<std::size_t>(it - times_.begin()) - 1;
     return std::min(i, segments_.size() - 1);
@@ -152,24 +191,25 @@ class AttitudeTrajectory {
   /// frame: q_{i+1} q_i* is the rotation by |ω|·Δt about ω/|ω|.
   Vector3 angular_velocity_world(std::size_t i) const {
     check_segment(i);
-    return to_rotation_vector(attitudes_[i + 1] * attitudes_[i].conjugate()) * segments_[i].inverse_duration;
+    return to_rotation_vector(attitudes_[i + 1] * attitudes_[i].conjugate()) * T(segments_[i].inverse_duration);
   }
 
   /// The same angular velocity in the body frame of the segment: q_i* q_{i+1}.
   Vector3 angular_velocity_body(std::size_t i) const {
     check_segment(i);
-    return to_rotation_vector(attitudes_[i].conjugate() * attitudes_[i + 1]) * segments_[i].inverse_duration;
+    return to_rotation_vector(attitudes_[i].conjugate() * attitudes_[i + 1]) * T(segments_[i].inverse_duration);
   }
 
  private:
   // One segment's great circle, precomputed: q(τ) = cos(τθ) q_i + sin(τθ) e, e = p/|p|,
-  // with τ = (t − t_i)/(t_{i+1} − t_i).
+  // with τ = (t − t_i)/(t_{i+1} − t_i) formed in Time.
   struct Segment {
-    T t0, t1, inverse_duration, theta;
+    Time t0, t1, inverse_duration;
+    T theta;
     Quaternion<T> start, end, unit_perp;
 
-    Segment(const T& a, const T& b, const Quaternion<T>& qa, const Quaternion<T>& qb)
-        : t0(a), t1(b), inverse_duration(T(1) / T(b - a)) {
+    Segment(const Time& a, const Time& b, const Quaternion<T>& qa, const Quaternion<T>& qb)
+        : t0(a), t1(b), inverse_duration(Time(1) / Time(b - a)) {
       const detail::GreatCircle<T> arc(qa, qb);
       theta = arc.theta;
       start = arc.start;
@@ -181,8 +221,8 @@ class AttitudeTrajectory {
 
     /// q(τ) for t in the segment, branch-free so that a loop over queries vectorises.
     /// Exact at t = t0 (τ = 0 gives cos = 1, sin = 0 exactly); at t = t1 use at().
-    HAMILTON_ALWAYS_INLINE Quaternion<T> evaluate(const T& t) const {
-      const T tau = T((t - t0) * inverse_duration);
+    HAMILTON_ALWAYS_INLINE Quaternion<T> evaluate(const Time& t) const {
+      const T tau = T(Time((t - t0) * inverse_duration));
       T s;
       T c;
       detail::sin_cos(T(tau * theta), s, c);
@@ -191,21 +231,22 @@ class AttitudeTrajectory {
 
     /// evaluate() for m times in [t0, t1), into out: the loop the batch sampling runs.
     /// Runs on the vector instructions simd_level() picks (hamilton/dispatch.hpp).
-    void evaluate(const T* HAMILTON_RESTRICT t, Quaternion<T>* HAMILTON_RESTRICT out, std::size_t m) const {
-      const T a = t0, inv = inverse_duration, th = theta;
+    void evaluate(const Time* HAMILTON_RESTRICT t, Quaternion<T>* HAMILTON_RESTRICT out, std::size_t m) const {
+      const Time a = t0, inv = inverse_duration;
+      const T th = theta;
       const Quaternion<T> q0 = start, e = unit_perp;
       detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
         for (std::size_t i = 0; i < m; ++i) {
           T s;
           T c;
-          detail::sin_cos(T(T((t[i] - a) * inv) * th), s, c);
+          detail::sin_cos(T(T(Time((t[i] - a) * inv)) * th), s, c);
           out[i] = c * q0 + s * e;
         }
       });
     }
 
     /// q(τ), exact at both ends.
-    Quaternion<T> at(const T& t) const { return t == t1 ? end : evaluate(t); }
+    Quaternion<T> at(const Time& t) const { return t == t1 ? end : evaluate(t); }
   };
 
   static TrajectoryOptions<T> options_with(Extrapolation e) {
@@ -253,8 +294,8 @@ class AttitudeTrajectory {
       // τ = (t − t_i)·(1/Δt) needs a finite Δt and a finite 1/Δt: samples closer than
       // 1/max() or farther apart than max() would turn every τ into NaN.
       if (i > 0) {
-        const T dt = T(times_[i] - times_[i - 1]);
-        if (!detail::is_finite(dt) || !detail::is_finite(T(T(1) / dt))) {
+        const Time dt = Time(times_[i] - times_[i - 1]);
+        if (!detail::is_finite(dt) || !detail::is_finite(Time(Time(1) / dt))) {
           std::ostringstream os;
           os << "times " << i - 1 << " and " << i << " (" << times_[i - 1] << ", " << times_[i] << ") are " << dt
              << " apart: the interval or its reciprocal is not representable";
@@ -289,20 +330,25 @@ class AttitudeTrajectory {
     }
   }
 
-  Quaternion<T> at_or_outside(const T& t) const {
+  Quaternion<T> at_or_outside(const Time& t) const {
     return t >= start_time() && t <= end_time() ? segments_[segment_index(t)].at(t) : outside(t);
   }
 
-  Quaternion<T> outside(const T& t) const {
+  Quaternion<T> outside(const Time& t) const {
     if (detail::is_nan(t)) fail("query time is NaN");
     switch (options_.extrapolation) {
       case Extrapolation::clamp:
         return t < start_time() ? attitudes_.front() : attitudes_.back();
       case Extrapolation::constant_velocity: {
         const Segment& s = t < start_time() ? segments_.front() : segments_.back();
-        const T tau = T((t - s.t0) * s.inverse_duration);
+        // τ in Time, then in T: checked to fit before the conversion (converting a value
+        // beyond T's range is undefined behaviour).
+        const Time tau_wide = Time((t - s.t0) * s.inverse_duration);
+        const bool fits = detail::is_finite(tau_wide) &&
+                          detail::abs_value(tau_wide) <= Time(std::numeric_limits<T>::max());
+        const T tau = fits ? T(tau_wide) : T(0);
         const T angle = T(tau * s.theta);
-        if (!detail::is_finite(tau) || !detail::is_finite(angle)) {
+        if (!fits || !detail::is_finite(angle)) {
           std::ostringstream os;
           os << "hamilton::AttitudeTrajectory::at: time " << t << " is too far outside the span ["
              << start_time() << ", " << end_time() << "] to extrapolate at constant velocity";
@@ -322,7 +368,7 @@ class AttitudeTrajectory {
     throw std::out_of_range(os.str());
   }
 
-  std::vector<T> times_;
+  std::vector<Time> times_;
   std::vector<Quaternion<T>> attitudes_;
   TrajectoryOptions<T> options_;
   std::vector<Segment> segments_;

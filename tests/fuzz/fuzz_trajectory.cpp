@@ -18,7 +18,8 @@ namespace {
 enum class Outcome { value, out_of_range, invalid_argument };
 
 template <typename T>
-Outcome query(const hamilton::AttitudeTrajectory<T>& traj, T t, hamilton::Quaternion<T>& q) {
+Outcome query(const hamilton::AttitudeTrajectory<T>& traj, typename hamilton::AttitudeTrajectory<T>::TimeType t,
+              hamilton::Quaternion<T>& q) {
   try {
     q = traj.at(t);
     return Outcome::value;
@@ -32,15 +33,16 @@ Outcome query(const hamilton::AttitudeTrajectory<T>& traj, T t, hamilton::Quater
 template <typename T>
 void run(hamilton_fuzz::Input& in) {
   using Q = hamilton::Quaternion<T>;
+  using Time = typename hamilton::AttitudeTrajectory<T>::TimeType;  // double for float attitudes
   const T eps = std::numeric_limits<T>::epsilon();
   const std::size_t n = in.index(12);
-  std::vector<T> times(n);
+  std::vector<Time> times(n);
   std::vector<Q> attitudes(n);
-  T t = in.value<T>(T(1e6));
+  Time t = in.value<Time>(Time(1e6));
   for (std::size_t i = 0; i < n; ++i) {
     times[i] = t;
     const std::size_t kind = in.index(8);
-    t = kind == 0 ? in.any_value<T>() : T(t + std::abs(in.value<T>(kind == 1 ? T(1e-6) : T(1))));
+    t = kind == 0 ? in.any_value<Time>() : Time(t + std::abs(in.value<Time>(kind == 1 ? Time(1e-6) : Time(1))));
     attitudes[i] = in.index(4) == 0 ? in.quaternion<T>() : in.unit_quaternion<T>();
   }
   hamilton::TrajectoryOptions<T> options;
@@ -55,15 +57,15 @@ void run(hamilton_fuzz::Input& in) {
       HAMILTON_FUZZ_CHECK(traj.at(traj.times()[i]) == stored[i]);
     }
     const std::size_t m = in.index(40);
-    std::vector<T> ts(m);
-    const T span = T(traj.end_time() - traj.start_time());
-    for (T& x : ts) {
+    std::vector<Time> ts(m);
+    const Time span = Time(traj.end_time() - traj.start_time());
+    for (Time& x : ts) {
       const std::size_t kind = in.index(6);
-      x = kind == 0 ? in.any_value<T>()
+      x = kind == 0 ? in.any_value<Time>()
                     : kind == 1 ? traj.times()[in.index(traj.size())]
-                                : T(traj.start_time() + span * (in.value<T>() + T(1)) / T(2) * T(kind == 2 ? 3 : 1));
+                                : Time(traj.start_time() + span * (in.value<Time>() + Time(1)) / Time(2) * Time(kind == 2 ? 3 : 1));
     }
-    if (in.index(2) == 0) std::sort(ts.begin(), ts.end(), [](T x, T y) { return x < y; });
+    if (in.index(2) == 0) std::sort(ts.begin(), ts.end(), [](Time x, Time y) { return x < y; });
     std::vector<Q> single(m);
     bool any_throws = false;
     for (std::size_t i = 0; i < m; ++i) {
