@@ -18,6 +18,7 @@ find_package(glm QUIET)
 set(HAMILTON_BENCHMARKS
   bench_core
   bench_slerp
+  bench_spline
 )
 foreach(name IN LISTS HAMILTON_BENCHMARKS)
   foreach(variant IN LISTS HAMILTON_BENCH_VARIANTS)

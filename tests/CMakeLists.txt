@@ -11,6 +11,8 @@ set(HAMILTON_TEST_SOURCES
   test_rotation_matrix.cpp
   test_slerp.cpp
   test_trajectory.cpp
+  test_attitude_spline.cpp
+  test_pose_trajectory.cpp
   test_euler.cpp
   test_batch.cpp
   test_fast_trig.cpp
@@ -23,6 +25,7 @@ foreach(src IN LISTS HAMILTON_TEST_SOURCES)
   add_executable(${name} ${src})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE hamilton::hamilton Catch2::Catch2WithMain Boost::headers)
+  target_compile_definitions(${name} PRIVATE HAMILTON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   hamilton_set_warnings(${name})
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endforeach()
@@ -37,6 +40,7 @@ if(HAMILTON_TEST_FAST_MATH AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_include_directories(${name}_fast_math PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${name}_fast_math PRIVATE hamilton::hamilton Catch2::Catch2WithMain Boost::headers)
     target_compile_options(${name}_fast_math PRIVATE -ffast-math)
+    target_compile_definitions(${name}_fast_math PRIVATE HAMILTON_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
     target_link_options(${name}_fast_math PRIVATE -ffast-math)
     hamilton_set_warnings(${name}_fast_math)
     catch_discover_tests(${name}_fast_math TEST_PREFIX "${name}_fast_math: ")

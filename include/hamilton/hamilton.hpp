@@ -12,5 +12,7 @@
 #include <hamilton/slerp.hpp>
 #include <hamilton/euler.hpp>
 #include <hamilton/trajectory.hpp>
+#include <hamilton/attitude_spline.hpp>
+#include <hamilton/pose_trajectory.hpp>
 #include <hamilton/batch.hpp>
 #include <hamilton/dispatch.hpp>

@@ -50,6 +50,79 @@ struct TrajectoryOptions {
   T norm_tolerance = T(1) / T(1000);
 };
 
+namespace detail {
+
+/// The checks of a trajectory's samples, with its messages (`who` names the class): sizes,
+/// finite and strictly increasing times with representable intervals and reciprocals,
+/// finite non-zero attitudes within the norm tolerance; then normalises the attitudes and
+/// puts each on its predecessor's hemisphere. Throws std::invalid_argument.
+template <typename T, typename Time>
+void validate_and_normalise_samples(const char* who, const std::vector<Time>& times,
+                                    std::vector<Quaternion<T>>& attitudes, const TrajectoryOptions<T>& options) {
+  const auto fail = [who](const std::string& what) { throw std::invalid_argument(std::string(who) + ": " + what); };
+  if (times.size() != attitudes.size()) {
+    std::ostringstream os;
+    os << times.size() << " times but " << attitudes.size() << " attitudes: the sizes must match";
+    fail(os.str());
+  }
+  if (times.size() < 2) {
+    std::ostringstream os;
+    os << "needs at least 2 samples to interpolate, got " << times.size();
+    fail(os.str());
+  }
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    if (!detail::is_finite(times[i])) {
+      std::ostringstream os;
+      os << "time " << i << " is not finite (" << times[i] << ")";
+      fail(os.str());
+    }
+    if (i > 0 && !(times[i] > times[i - 1])) {
+      std::ostringstream os;
+      os << "times must be strictly increasing, but time " << i << " (" << times[i] << ") follows "
+         << times[i - 1];
+      fail(os.str());
+    }
+    // τ = (t − t_i)·(1/Δt) needs a finite Δt and a finite 1/Δt: samples closer than
+    // 1/max() or farther apart than max() would turn every τ into NaN.
+    if (i > 0) {
+      const Time dt = Time(times[i] - times[i - 1]);
+      if (!detail::is_finite(dt) || !detail::is_finite(Time(Time(1) / dt))) {
+        std::ostringstream os;
+        os << "times " << i - 1 << " and " << i << " (" << times[i - 1] << ", " << times[i] << ") are " << dt
+           << " apart: the interval or its reciprocal is not representable";
+        fail(os.str());
+      }
+    }
+  }
+  if (detail::is_nan(options.norm_tolerance)) fail("the norm tolerance is NaN: no attitude would be accepted");
+  for (std::size_t i = 0; i < attitudes.size(); ++i) {
+    Quaternion<T>& q = attitudes[i];
+    bool finite = true;
+    for (int c = 0; c < 4; ++c) finite = finite && detail::is_finite(q[c]);
+    const T n = q.norm();
+    if (!finite) {
+      std::ostringstream os;
+      os << "attitude " << i << " " << q << " is not finite";
+      fail(os.str());
+    }
+    if (!(n > T(0))) {
+      std::ostringstream os;
+      os << "attitude " << i << " is the zero quaternion";
+      fail(os.str());
+    }
+    if (!(detail::abs_value(T(n - T(1))) <= options.norm_tolerance)) {
+      std::ostringstream os;
+      os << "attitude " << i << " " << q << " has norm " << n << ", farther from 1 than the tolerance "
+         << options.norm_tolerance << ": not a unit quaternion";
+      fail(os.str());
+    }
+    q = q / n;
+    if (i > 0 && dot(attitudes[i - 1], q) < T(0)) q = -q;
+  }
+}
+
+}  // namespace detail
+
 /// Attitudes q_i at strictly increasing times t_i (body → world, active: v_world = q v_body q*),
 /// interpolated by SLERP between the bracketing samples.
 ///
@@ -269,65 +342,7 @@ class AttitudeTrajectory {
   }
 
   void validate_and_normalise() {
-    if (times_.size() != attitudes_.size()) {
-      std::ostringstream os;
-      os << times_.size() << " times but " << attitudes_.size() << " attitudes: the sizes must match";
-      fail(os.str());
-    }
-    if (times_.size() < 2) {
-      std::ostringstream os;
-      os << "needs at least 2 samples to interpolate, got " << times_.size();
-      fail(os.str());
-    }
-    for (std::size_t i = 0; i < times_.size(); ++i) {
-      if (!detail::is_finite(times_[i])) {
-        std::ostringstream os;
-        os << "time " << i << " is not finite (" << times_[i] << ")";
-        fail(os.str());
-      }
-      if (i > 0 && !(times_[i] > times_[i - 1])) {
-        std::ostringstream os;
-        os << "times must be strictly increasing, but time " << i << " (" << times_[i] << ") follows "
-           << times_[i - 1];
-        fail(os.str());
-      }
-      // τ = (t − t_i)·(1/Δt) needs a finite Δt and a finite 1/Δt: samples closer than
-      // 1/max() or farther apart than max() would turn every τ into NaN.
-      if (i > 0) {
-        const Time dt = Time(times_[i] - times_[i - 1]);
-        if (!detail::is_finite(dt) || !detail::is_finite(Time(Time(1) / dt))) {
-          std::ostringstream os;
-          os << "times " << i - 1 << " and " << i << " (" << times_[i - 1] << ", " << times_[i] << ") are " << dt
-             << " apart: the interval or its reciprocal is not representable";
-          fail(os.str());
-        }
-      }
-    }
-    if (detail::is_nan(options_.norm_tolerance)) fail("the norm tolerance is NaN: no attitude would be accepted");
-    for (std::size_t i = 0; i < attitudes_.size(); ++i) {
-      Quaternion<T>& q = attitudes_[i];
-      bool finite = true;
-      for (int c = 0; c < 4; ++c) finite = finite && detail::is_finite(q[c]);
-      const T n = q.norm();
-      if (!finite) {
-        std::ostringstream os;
-        os << "attitude " << i << " " << q << " is not finite";
-        fail(os.str());
-      }
-      if (!(n > T(0))) {
-        std::ostringstream os;
-        os << "attitude " << i << " is the zero quaternion";
-        fail(os.str());
-      }
-      if (!(detail::abs_value(T(n - T(1))) <= options_.norm_tolerance)) {
-        std::ostringstream os;
-        os << "attitude " << i << " " << q << " has norm " << n << ", farther from 1 than the tolerance "
-           << options_.norm_tolerance << ": not a unit quaternion";
-        fail(os.str());
-      }
-      q = q / n;
-      if (i > 0 && dot(attitudes_[i - 1], q) < T(0)) q = -q;
-    }
+    detail::validate_and_normalise_samples("hamilton::AttitudeTrajectory", times_, attitudes_, options_);
   }
 
   Quaternion<T> at_or_outside(const Time& t) const {

@@ -40,7 +40,11 @@ T use_everything(std::size_t n) {
 
   const hamilton::AttitudeTrajectory<T> trajectory(std::vector<T>{T(0), T(1), T(2)}, std::vector<Q>{a, b, a});
   trajectory.sample(t.data(), n, qo.data());
+  const std::vector<double> td(n, 0.5);
+  const hamilton::AttitudeSpline<T> spline(std::vector<double>{0, 1, 2, 3}, std::vector<Q>{a, b, a, b});
+  spline.sample(td.data(), n, qo.data());
   return qo[0].w() + vo[0].x() + mo[0](0, 0) + L(0, 0) + trajectory.at(T(1.5)).x() +
+         spline.angular_acceleration_world(0.7).x() +
          hamilton::angular_distance(a, b);
 }
 

@@ -1,0 +1,304 @@
+// hamilton/pose_trajectory.hpp — time-stamped poses (attitude and position) of a GNSS/INS
+// stream, interpolated to any time: what direct georeferencing of LiDAR points and camera
+// rows needs, r(t) beside R(t).
+//
+// Attitude by SLERP (AttitudeTrajectory) or by the C² spline (AttitudeSpline); position by
+// linear interpolation, by cubic Hermite interpolation of the INS's positions and
+// velocities, or by a natural cubic spline through the positions (C², second derivative 0
+// at both ends) when no velocities are given. Positions are kept, interpolated and returned
+// in double (in T for scalars wider than double): ECEF or projected coordinates of 10^6–10^7 m
+// keep their millimetres, which float would round to metres.
+#pragma once
+
+#include <hamilton/attitude_spline.hpp>
+#include <hamilton/detail/scalar.hpp>
+#include <hamilton/quaternion.hpp>
+#include <hamilton/trajectory.hpp>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cstddef>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace hamilton {
+
+/// How a PoseTrajectory interpolates attitude.
+enum class AttitudeInterpolation {
+  slerp,   ///< SLERP between the keys (AttitudeTrajectory): C⁰ in angular velocity
+  spline,  ///< the C² AttitudeSpline (the default)
+};
+
+/// How a PoseTrajectory interpolates position.
+enum class PositionInterpolation {
+  linear,          ///< straight segments: C⁰, velocity constant per segment
+  natural_cubic,   ///< C² cubic spline through the positions, zero second derivative at the ends
+  cubic_hermite,   ///< cubic per segment from the positions and velocities at its ends: C¹
+};
+
+/// Options of a PoseTrajectory. With velocities given, position is cubic Hermite whatever
+/// `position` says, unless it says linear.
+template <typename T>
+struct PoseOptions {
+  AttitudeInterpolation attitude = AttitudeInterpolation::spline;
+  SplineEnds spline_ends = SplineEnds::chord_rate;  ///< the spline's end condition
+  PositionInterpolation position = PositionInterpolation::natural_cubic;
+  /// Outside the span, for attitude and position alike: none throws, clamp holds the end
+  /// pose (velocity 0), constant_velocity continues at the end rates.
+  Extrapolation extrapolation = Extrapolation::none;
+  T norm_tolerance = T(1) / T(1000);  ///< as TrajectoryOptions::norm_tolerance
+};
+
+/// An attitude and a position.
+template <typename T>
+struct Pose {
+  Quaternion<T> attitude;                                 ///< body → world
+  Eigen::Matrix<default_time_t<T>, 3, 1> position;        ///< of the body origin, world frame
+};
+
+/// Poses at strictly increasing times: attitude q_i (body → world) and position p_i (world
+/// frame, e.g. the INS reference point in ECEF or a projected frame), optionally the
+/// velocities v_i (world frame, per unit of Time).
+template <typename T, typename Time = default_time_t<T>>
+class PoseTrajectory {
+ public:
+  using Scalar = T;
+  using TimeType = Time;
+  using PositionScalar = default_time_t<T>;
+  using Position = Eigen::Matrix<PositionScalar, 3, 1>;
+
+  /// Validates (std::invalid_argument naming the sample: AttitudeTrajectory's checks on
+  /// times and attitudes, and a position count other than the times' or a non-finite
+  /// position) and precomputes (the natural cubic spline: one tridiagonal solve).
+  PoseTrajectory(std::vector<Time> times, std::vector<Quaternion<T>> attitudes, std::vector<Position> positions,
+                 PoseOptions<T> options = PoseOptions<T>())
+      : PoseTrajectory(std::move(times), std::move(attitudes), std::move(positions), std::vector<Position>(), options,
+                       false) {}
+
+  /// With the INS's velocities (world frame, per unit of Time): cubic Hermite position
+  /// (linear if options.position says so). Also throws for a velocity count other than
+  /// the times' or a non-finite velocity.
+  PoseTrajectory(std::vector<Time> times, std::vector<Quaternion<T>> attitudes, std::vector<Position> positions,
+                 std::vector<Position> velocities, PoseOptions<T> options = PoseOptions<T>())
+      : PoseTrajectory(std::move(times), std::move(attitudes), std::move(positions), std::move(velocities), options,
+                       true) {}
+
+  std::size_t size() const { return times_.size(); }
+  const Time& start_time() const { return times_.front(); }
+  const Time& end_time() const { return times_.back(); }
+  const std::vector<Time>& times() const { return times_; }
+  const std::vector<Position>& positions() const { return positions_; }
+  PositionInterpolation position_interpolation() const { return position_mode_; }
+  AttitudeInterpolation attitude_interpolation() const {
+    return std::holds_alternative<Spline>(attitude_) ? AttitudeInterpolation::spline : AttitudeInterpolation::slerp;
+  }
+
+  /// The attitude at t (the chosen interpolator's at()).
+  Quaternion<T> attitude(const Time& t) const {
+    return std::visit([&](const auto& a) { return a.at(t); }, attitude_);
+  }
+
+  /// The position at t; outside the span by the extrapolation policy (std::out_of_range
+  /// for none, std::invalid_argument for NaN).
+  Position position(const Time& t) const { return position_and_velocity(t).first; }
+
+  /// The velocity dp/dt at t (world frame, per unit of Time).
+  Position velocity(const Time& t) const { return position_and_velocity(t).second; }
+
+  /// Attitude and position at t.
+  Pose<T> pose(const Time& t) const { return Pose<T>{attitude(t), position(t)}; }
+
+  /// Poses at n times: attitudes by the interpolator's batch sampling (one pass if
+  /// sorted), positions alongside. Throws as pose() does before writing anything.
+  void sample(const Time* query_times, std::size_t n, Quaternion<T>* attitudes, Position* positions) const {
+    std::visit([&](const auto& a) { a.sample(query_times, n, attitudes); }, attitude_);  // validates the times
+    for (std::size_t i = 0; i < n; ++i) positions[i] = position(query_times[i]);
+  }
+
+  /// Poses at every time of `query_times`.
+  std::vector<Pose<T>> sample(const std::vector<Time>& query_times) const {
+    std::vector<Quaternion<T>> q(query_times.size());
+    std::vector<Position> p(query_times.size());
+    sample(query_times.data(), query_times.size(), q.data(), p.data());
+    std::vector<Pose<T>> out(query_times.size());
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = Pose<T>{q[i], p[i]};
+    return out;
+  }
+
+ private:
+  using Slerp = AttitudeTrajectory<T, Time>;
+  using Spline = AttitudeSpline<T, Time>;
+  using P = PositionScalar;
+
+  PoseTrajectory(std::vector<Time> times, std::vector<Quaternion<T>> attitudes, std::vector<Position> positions,
+                 std::vector<Position> velocities, PoseOptions<T> options, bool with_velocities)
+      : times_(std::move(times)),
+        positions_(std::move(positions)),
+        velocities_(std::move(velocities)),
+        extrapolation_(options.extrapolation),
+        attitude_(make_attitude(times_, std::move(attitudes), options)) {
+    validate(with_velocities);
+    if (options.position == PositionInterpolation::linear) {
+      position_mode_ = PositionInterpolation::linear;
+    } else if (with_velocities) {
+      position_mode_ = PositionInterpolation::cubic_hermite;
+    } else {
+      if (options.position == PositionInterpolation::cubic_hermite) {
+        fail("cubic_hermite positions need the velocities: use the constructor that takes them");
+      }
+      position_mode_ = PositionInterpolation::natural_cubic;
+      solve_natural_spline();
+    }
+  }
+
+  [[noreturn]] static void fail(const std::string& what) {
+    throw std::invalid_argument("hamilton::PoseTrajectory: " + what);
+  }
+
+  // Times and attitudes checked under PoseTrajectory's name, then handed to the
+  // attitude interpolator (which checks them again, finding nothing).
+  static std::variant<Slerp, Spline> make_attitude(const std::vector<Time>& times, std::vector<Quaternion<T>> attitudes,
+                                                   const PoseOptions<T>& options) {
+    TrajectoryOptions<T> o;
+    o.extrapolation = options.extrapolation;
+    o.norm_tolerance = options.norm_tolerance;
+    detail::validate_and_normalise_samples("hamilton::PoseTrajectory", times, attitudes, o);
+    if (options.attitude == AttitudeInterpolation::slerp) return Slerp(times, std::move(attitudes), o);
+    SplineOptions<T> so;
+    so.extrapolation = o.extrapolation;
+    so.norm_tolerance = o.norm_tolerance;
+    so.ends = options.spline_ends;
+    return Spline(times, std::move(attitudes), so);
+  }
+
+  void validate(bool with_velocities) const {
+    const auto check = [&](const std::vector<Position>& v, const char* what, const char* whats) {
+      if (v.size() != times_.size()) {
+        std::ostringstream os;
+        os << times_.size() << " times but " << v.size() << " " << whats << ": the sizes must match";
+        fail(os.str());
+      }
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        bool finite = true;
+        for (int c = 0; c < 3; ++c) finite = finite && detail::is_finite(v[i](c));
+        if (!finite) {
+          std::ostringstream os;
+          os << what << " " << i << " (" << v[i].transpose() << ") is not finite";
+          fail(os.str());
+        }
+      }
+    };
+    check(positions_, "position", "positions");
+    if (with_velocities) check(velocities_, "velocity", "velocities");
+  }
+
+  // Second derivatives M_i of the natural cubic spline: M_0 = M_{n−1} = 0 and, at each
+  // interior key, h_{i−1} M_{i−1} + 2 (h_{i−1} + h_i) M_i + h_i M_{i+1} = 6 (slope_i − slope_{i−1})
+  // (diagonally dominant: Thomas's algorithm without pivoting).
+  void solve_natural_spline() {
+    const std::size_t n = times_.size();
+    second_.assign(n, Position::Zero());
+    if (n < 3) return;
+    std::vector<P> h(n - 1), c(n);
+    std::vector<Position> d(n);
+    for (std::size_t i = 0; i + 1 < n; ++i) h[i] = P(Time(times_[i + 1] - times_[i]));
+    const auto slope = [&](std::size_t i) { return Position((positions_[i + 1] - positions_[i]) / h[i]); };
+    P prev_c = P(0);
+    Position prev_d = Position::Zero();
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+      const P lower = i > 1 ? h[i - 1] : P(0);
+      const P diag = P(2) * (h[i - 1] + h[i]) - lower * prev_c;
+      c[i] = h[i] / diag;
+      d[i] = (P(6) * (slope(i) - slope(i - 1)) - lower * prev_d) / diag;
+      prev_c = c[i];
+      prev_d = d[i];
+    }
+    for (std::size_t i = n - 2; i >= 1; --i) second_[i] = d[i] - c[i] * second_[i + 1];  // M_{n−1} = 0
+  }
+
+  std::size_t segment_index(const Time& t) const {
+    const auto it = std::upper_bound(times_.begin(), times_.end(), t);
+    const std::size_t i = it == times_.begin() ? 0 : static_cast<std::size_t>(it - times_.begin()) - 1;
+    return std::min(i, times_.size() - 2);
+  }
+
+  // Position and velocity inside [t_i, t_{i+1}] at s = (t − t_i)/h.
+  std::pair<Position, Position> inside(std::size_t i, const Time& t) const {
+    const P h = P(Time(times_[i + 1] - times_[i]));
+    const P s = P(Time(t - times_[i])) / h;
+    const Position& p0 = positions_[i];
+    const Position& p1 = positions_[i + 1];
+    switch (position_mode_) {
+      case PositionInterpolation::linear:
+        return {Position(p0 + (p1 - p0) * s), Position((p1 - p0) / h)};
+      case PositionInterpolation::cubic_hermite: {
+        const Position& v0 = velocities_[i];
+        const Position& v1 = velocities_[i + 1];
+        // The Hermite basis, with h00 = 1 − h01 and h00' = −h01' used to write the position
+        // part as p0 + h01 (p1 − p0): no cancellation between coordinates of 10^6 m.
+        const P s2 = s * s, s3 = s2 * s;
+        const P h10 = s3 - P(2) * s2 + s, h01 = P(3) * s2 - P(2) * s3, h11 = s3 - s2;
+        const P d10 = P(3) * s2 - P(4) * s + P(1), d01 = P(6) * s - P(6) * s2, d11 = P(3) * s2 - P(2) * s;
+        const Position dp = p1 - p0;
+        return {Position(p0 + (h01 * dp + (h10 * h) * v0 + (h11 * h) * v1)), Position((d01 / h) * dp + d10 * v0 + d11 * v1)};
+      }
+      case PositionInterpolation::natural_cubic:
+        break;
+    }
+    const P r = P(1) - s;
+    const Position& m0 = second_[i];
+    const Position& m1 = second_[i + 1];
+    const Position p = p0 + (s * (p1 - p0) + (h * h / P(6)) * ((r * r * r - r) * m0 + (s * s * s - s) * m1));
+    const Position v = (p1 - p0) / h + (h / P(6)) * ((P(1) - P(3) * r * r) * m0 + (P(3) * s * s - P(1)) * m1);
+    return {p, v};
+  }
+
+  std::pair<Position, Position> position_and_velocity(const Time& t) const {
+    if (detail::is_nan(t)) fail("query time is NaN");
+    if (t >= start_time() && t <= end_time()) {
+      const std::size_t i = segment_index(t);
+      if (t == times_[i + 1]) return {positions_[i + 1], inside(i, t).second};
+      return inside(i, t);
+    }
+    const bool before = t < start_time();
+    switch (extrapolation_) {
+      case Extrapolation::clamp:
+        return {before ? positions_.front() : positions_.back(), Position::Zero()};
+      case Extrapolation::constant_velocity: {
+        const Time& edge = before ? start_time() : end_time();
+        const Position v = before ? inside(0, times_.front()).second : inside(times_.size() - 2, times_.back()).second;
+        const P dt = P(Time(t - edge));
+        const Position p = (before ? positions_.front() : positions_.back()) + v * dt;
+        bool finite = detail::is_finite(dt);
+        for (int c = 0; c < 3; ++c) finite = finite && detail::is_finite(p(c));
+        if (!finite) {
+          std::ostringstream os;
+          os << "hamilton::PoseTrajectory::position: time " << t << " is too far outside the span [" << start_time()
+             << ", " << end_time() << "] to extrapolate at constant velocity";
+          throw std::out_of_range(os.str());
+        }
+        return {p, v};
+      }
+      case Extrapolation::none:
+        break;
+    }
+    std::ostringstream os;
+    os << "hamilton::PoseTrajectory::position: time " << t << " is outside the span [" << start_time() << ", "
+       << end_time() << "] and no extrapolation was chosen";
+    throw std::out_of_range(os.str());
+  }
+
+  std::vector<Time> times_;
+  std::vector<Position> positions_, velocities_, second_;
+  Extrapolation extrapolation_;
+  PositionInterpolation position_mode_ = PositionInterpolation::natural_cubic;
+  std::variant<Slerp, Spline> attitude_;
+};
+
+}  // namespace hamilton
