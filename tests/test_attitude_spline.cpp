@@ -285,6 +285,16 @@ TEST_CASE("attitude spline: extrapolation policies and validation messages", "[s
   CHECK_THROWS_WITH(AttitudeSpline<double>(V{0.0, 1.0}, Q{id, Quaterniond(0, 0, 0, 0)}), Catch::Contains("zero quaternion"));
   CHECK_THROWS_WITH(AttitudeSpline<double>(V{0.0, std::nan("")}, Q{id, id}), Catch::Contains("not finite"));
   CHECK_THROWS_WITH(AttitudeSpline<double>(V{0.0, 1.0}, Q{id, Quaterniond(1, 1, 0, 0)}), Catch::Contains("not a unit quaternion"));
+  // Keys whose spline would overflow or lose its angle: refused with a message, rather than
+  // NaN rates later (found by fuzz_trajectory).
+  const Quaterniond turn = hamilton::from_rotation_vector(Vector3d(0.1, 0.2, 0.0));
+  // (The rate 1e299 rad/s itself is representable, its acceleration not; under -ffast-math's
+  // flush-to-zero the rate check fires first.)
+  CHECK_THROWS_WITH(AttitudeSpline<double>(V{0.0, 1e-300}, Q{id, turn}),
+                    Catch::Contains("beyond the range") || Catch::Contains("not representable"));
+  CHECK_THROWS_WITH(AttitudeSpline<double>(V{0.0, 1e-6, 1e20}, Q{id, turn, id}), Catch::Contains("hamilton::AttitudeSpline"));
+  CHECK_THROWS_WITH(AttitudeSpline<float>(V{0.0, 1e-300}, std::vector<hamilton::Quaternionf>{hamilton::Quaternionf::identity(), turn.cast<float>()}),
+                    Catch::Contains("hamilton::AttitudeSpline"));
 }
 
 TEST_CASE("attitude spline: float attitudes on GPS time, and 200 Hz keys at 1.7e9 s", "[spline][time]") {

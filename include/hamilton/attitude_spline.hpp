@@ -136,6 +136,14 @@ struct So3JacobianCoefficients {
   }
 };
 
+/// |v| without over- or underflow of the squares: the largest component times the norm of
+/// v scaled by it (Eigen's stableNorm prints a GCC 12 warning at -march=native).
+template <typename W>
+W scaled_norm(const Eigen::Matrix<W, 3, 1>& v) {
+  const W m = v.cwiseAbs().maxCoeff();
+  return m > W(0) && is_finite(m) ? W(m * (v / m).norm()) : m;
+}
+
 /// a × b (without Eigen/Geometry, which hamilton does not otherwise need).
 template <typename W>
 Eigen::Matrix<W, 3, 1> cross(const Eigen::Matrix<W, 3, 1>& a, const Eigen::Matrix<W, 3, 1>& b) {
@@ -304,23 +312,25 @@ class AttitudeSpline {
     if (!(t >= start_time() && t <= end_time())) return outside(t).q;
     const std::size_t i = segment_index(t);
     if (t == times_[i + 1]) return attitudes_[i + 1];
+    if (t == times_[i]) return attitudes_[i];
     return evaluate(i, t);
   }
 
   /// Angular velocity at t in the body frame (rad per unit of Time): J(r) ṙ.
-  Vector3 angular_velocity_body(const Time& t) const { return kinematics(t, false).w; }
+  /// (Computed in double for float attitudes, then rounded: a value beyond T's range is ±∞.)
+  Vector3 angular_velocity_body(const Time& t) const { return kinematics(t, false).w.template cast<T>(); }
   /// Angular velocity at t in the world frame: R(q(t)) times the body one.
   Vector3 angular_velocity_world(const Time& t) const {
     const Kinematics k = kinematics(t, false);
-    return rotate(k.q, k.w);
+    return rotate(k.q.template cast<W>().normalized(), k.w).template cast<T>();  // unit in W too
   }
   /// Angular acceleration at t in the body frame: J(r) r̈ + (dJ/dt) ṙ.
-  Vector3 angular_acceleration_body(const Time& t) const { return kinematics(t, true).a; }
+  Vector3 angular_acceleration_body(const Time& t) const { return kinematics(t, true).a.template cast<T>(); }
   /// Angular acceleration at t in the world frame: R(q(t)) times the body one (the term
   /// ω × ω of the change of frame vanishes).
   Vector3 angular_acceleration_world(const Time& t) const {
     const Kinematics k = kinematics(t, true);
-    return rotate(k.q, k.a);
+    return rotate(k.q.template cast<W>().normalized(), k.a).template cast<T>();
   }
 
   /// The attitudes at n times into out, as at() gives them to within 2 eps (a vectorised
@@ -384,7 +394,7 @@ class AttitudeSpline {
 
   struct Kinematics {
     Quaternion<T> q;
-    Vector3 w, a;
+    Vec3W w, a;  // body frame
   };
 
   static SplineOptions<T> options_with(Extrapolation e) {
@@ -470,16 +480,18 @@ class AttitudeSpline {
     const W s = W(Time((t - times_[i]) * g.inverse_duration));
     const Vec3W a = wide(g.a), b = wide(g.b), c = wide(g.c);
     const Vec3W r = ((a * s + b) * s + c) * s;
-    const Vec3W rd = ((W(3) * a * s + W(2) * b) * s + c) * inv;
+    // Derivatives in s, the time scale applied last (ω = J r_s / Δ, α = (J r_ss + N(r, r_s)) / Δ²,
+    // N quadratic in its rate), so that a scale beyond W's range gives ±∞, never 0·∞.
+    const Vec3W rs = (W(3) * a * s + W(2) * b) * s + c;
     const detail::So3JacobianCoefficients<W> k(r.norm());
     Kinematics out;
     out.q = t == times_[i + 1] ? attitudes_[i + 1] : evaluate(i, t);
-    out.w = detail::right_jacobian_times(r, k, rd).template cast<T>();
+    out.w = detail::right_jacobian_times(r, k, rs) * inv;
     if (acceleration) {
-      const Vec3W rdd = (W(6) * a * s + W(2) * b) * (inv * inv);
-      out.a = (detail::right_jacobian_times(r, k, rdd) + detail::jacobian_rate_term(r, k, rd)).template cast<T>();
+      const Vec3W rss = W(6) * a * s + W(2) * b;
+      out.a = ((detail::right_jacobian_times(r, k, rss) + detail::jacobian_rate_term(r, k, rs)) * inv) * inv;
     } else {
-      out.a = Vector3::Zero();
+      out.a = Vec3W::Zero();
     }
     return out;
   }
@@ -489,11 +501,11 @@ class AttitudeSpline {
     if (detail::is_nan(t)) fail("query time is NaN");
     const bool before = t < start_time();
     Kinematics out;
-    out.a = Vector3::Zero();
+    out.a = Vec3W::Zero();
     switch (options_.extrapolation) {
       case Extrapolation::clamp:
         out.q = before ? attitudes_.front() : attitudes_.back();
-        out.w = Vector3::Zero();
+        out.w = Vec3W::Zero();
         return out;
       case Extrapolation::constant_velocity: {
         const Vector3& w = before ? key_rates_.front() : key_rates_.back();
@@ -507,7 +519,7 @@ class AttitudeSpline {
           throw std::out_of_range(os.str());
         }
         out.q = (before ? attitudes_.front() : attitudes_.back()) * from_rotation_vector(rv);
-        out.w = w;
+        out.w = wide(w);
         return out;
       }
       case Extrapolation::none:
@@ -617,6 +629,13 @@ class AttitudeSpline {
         fail(os.str());
       }
     }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!detail::is_finite(W(w[i].norm())) || !(w[i].norm() <= W(std::numeric_limits<T>::max()))) {
+        std::ostringstream os;
+        os << "the angular rate at key " << i << " is not representable (keys too close in time for the turn between them)";
+        fail(os.str());
+      }
+    }
     key_rates_.resize(n);
     for (std::size_t i = 0; i < n; ++i) key_rates_[i] = w[i].template cast<T>();
     segments_.resize(m);
@@ -628,10 +647,39 @@ class AttitudeSpline {
       segments_[i].a = (W(-2) * rho[i] + c + e).template cast<T>();
       segments_[i].b = (W(3) * rho[i] - W(2) * c - e).template cast<T>();
       segments_[i].c = c.template cast<T>();
+      bool finite = true;
+      for (int k = 0; k < 3; ++k) {
+        finite = finite && detail::is_finite(segments_[i].a(k)) && detail::is_finite(segments_[i].b(k)) &&
+                 detail::is_finite(segments_[i].c(k));
+      }
+      if (!finite) {
+        std::ostringstream os;
+        os << "segment " << i << "'s cubic is not representable in the attitudes' scalar (a rate too large for "
+           << "the segment's duration)";
+        fail(os.str());
+      }
       // |r(s)| ≤ |A| + |B| + |C| on [0, 1]: where that may pass a half turn (less a margin
       // for rounding), evaluate exp by from_rotation_vector instead of the series.
-      const W bound = (W(-2) * rho[i] + c + e).norm() + (W(3) * rho[i] - W(2) * c - e).norm() + c.norm();
+      const W bound = detail::scaled_norm(Vec3W(W(-2) * rho[i] + c + e)) +
+                      detail::scaled_norm(Vec3W(W(3) * rho[i] - W(2) * c - e)) + detail::scaled_norm(c);
       beyond_half_turn_[i] = !(bound <= W(3.1));
+      // A segment that may turn through 2^50 rad (rate × duration) has attitudes whose
+      // angle is lost to rounding, and kinematics whose squares overflow: refused.
+      if (!(bound <= W(1125899906842624.0))) {
+        std::ostringstream os;
+        os << "segment " << i << " may turn through " << bound << " rad (its rates times its duration): "
+           << "beyond 2^50 rad the attitudes carry no angle";
+        fail(os.str());
+      }
+      // Its angular acceleration is at most of the order of bound (1 + bound) / Δ²: where
+      // that overflows W (keys ~1e-150 s apart) the kinematics would be ∞ − ∞.
+      const W inv_dt = W(1) / dt[i];
+      if (!detail::is_finite(W(W(W(bound * inv_dt) * inv_dt) * W(W(8) + bound)))) {
+        std::ostringstream os;
+        os << "segment " << i << " (" << dt[i] << " long, turning " << bound
+           << " rad) has an angular acceleration beyond the range of the arithmetic";
+        fail(os.str());
+      }
     }
   }
 

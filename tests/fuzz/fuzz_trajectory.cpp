@@ -2,11 +2,14 @@
 // or gives a trajectory whose attitudes are unit and consecutive ones on one hemisphere; at()
 // returns a finite unit quaternion, attitudes()[i] exactly at t_i, or throws
 // std::out_of_range / std::invalid_argument as documented; sample() agrees with at() element
-// by element and throws (before writing) exactly when some at() would.
+// by element and throws (before writing) exactly when some at() would. The same samples
+// make an AttitudeSpline (issue 10), with the same invariants, and finite rates.
+#include <hamilton/attitude_spline.hpp>
 #include <hamilton/trajectory.hpp>
 
 #include "fuzz_support.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -92,6 +95,48 @@ void run(hamilton_fuzz::Input& in) {
     }
   } catch (const std::invalid_argument&) {
     // Rejected input: fewer than two samples, bad times or attitudes.
+  }
+  try {
+    hamilton::SplineOptions<T> so;
+    so.extrapolation = options.extrapolation;
+    so.norm_tolerance = options.norm_tolerance;
+    so.ends = in.index(2) == 0 ? hamilton::SplineEnds::chord_rate : hamilton::SplineEnds::parabolic;
+    const hamilton::AttitudeSpline<T> spline(times, attitudes, so);
+    const std::vector<Q>& stored = spline.attitudes();
+    for (std::size_t i = 0; i < stored.size(); ++i) {
+      HAMILTON_FUZZ_CHECK(unit(stored[i], T(4)));
+      HAMILTON_FUZZ_CHECK(spline.at(spline.times()[i]) == stored[i]);
+    }
+    const std::size_t m = in.index(20);
+    std::vector<Time> ts(m);
+    const Time span = Time(spline.end_time() - spline.start_time());
+    for (Time& x : ts) x = Time(spline.start_time() + span * (in.value<Time>() + Time(1)) / Time(2) * Time(1.2));
+    std::sort(ts.begin(), ts.end(), [](Time x, Time y) { return x < y; });
+    std::vector<Q> single(m), batch(m);
+    bool any_throws = false;
+    for (std::size_t i = 0; i < m; ++i) {
+      try {
+        single[i] = spline.at(ts[i]);
+        HAMILTON_FUZZ_CHECK(finite(single[i]));
+        HAMILTON_FUZZ_CHECK(unit(single[i], T(64)));
+        const auto w = spline.angular_velocity_body(ts[i]);
+        const auto a = spline.angular_acceleration_world(ts[i]);
+        // No NaN (an acceleration beyond T's range may round to ±∞).
+        for (int c = 0; c < 3; ++c) HAMILTON_FUZZ_CHECK(!hamilton::detail::is_nan(w(c)) && !hamilton::detail::is_nan(a(c)));
+      } catch (const std::out_of_range&) {
+        any_throws = true;
+      }
+    }
+    try {
+      spline.sample(ts.data(), m, batch.data());
+      HAMILTON_FUZZ_CHECK(!any_throws);
+      for (std::size_t i = 0; i < m; ++i)
+        HAMILTON_FUZZ_CHECK(hamilton::is_approx(batch[i], single[i], T(8 * hamilton_fuzz::batch_eps) * eps));
+    } catch (const std::out_of_range&) {
+      HAMILTON_FUZZ_CHECK(any_throws);
+    }
+  } catch (const std::invalid_argument&) {
+    // Rejected input, or rate equations that do not converge (said so in the message).
   }
 }
 
