@@ -23,6 +23,7 @@
 using hamilton::AttitudeSpline;
 using hamilton::Extrapolation;
 using hamilton::Quaterniond;
+using hamilton::Quaternionf;
 using Eigen::Vector3d;
 using namespace hamilton_test;
 
@@ -359,4 +360,26 @@ TEST_CASE("attitude spline: parabolic end rates are second order, chord rates fi
   CHECK(chord_err[0] / chord_err[1] == Approx(2).epsilon(0.15));
   CHECK(parabolic_err[0] / parabolic_err[1] == Approx(4).epsilon(0.15));
   CHECK(span_err[1][1] * 10 < span_err[1][0]);
+}
+
+TEST_CASE("attitude spline: the series exp is within 2 eps of exp in long double up to 3.1 rad", "[spline][accuracy]") {
+  std::mt19937_64 g(5);
+  std::uniform_real_distribution<double> angle(0, 3.1);
+  double worst = 0;
+  float worst_f = 0;
+  for (int n = 0; n < 200000; ++n) {
+    const double th = n % 7 == 0 ? angle(g) * 1e-6 : angle(g);
+    const Vector3d r = th * random_unit_vector(g).cast<double>();
+    const hamilton::Quaternion<long double> ref = hamilton::from_rotation_vector(r.cast<long double>());
+    const Quaterniond q = hamilton::detail::exp_rotation_vector(r.x(), r.y(), r.z());
+    for (int i = 0; i < 4; ++i) worst = std::max(worst, static_cast<double>(std::abs(q[i] - ref[i])));
+    const Eigen::Vector3f rf = r.cast<float>();
+    const hamilton::Quaternion<long double> ref_f = hamilton::from_rotation_vector(rf.cast<long double>());
+    const Quaternionf qf = hamilton::detail::exp_rotation_vector(rf.x(), rf.y(), rf.z());
+    for (int i = 0; i < 4; ++i) worst_f = std::max(worst_f, static_cast<float>(std::abs(qf[i] - ref_f[i])));
+  }
+  INFO("worst " << worst / eps << " eps (double), " << worst_f / std::numeric_limits<float>::epsilon()
+                << " eps (float)");
+  CHECK(worst <= 2 * eps);  // 1.34 measured
+  CHECK(worst_f <= 2 * std::numeric_limits<float>::epsilon());  // 1.26 measured
 }

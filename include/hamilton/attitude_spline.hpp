@@ -9,9 +9,12 @@
 // through every key. The rates ω_i at the keys (body frame) make the angular velocity and
 // acceleration continuous across keys: the acceleration condition at each interior key is
 // linear in the rates but for one term, which is solved by iterating a block-tridiagonal
-// (banded, O(n)) solve to rounding. End conditions as scipy's RotationSpline (so that the
-// two agree): the rate at the first and last key is the chord rate of the first and last
-// segment. Two keys: constant rate, SLERP's motion.
+// (banded, O(n)) solve to rounding. End conditions by default as scipy's RotationSpline (so
+// that the two agree): the rate at the first and last key is the chord rate of the first and
+// last segment; SplineEnds::parabolic is the second-order choice. Two keys: constant rate,
+// SLERP's motion. exp is summed as a series (no square root, division or branch: sampling
+// vectorises) on segments that turn through less than 3.1 rad, by from_rotation_vector on
+// the others.
 //
 // Kinematics used (θ = |r|, S = [r]×):
 //     ω_body = J(r) ṙ,  J(r) = I − k1(θ) S + k2(θ) S²,  k1 = (1 − cos θ)/θ², k2 = (θ − sin θ)/θ³
@@ -194,7 +197,8 @@ Eigen::Matrix<W, 3, 1> jacobian_rate_term(const Eigen::Matrix<W, 3, 1>& r, const
 /// exp(r) = (cos(θ/2); sin(θ/2)/θ · r) for a rotation vector r with θ = |r| ≤ π, without
 /// square root, division or branch (so that loops over it vectorise): both factors are
 /// even functions of θ, summed as their Taylor series in z = θ²/4 (x = θ/2 ≤ π/2: the first
-/// neglected terms are below 2^-55, float 2^-28). Absolute error a few eps. Other scalars,
+/// neglected terms are below 2^-55, float 2^-28). Absolute error ≤ 2 eps (1.34, float 1.26,
+/// measured against long double: tests/test_attitude_spline.cpp). Other scalars,
 /// and any θ: from_rotation_vector.
 template <typename T>
 HAMILTON_ALWAYS_INLINE Quaternion<T> exp_rotation_vector(const T& x, const T& y, const T& z) {
@@ -267,9 +271,10 @@ class AttitudeSpline {
   using TimeType = Time;
   using Vector3 = Eigen::Matrix<T, 3, 1>;
 
-  /// Validates (throws std::invalid_argument as AttitudeTrajectory does, and if the rate
-  /// equations do not converge in 200 iterations: keys nearly a half turn apart at very
-  /// uneven spacing) and solves for the key rates, O(n).
+  /// Validates (throws std::invalid_argument as AttitudeTrajectory does; also if the rate
+  /// equations do not converge in 200 iterations — keys nearly a half turn apart at very
+  /// uneven spacing — or a segment's cubic would overflow T, turn beyond 2^50 rad or
+  /// accelerate beyond the arithmetic's range) and solves for the key rates, O(n).
   AttitudeSpline(std::vector<Time> times, std::vector<Quaternion<T>> attitudes,
                  SplineOptions<T> options = SplineOptions<T>())
       : times_(std::move(times)), attitudes_(std::move(attitudes)), options_(options), ends_(options.ends) {
