@@ -165,7 +165,6 @@ TEST_CASE("attitude spline: C2 at every interior key, through every key", "[spli
 }
 
 TEST_CASE("attitude spline: rate and acceleration are the derivatives of at() (long double differences)", "[spline]") {
-  using LD = long double;
   using QL = hamilton::Quaternion<LD>;
   using VL = Eigen::Matrix<LD, 3, 1>;
   const Keys k = random_keys(202, 12, 0.8);

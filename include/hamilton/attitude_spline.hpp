@@ -415,7 +415,7 @@ class AttitudeSpline {
     return o;
   }
 
-  // The body rate at key `end` (0 or n − 1) from the parabola through it, its neighbour
+  // The body rate at the first (or last) key from the parabola through it, its neighbour
   // and the next, in the tangent space at the neighbour: q(t) = q_mid exp(a(t)), a(t_mid) = 0.
   Vec3W parabolic_end_rate(bool first) const {
     const std::size_t n = times_.size();
