@@ -323,19 +323,19 @@ class AttitudeSpline {
 
   /// Angular velocity at t in the body frame (rad per unit of Time): J(r) ṙ.
   /// (Computed in double for float attitudes, then rounded: a value beyond T's range is ±∞.)
-  Vector3 angular_velocity_body(const Time& t) const { return kinematics(t, false).w.template cast<T>(); }
+  Vector3 angular_velocity_body(const Time& t) const { return narrowed(kinematics(t, false).w); }
   /// Angular velocity at t in the world frame: R(q(t)) times the body one.
   Vector3 angular_velocity_world(const Time& t) const {
     const Kinematics k = kinematics(t, false);
-    return rotate(k.q.template cast<W>().normalized(), k.w).template cast<T>();  // unit in W too
+    return narrowed(rotate(k.q.template cast<W>().normalized(), k.w));  // unit in W too
   }
   /// Angular acceleration at t in the body frame: J(r) r̈ + (dJ/dt) ṙ.
-  Vector3 angular_acceleration_body(const Time& t) const { return kinematics(t, true).a.template cast<T>(); }
+  Vector3 angular_acceleration_body(const Time& t) const { return narrowed(kinematics(t, true).a); }
   /// Angular acceleration at t in the world frame: R(q(t)) times the body one (the term
   /// ω × ω of the change of frame vanishes).
   Vector3 angular_acceleration_world(const Time& t) const {
     const Kinematics k = kinematics(t, true);
-    return rotate(k.q.template cast<W>().normalized(), k.a).template cast<T>();
+    return narrowed(rotate(k.q.template cast<W>().normalized(), k.a));
   }
 
   /// The attitudes at n times into out, as at() gives them to within 2 eps (a vectorised
@@ -437,6 +437,22 @@ class AttitudeSpline {
   }
 
   static Vec3W wide(const Vector3& v) { return v.template cast<W>(); }
+
+  // W to T, components beyond T's range to ±∞ explicitly (converting them is undefined
+  // behaviour, which UBSan reports).
+  static Vector3 narrowed(const Vec3W& v) {
+    if constexpr (std::is_same_v<W, T>) {
+      return v;
+    } else {
+      const W big = W(std::numeric_limits<T>::max());
+      Vector3 out;
+      for (int i = 0; i < 3; ++i) {
+        const W x = v(i);
+        out(i) = x > big ? std::numeric_limits<T>::infinity() : x < -big ? -std::numeric_limits<T>::infinity() : T(x);
+      }
+      return out;
+    }
+  }
 
   // The rotation vector r_i(s) for the segment's constants, in T (the hot path).
   HAMILTON_ALWAYS_INLINE Quaternion<T> evaluate(std::size_t i, const Time& t) const {
@@ -642,16 +658,16 @@ class AttitudeSpline {
       }
     }
     key_rates_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) key_rates_[i] = w[i].template cast<T>();
+    for (std::size_t i = 0; i < n; ++i) key_rates_[i] = narrowed(w[i]);
     segments_.resize(m);
     beyond_half_turn_.assign(m, 0);
     for (std::size_t i = 0; i < m; ++i) {
       const Vec3W c = w[i] * dt[i];  // Δ ω_i
       const Vec3W e = detail::inverse_right_jacobian_times(rho[i], coef[i], w[i + 1]) * dt[i];  // Δ d_i
       segments_[i].inverse_duration = Time(Time(1) / Time(times_[i + 1] - times_[i]));
-      segments_[i].a = (W(-2) * rho[i] + c + e).template cast<T>();
-      segments_[i].b = (W(3) * rho[i] - W(2) * c - e).template cast<T>();
-      segments_[i].c = c.template cast<T>();
+      segments_[i].a = narrowed(Vec3W(W(-2) * rho[i] + c + e));
+      segments_[i].b = narrowed(Vec3W(W(3) * rho[i] - W(2) * c - e));
+      segments_[i].c = narrowed(c);
       bool finite = true;
       for (int k = 0; k < 3; ++k) {
         finite = finite && detail::is_finite(segments_[i].a(k)) && detail::is_finite(segments_[i].b(k)) &&

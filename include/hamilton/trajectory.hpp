@@ -264,13 +264,13 @@ class AttitudeTrajectory {
   /// frame: q_{i+1} q_i* is the rotation by |ω|·Δt about ω/|ω|.
   Vector3 angular_velocity_world(std::size_t i) const {
     check_segment(i);
-    return to_rotation_vector(attitudes_[i + 1] * attitudes_[i].conjugate()) * T(segments_[i].inverse_duration);
+    return per_time(to_rotation_vector(attitudes_[i + 1] * attitudes_[i].conjugate()), i);
   }
 
   /// The same angular velocity in the body frame of the segment: q_i* q_{i+1}.
   Vector3 angular_velocity_body(std::size_t i) const {
     check_segment(i);
-    return to_rotation_vector(attitudes_[i].conjugate() * attitudes_[i + 1]) * T(segments_[i].inverse_duration);
+    return per_time(to_rotation_vector(attitudes_[i].conjugate() * attitudes_[i + 1]), i);
   }
 
  private:
@@ -321,6 +321,22 @@ class AttitudeTrajectory {
     /// q(τ), exact at both ends.
     Quaternion<T> at(const Time& t) const { return t == t1 ? end : evaluate(t); }
   };
+
+  // A rotation vector over segment i's duration, formed in Time (1/Δt may lie beyond T's
+  // range where Time is wider); components beyond T's range become ±∞ explicitly.
+  Vector3 per_time(const Vector3& rv, std::size_t i) const {
+    if constexpr (std::is_same_v<T, Time>) {
+      return rv * segments_[i].inverse_duration;
+    } else {
+      Vector3 out;
+      for (int c = 0; c < 3; ++c) {
+        const Time x = Time(Time(rv(c)) * segments_[i].inverse_duration);
+        const Time big = Time(std::numeric_limits<T>::max());
+        out(c) = x > big ? std::numeric_limits<T>::infinity() : x < -big ? -std::numeric_limits<T>::infinity() : T(x);
+      }
+      return out;
+    }
+  }
 
   static TrajectoryOptions<T> options_with(Extrapolation e) {
     TrajectoryOptions<T> o;
