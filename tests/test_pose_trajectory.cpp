@@ -111,12 +111,16 @@ TEST_CASE("pose trajectory: attitude by SLERP or by the spline, poses and batche
   hamilton::SplineOptions<double> so;
   so.ends = hamilton::SplineEnds::parabolic;
   const hamilton::AttitudeSpline<double> parabolic(t, q, so);
-  for (const double x : {1.7e9, 1.7e9 + 0.003, 1.7e9 + 0.497}) CHECK(by_parabolic.attitude(x) == parabolic.at(x));
+  // (Within rounding rather than equal: PoseTrajectory normalises the attitudes once more
+  // than the interpolator alone does, which may move a last bit — Clang's -ffast-math does.)
+  const double tight = 4 * std::numeric_limits<double>::epsilon();
+  for (const double x : {1.7e9, 1.7e9 + 0.003, 1.7e9 + 0.497})
+    CHECK(hamilton::is_approx(by_parabolic.attitude(x), parabolic.at(x), tight));
   CHECK(by_parabolic.attitude(1.7e9 + 0.003) != by_spline.attitude(1.7e9 + 0.003));
   const std::vector<hamilton::Pose<double>> poses = by_spline.sample(query);
   for (std::size_t j = 0; j < query.size(); ++j) {
-    REQUIRE(by_slerp.attitude(query[j]) == slerp.at(query[j]));
-    REQUIRE(by_spline.attitude(query[j]) == spline.at(query[j]));
+    REQUIRE(hamilton::is_approx(by_slerp.attitude(query[j]), slerp.at(query[j]), tight));
+    REQUIRE(hamilton::is_approx(by_spline.attitude(query[j]), spline.at(query[j]), tight));
     REQUIRE(hamilton::is_approx(poses[j].attitude, spline.at(query[j]), 4 * std::numeric_limits<double>::epsilon()));
     REQUIRE(poses[j].position == by_spline.position(query[j]));
     const hamilton::Pose<double> one = by_spline.pose(query[j]);
