@@ -245,7 +245,7 @@ TEST_CASE("attitude spline: sample equals at(), sorted or not, on every dispatch
         REQUIRE(hamilton::is_approx(out[i], spline.at((*times)[i]), tol));
         REQUIRE(hamilton::is_approx(out_f[i], spline_f.at((*times)[i]), tol_f));
         // Float attitudes (solved in double, coefficients in float) follow the double spline.
-        REQUIRE(hamilton::angular_distance(out_f[i].cast<double>(), out[i]) <= 2e-6);
+        REQUIRE(hamilton::angular_distance(out_f[i].cast<double>().normalized(), out[i]) <= 2e-6);  // unit in double too
       }
     }
   }
