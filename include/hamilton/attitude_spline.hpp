@@ -444,13 +444,7 @@ class AttitudeSpline {
     if constexpr (std::is_same_v<W, T>) {
       return v;
     } else {
-      const W big = W(std::numeric_limits<T>::max());
-      Vector3 out;
-      for (int i = 0; i < 3; ++i) {
-        const W x = v(i);
-        out(i) = x > big ? std::numeric_limits<T>::infinity() : x < -big ? -std::numeric_limits<T>::infinity() : T(x);
-      }
-      return out;
+      return Vector3(detail::narrow_to<T>(v(0)), detail::narrow_to<T>(v(1)), detail::narrow_to<T>(v(2)));
     }
   }
 

@@ -329,11 +329,7 @@ class AttitudeTrajectory {
       return rv * segments_[i].inverse_duration;
     } else {
       Vector3 out;
-      for (int c = 0; c < 3; ++c) {
-        const Time x = Time(Time(rv(c)) * segments_[i].inverse_duration);
-        const Time big = Time(std::numeric_limits<T>::max());
-        out(c) = x > big ? std::numeric_limits<T>::infinity() : x < -big ? -std::numeric_limits<T>::infinity() : T(x);
-      }
+      for (int c = 0; c < 3; ++c) out(c) = detail::narrow_to<T>(Time(Time(rv(c)) * segments_[i].inverse_duration));
       return out;
     }
   }

@@ -226,6 +226,14 @@ HAMILTON_ALWAYS_INLINE float sqrt_normal(float x) {
 #endif
 }
 
+/// x rounded to the narrower floating type T, values beyond T's range to ±∞ explicitly
+/// (converting them is undefined behaviour, which UBSan reports); NaN stays NaN.
+template <typename T, typename W>
+inline T narrow_to(const W& x) {
+  const W big = W(std::numeric_limits<T>::max());
+  return x > big ? std::numeric_limits<T>::infinity() : x < -big ? -std::numeric_limits<T>::infinity() : T(x);
+}
+
 /// atan2(y, x) through ADL.
 template <typename T>
 inline T arc_tangent2(const T& y, const T& x) {
