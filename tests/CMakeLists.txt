@@ -13,6 +13,7 @@ set(HAMILTON_TEST_SOURCES
   test_trajectory.cpp
   test_attitude_spline.cpp
   test_pose_trajectory.cpp
+  test_sorted_queries.cpp
   test_euler.cpp
   test_batch.cpp
   test_fast_trig.cpp

@@ -29,6 +29,7 @@
 
 #include <hamilton/detail/fast_trig.hpp>
 #include <hamilton/detail/scalar.hpp>
+#include <hamilton/detail/sorted_queries.hpp>
 #include <hamilton/dispatch.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
@@ -344,14 +345,14 @@ class AttitudeSpline {
   /// time, before writing anything.
   void sample(const Time* query_times, std::size_t n, Quaternion<T>* out) const {
     if (n == 0) return;
-    bool sorted = true;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Time& t = query_times[i];
-      if (detail::is_nan(t)) fail("query time is NaN");
-      if (!(t >= start_time() && t <= end_time())) (void)outside(t);  // throws if at() would
-      if (i > 0 && t < query_times[i - 1]) sorted = false;
+    const detail::QueryScan scan = detail::scan_queries(query_times, n, start_time(), end_time());
+    if (!scan.inside) {
+      for (std::size_t i = 0; i < n; ++i) {  // throws for the first time at() would refuse
+        if (detail::is_nan(query_times[i])) fail("query time is NaN");
+        if (!(query_times[i] >= start_time() && query_times[i] <= end_time())) (void)outside(query_times[i]);
+      }
     }
-    if (!sorted) {
+    if (!scan.sorted) {
       for (std::size_t i = 0; i < n; ++i) out[i] = at(query_times[i]);
       return;
     }
@@ -360,17 +361,9 @@ class AttitudeSpline {
       out[i] = outside(query_times[i]).q;
       ++i;
     }
-    const std::size_t segments = times_.size() - 1;
-    for (std::size_t k = i < n ? segment_index(query_times[i]) : 0; k < segments && i < n; ++k) {
-      if (query_times[i] >= times_[k + 1] && k + 1 < segments) {
-        k = segment_index(query_times[i]) - 1;  // no query in this segment: jump ahead
-        continue;
-      }
-      std::size_t j = i;
-      while (j < n && query_times[j] < times_[k + 1]) ++j;
-      evaluate_run(k, query_times + i, out + i, j - i);
-      i = j;
-    }
+    i = detail::for_each_segment_run(times_, query_times, i, n, [&](std::size_t k, std::size_t first, std::size_t m) {
+      evaluate_run(k, query_times + first, out + first, m);
+    });
     for (; i < n; ++i) out[i] = at(query_times[i]);  // the end time, and after it
   }
 
@@ -383,11 +376,7 @@ class AttitudeSpline {
 
   /// The index i of the segment [t_i, t_{i+1}] used for time t (clamped to the first or
   /// last segment outside the span).
-  std::size_t segment_index(const Time& t) const {
-    const auto it = std::upper_bound(times_.begin(), times_.end(), t);
-    const std::size_t i = it == times_.begin() ? 0 : static_cast<std::size_t>(it - times_.begin()) - 1;
-    return std::min(i, times_.size() - 2);
-  }
+  std::size_t segment_index(const Time& t) const { return detail::segment_of(times_, t); }
 
  private:
   // The working type of the solve and of the rate formulas.

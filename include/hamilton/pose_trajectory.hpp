@@ -12,6 +12,7 @@
 
 #include <hamilton/attitude_spline.hpp>
 #include <hamilton/detail/scalar.hpp>
+#include <hamilton/detail/sorted_queries.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/trajectory.hpp>
 
@@ -118,7 +119,16 @@ class PoseTrajectory {
   /// sorted), positions alongside. Throws as pose() does before writing anything.
   void sample(const Time* query_times, std::size_t n, Quaternion<T>* attitudes, Position* positions) const {
     std::visit([&](const auto& a) { a.sample(query_times, n, attitudes); }, attitude_);  // validates the times
-    for (std::size_t i = 0; i < n; ++i) positions[i] = position(query_times[i]);
+    if (!detail::scan_queries(query_times, n, start_time(), end_time()).sorted) {
+      for (std::size_t i = 0; i < n; ++i) positions[i] = position(query_times[i]);
+      return;
+    }
+    std::size_t i = 0;
+    for (; i < n && !(query_times[i] >= start_time()); ++i) positions[i] = position(query_times[i]);
+    i = detail::for_each_segment_run(times_, query_times, i, n, [&](std::size_t k, std::size_t first, std::size_t m) {
+      for (std::size_t j = first; j < first + m; ++j) positions[j] = inside(k, query_times[j]).first;
+    });
+    for (; i < n; ++i) positions[i] = position(query_times[i]);
   }
 
   /// Poses at every time of `query_times`.
@@ -222,11 +232,7 @@ class PoseTrajectory {
     for (std::size_t i = n - 2; i >= 1; --i) second_[i] = d[i] - c[i] * second_[i + 1];  // M_{n−1} = 0
   }
 
-  std::size_t segment_index(const Time& t) const {
-    const auto it = std::upper_bound(times_.begin(), times_.end(), t);
-    const std::size_t i = it == times_.begin() ? 0 : static_cast<std::size_t>(it - times_.begin()) - 1;
-    return std::min(i, times_.size() - 2);
-  }
+  std::size_t segment_index(const Time& t) const { return detail::segment_of(times_, t); }
 
   // Position and velocity inside [t_i, t_{i+1}] at s = (t − t_i)/h.
   std::pair<Position, Position> inside(std::size_t i, const Time& t) const {

@@ -9,6 +9,7 @@
 
 #include <hamilton/detail/fast_trig.hpp>
 #include <hamilton/detail/scalar.hpp>
+#include <hamilton/detail/sorted_queries.hpp>
 #include <hamilton/dispatch.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
@@ -200,14 +201,14 @@ class AttitudeTrajectory {
   /// first offending time, before writing anything.
   void sample(const Time* query_times, std::size_t n, Quaternion<T>* out) const {
     if (n == 0) return;
-    bool sorted = true;
-    for (std::size_t i = 0; i < n; ++i) {
-      const Time& t = query_times[i];
-      if (detail::is_nan(t)) fail("query time is NaN");
-      if (!(t >= start_time() && t <= end_time())) (void)outside(t);  // throws if at() would
-      if (i > 0 && t < query_times[i - 1]) sorted = false;
+    const detail::QueryScan scan = detail::scan_queries(query_times, n, start_time(), end_time());
+    if (!scan.inside) {
+      for (std::size_t i = 0; i < n; ++i) {  // throws for the first time at() would refuse
+        if (detail::is_nan(query_times[i])) fail("query time is NaN");
+        if (!(query_times[i] >= start_time() && query_times[i] <= end_time())) (void)outside(query_times[i]);
+      }
     }
-    if (!sorted) {
+    if (!scan.sorted) {
       for (std::size_t i = 0; i < n; ++i) out[i] = at(query_times[i]);
       return;
     }
@@ -219,17 +220,9 @@ class AttitudeTrajectory {
       out[i] = outside(query_times[i]);
       ++i;
     }
-    for (std::size_t k = i < n ? segment_index(query_times[i]) : 0; k < segments_.size() && i < n; ++k) {
-      const Segment& seg = segments_[k];
-      if (query_times[i] >= seg.t1 && k + 1 < segments_.size()) {
-        k = segment_index(query_times[i]) - 1;  // no query in this segment: jump ahead
-        continue;
-      }
-      std::size_t j = i;
-      while (j < n && query_times[j] < seg.t1) ++j;
-      seg.evaluate(query_times + i, out + i, j - i);
-      i = j;
-    }
+    i = detail::for_each_segment_run(times_, query_times, i, n, [&](std::size_t k, std::size_t first, std::size_t m) {
+      segments_[k].evaluate(query_times + first, out + first, m);
+    });
     for (; i < n; ++i) out[i] = at_or_outside(query_times[i]);  // the end time, and after it
   }
 
@@ -254,11 +247,7 @@ class AttitudeTrajectory {
 
   /// The index i of the segment [t_i, t_{i+1}] used for time t (clamped to the first or
   /// last segment outside the span); a time equal to t_i uses segment i (i < size − 1).
-  std::size_t segment_index(const Time& t) const {
-    const auto it = std::upper_bound(times_.begin(), times_.end(), t);
-    const std::size_t i = it == times_.begin() ? 0 : static_cast<std::size_t>(it - times_.begin()) - 1;
-    return std::min(i, segments_.size() - 1);
-  }
+  std::size_t segment_index(const Time& t) const { return detail::segment_of(times_, t); }
 
   /// The constant angular velocity (rad per unit of time) of segment i, in the world
   /// frame: q_{i+1} q_i* is the rotation by |ω|·Δt about ω/|ω|.

@@ -1,0 +1,98 @@
+// hamilton/detail/sorted_queries.hpp — the batch sampling shared by the trajectories:
+// which segment a time falls in, one pass that checks a batch of query times, and the
+// walk that splits sorted queries into runs inside one segment.
+#pragma once
+
+#include <hamilton/detail/scalar.hpp>
+#include <hamilton/dispatch.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+namespace hamilton {
+namespace detail {
+
+/// The index i of the segment [t_i, t_{i+1}] of `knots` used for time t: the last i with
+/// t_i ≤ t, clamped to [0, size − 2] (the first or last segment outside the span; a time
+/// equal to the last knot uses the last segment). Precondition: at least two sorted knots.
+template <typename Time>
+std::size_t segment_of(const std::vector<Time>& knots, const Time& t) {
+  const auto it = std::upper_bound(knots.begin(), knots.end(), t);
+  const std::size_t i = it == knots.begin() ? 0 : static_cast<std::size_t>(it - knots.begin()) - 1;
+  return std::min(i, knots.size() - 2);
+}
+
+/// What one pass over a batch of query times found.
+struct QueryScan {
+  bool inside;  ///< every time lies in [lo, hi] (NaN does not)
+  bool sorted;  ///< the times never decrease
+};
+
+/// Scans n query times against the span [lo, hi] without a branch per time, vectorised
+/// on the instructions simd_level() picks for float and double (a branch or a flag kept in
+/// memory per time had cost as much as the evaluation the check guards). NaN is outside,
+/// under -ffinite-math-only too.
+template <typename Time>
+QueryScan scan_queries(const Time* HAMILTON_RESTRICT t, std::size_t n, const Time& lo, const Time& hi) {
+  if constexpr (std::is_same_v<Time, double> || std::is_same_v<Time, float>) {
+    // Flags as wide as the times, so that a vector of comparisons is a vector of flags.
+    using Flag = std::conditional_t<std::is_same_v<Time, double>, std::uint64_t, std::uint32_t>;
+    Flag outside = 0, descending = 0;
+    dispatched([&, l = lo, h = hi]() HAMILTON_LAMBDA_INLINE {
+      Flag o = 0, d = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        o |= static_cast<Flag>(!(t[i] >= l)) | static_cast<Flag>(!(t[i] <= h)) | static_cast<Flag>(is_nan(t[i]));
+      }
+      for (std::size_t i = 1; i < n; ++i) d |= static_cast<Flag>(t[i] < t[i - 1]);
+      outside = o;
+      descending = d;
+    });
+    return QueryScan{outside == 0, descending == 0};
+  } else {
+    bool inside = true, sorted = true;
+    for (std::size_t i = 0; i < n; ++i) {
+      inside = inside && !is_nan(t[i]) && t[i] >= lo && t[i] <= hi;
+      if (i > 0) sorted = sorted && !(t[i] < t[i - 1]);
+    }
+    return QueryScan{inside, sorted};
+  }
+}
+
+/// Splits the sorted queries t[i, n) that lie in the knots' span into runs inside one
+/// segment [t_k, t_{k+1}) and calls run(k, first, count) for each (count may be 0 for
+/// the last segment); the end of a run is found by galloping, segments without a query are skipped by a
+/// binary search. Returns
+/// the index of the first query not handed over: n, or the first time ≥ the last knot.
+/// Preconditions: t[i] ≥ knots.front(), t sorted, at least two knots.
+template <typename Time, typename Run>
+std::size_t for_each_segment_run(const std::vector<Time>& knots, const Time* t, std::size_t i, std::size_t n,
+                                 Run&& run) {
+  const std::size_t segments = knots.size() - 1;
+  for (std::size_t k = i < n ? segment_of(knots, t[i]) : 0; k < segments && i < n; ++k) {
+    const Time& end = knots[k + 1];
+    if (t[i] >= end && k + 1 < segments) {
+      k = segment_of(knots, t[i]) - 1;  // no query in this segment: jump ahead
+      continue;
+    }
+    // The first j with t[j] ≥ end: galloping from i, then a binary search in the last step.
+    std::size_t j = i;
+    if (t[i] < end) {
+      std::size_t below = i, step = 1;  // t[below] < end
+      while (below + step < n && t[below + step] < end) {
+        below += step;
+        step *= 2;
+      }
+      const std::size_t limit = std::min(below + step, n);  // limit = n or t[limit] ≥ end
+      j = static_cast<std::size_t>(std::lower_bound(t + below + 1, t + limit, end) - t);
+    }
+    run(k, i, j - i);
+    i = j;
+  }
+  return i;
+}
+
+}  // namespace detail
+}  // namespace hamilton
