@@ -122,9 +122,13 @@ TEST_CASE("pose trajectory: attitude by SLERP or by the spline, poses and batche
     REQUIRE(hamilton::is_approx(by_slerp.attitude(query[j]), slerp.at(query[j]), tight));
     REQUIRE(hamilton::is_approx(by_spline.attitude(query[j]), spline.at(query[j]), tight));
     REQUIRE(hamilton::is_approx(poses[j].attitude, spline.at(query[j]), 4 * std::numeric_limits<double>::epsilon()));
-    REQUIRE(poses[j].position == by_spline.position(query[j]));
+    // The batch's positions come from the same cubic in a loop that may run as an AVX clone
+    // (Clang contracts it into FMAs): within rounding of the position.
+    const double eps = std::numeric_limits<double>::epsilon();
+    const Vector3d single = by_spline.position(query[j]);
+    REQUIRE((poses[j].position - single).norm() <= 2 * eps * (1 + single.norm()));
     const hamilton::Pose<double> one = by_spline.pose(query[j]);
-    REQUIRE(one.position == poses[j].position);
+    REQUIRE(one.position == single);
   }
 }
 

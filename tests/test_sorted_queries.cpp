@@ -165,7 +165,8 @@ TEST_CASE("batch sampling refuses as at() does, for the first offending time, be
       pose.sample(times->data(), times->size(), out.data(), pos.data());
       for (std::size_t i = 0; i < out.size(); ++i) {
         REQUIRE(hamilton::angular_distance(out[i], spline.at((*times)[i])) <= 4e-15);
-        REQUIRE(pos[i] == pose.position((*times)[i]));  // the same formula
+        // The same cubic (the batch's loop may be an AVX clone: within rounding).
+        REQUIRE((pos[i] - pose.position((*times)[i])).norm() <= 1e-15 * (1 + pos[i].norm()));
       }
     }
   }

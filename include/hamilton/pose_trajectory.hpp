@@ -13,6 +13,7 @@
 #include <hamilton/attitude_spline.hpp>
 #include <hamilton/detail/scalar.hpp>
 #include <hamilton/detail/sorted_queries.hpp>
+#include <hamilton/dispatch.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/trajectory.hpp>
 
@@ -96,6 +97,8 @@ class PoseTrajectory {
   const std::vector<Time>& times() const { return times_; }
   const std::vector<Position>& positions() const { return positions_; }
   PositionInterpolation position_interpolation() const { return position_mode_; }
+  /// The policy outside [start_time(), end_time()], for attitude and position.
+  Extrapolation extrapolation() const { return extrapolation_; }
   AttitudeInterpolation attitude_interpolation() const {
     return std::holds_alternative<Spline>(attitude_) ? AttitudeInterpolation::spline : AttitudeInterpolation::slerp;
   }
@@ -126,7 +129,7 @@ class PoseTrajectory {
     std::size_t i = 0;
     for (; i < n && !(query_times[i] >= start_time()); ++i) positions[i] = position(query_times[i]);
     i = detail::for_each_segment_run(times_, query_times, i, n, [&](std::size_t k, std::size_t first, std::size_t m) {
-      for (std::size_t j = first; j < first + m; ++j) positions[j] = inside(k, query_times[j]).first;
+      positions_in(k, query_times + first, positions + first, m);
     });
     for (; i < n; ++i) positions[i] = position(query_times[i]);
   }
@@ -165,6 +168,7 @@ class PoseTrajectory {
       position_mode_ = PositionInterpolation::natural_cubic;
       solve_natural_spline();
     }
+    build_position_cubics();
   }
 
   [[noreturn]] static void fail(const std::string& what) {
@@ -234,35 +238,71 @@ class PoseTrajectory {
 
   std::size_t segment_index(const Time& t) const { return detail::segment_of(times_, t); }
 
+  // Each segment's position as one cubic in s = (t − t_i)/h: p = p_i + ((c₃ s + c₂) s + c₁) s,
+  // whichever the interpolation (linear: c₁ = Δp; Hermite: c₁ = h v_i, c₂ = 3Δp − 2h v_i − h v_{i+1},
+  // c₃ = h v_i + h v_{i+1} − 2Δp; natural cubic: c₁ = Δp − h²(2M_i + M_{i+1})/6, c₂ = h² M_i/2,
+  // c₃ = h²(M_{i+1} − M_i)/6), so that one loop evaluates them all and vectorises. The
+  // increment is formed apart from p_i: no cancellation between coordinates of 10⁶ m.
+  struct PositionCubic {
+    P duration;
+    Position c1, c2, c3;
+  };
+
+  void build_position_cubics() {
+    cubics_.resize(times_.size() - 1);
+    for (std::size_t i = 0; i + 1 < times_.size(); ++i) {
+      PositionCubic& k = cubics_[i];
+      const P h = P(Time(times_[i + 1] - times_[i]));
+      const Position dp = positions_[i + 1] - positions_[i];
+      k.duration = h;
+      switch (position_mode_) {
+        case PositionInterpolation::linear:
+          k.c1 = dp;
+          k.c2 = k.c3 = Position::Zero();
+          break;
+        case PositionInterpolation::cubic_hermite: {
+          const Position a = h * velocities_[i], b = h * velocities_[i + 1];
+          k.c1 = a;
+          k.c2 = P(3) * dp - P(2) * a - b;
+          k.c3 = a + b - P(2) * dp;
+          break;
+        }
+        case PositionInterpolation::natural_cubic: {
+          const P h2 = h * h;
+          k.c1 = dp - (h2 / P(6)) * (P(2) * second_[i] + second_[i + 1]);
+          k.c2 = (h2 / P(2)) * second_[i];
+          k.c3 = (h2 / P(6)) * (second_[i + 1] - second_[i]);
+          break;
+        }
+      }
+    }
+  }
+
   // Position and velocity inside [t_i, t_{i+1}] at s = (t − t_i)/h.
   std::pair<Position, Position> inside(std::size_t i, const Time& t) const {
-    const P h = P(Time(times_[i + 1] - times_[i]));
-    const P s = P(Time(t - times_[i])) / h;
-    const Position& p0 = positions_[i];
-    const Position& p1 = positions_[i + 1];
-    switch (position_mode_) {
-      case PositionInterpolation::linear:
-        return {Position(p0 + (p1 - p0) * s), Position((p1 - p0) / h)};
-      case PositionInterpolation::cubic_hermite: {
-        const Position& v0 = velocities_[i];
-        const Position& v1 = velocities_[i + 1];
-        // The Hermite basis, with h00 = 1 − h01 and h00' = −h01' used to write the position
-        // part as p0 + h01 (p1 − p0): no cancellation between coordinates of 10^6 m.
-        const P s2 = s * s, s3 = s2 * s;
-        const P h10 = s3 - P(2) * s2 + s, h01 = P(3) * s2 - P(2) * s3, h11 = s3 - s2;
-        const P d10 = P(3) * s2 - P(4) * s + P(1), d01 = P(6) * s - P(6) * s2, d11 = P(3) * s2 - P(2) * s;
-        const Position dp = p1 - p0;
-        return {Position(p0 + (h01 * dp + (h10 * h) * v0 + (h11 * h) * v1)), Position((d01 / h) * dp + d10 * v0 + d11 * v1)};
-      }
-      case PositionInterpolation::natural_cubic:
-        break;
-    }
-    const P r = P(1) - s;
-    const Position& m0 = second_[i];
-    const Position& m1 = second_[i + 1];
-    const Position p = p0 + (s * (p1 - p0) + (h * h / P(6)) * ((r * r * r - r) * m0 + (s * s * s - s) * m1));
-    const Position v = (p1 - p0) / h + (h / P(6)) * ((P(1) - P(3) * r * r) * m0 + (P(3) * s * s - P(1)) * m1);
+    const PositionCubic& k = cubics_[i];
+    const P s = P(Time(t - times_[i])) / k.duration;
+    const Position p = positions_[i] + Position(((k.c3 * s + k.c2) * s + k.c1) * s);
+    const Position v = ((P(3) * s * k.c3 + P(2) * k.c2) * s + k.c1) / k.duration;
     return {p, v};
+  }
+
+  // Positions at m sorted times inside segment i: inside()'s cubic, constants hoisted, a
+  // loop that vectorises on the instructions simd_level() picks.
+  void positions_in(std::size_t i, const Time* HAMILTON_RESTRICT t, Position* HAMILTON_RESTRICT out,
+                    std::size_t m) const {
+    const PositionCubic& k = cubics_[i];
+    const Time t0 = times_[i];
+    const P h = k.duration, px = positions_[i].x(), py = positions_[i].y(), pz = positions_[i].z();
+    const P ax = k.c1.x(), ay = k.c1.y(), az = k.c1.z(), bx = k.c2.x(), by = k.c2.y(), bz = k.c2.z();
+    const P cx = k.c3.x(), cy = k.c3.y(), cz = k.c3.z();
+    detail::dispatched([&, t0, h, px, py, pz, ax, ay, az, bx, by, bz, cx, cy, cz]() HAMILTON_LAMBDA_INLINE {
+      for (std::size_t j = 0; j < m; ++j) {
+        const P s = P(Time(t[j] - t0)) / h;
+        out[j] = Position(px + P(P(P(cx * s + bx) * s + ax) * s), py + P(P(P(cy * s + by) * s + ay) * s),
+                          pz + P(P(P(cz * s + bz) * s + az) * s));
+      }
+    });
   }
 
   std::pair<Position, Position> position_and_velocity(const Time& t) const {
@@ -302,6 +342,7 @@ class PoseTrajectory {
 
   std::vector<Time> times_;
   std::vector<Position> positions_, velocities_, second_;
+  std::vector<PositionCubic> cubics_;
   Extrapolation extrapolation_;
   PositionInterpolation position_mode_ = PositionInterpolation::natural_cubic;
   std::variant<Slerp, Spline> attitude_;
