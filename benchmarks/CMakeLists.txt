@@ -19,6 +19,7 @@ set(HAMILTON_BENCHMARKS
   bench_core
   bench_slerp
   bench_spline
+  bench_georeference
 )
 foreach(name IN LISTS HAMILTON_BENCHMARKS)
   foreach(variant IN LISTS HAMILTON_BENCH_VARIANTS)

@@ -3,6 +3,7 @@ set(HAMILTON_EXAMPLES
   lidar_attitude
   gimbal_lock
   rotations
+  georeference
 )
 foreach(name IN LISTS HAMILTON_EXAMPLES)
   add_executable(example_${name} ${name}.cpp)

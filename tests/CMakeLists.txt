@@ -14,6 +14,8 @@ set(HAMILTON_TEST_SOURCES
   test_attitude_spline.cpp
   test_pose_trajectory.cpp
   test_sorted_queries.cpp
+  test_navigation_frames.cpp
+  test_georeference.cpp
   test_euler.cpp
   test_batch.cpp
   test_fast_trig.cpp

@@ -14,5 +14,7 @@
 #include <hamilton/trajectory.hpp>
 #include <hamilton/attitude_spline.hpp>
 #include <hamilton/pose_trajectory.hpp>
+#include <hamilton/navigation_frames.hpp>
+#include <hamilton/georeference.hpp>
 #include <hamilton/batch.hpp>
 #include <hamilton/dispatch.hpp>

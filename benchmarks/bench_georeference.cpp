@@ -1,0 +1,123 @@
+// Direct georeferencing (issue 11): 10⁶ LiDAR points in sorted scan lines (5000 points per
+// line, 100 lines/s) from a 200 Hz INS trajectory, hamilton::to_mapping_frame on the spline
+// and on the SLERP trajectory, beside the same job written plainly with Eigen (per point a
+// binary search, Eigen's slerp, linear position, Matrix3d · vector), and beside the memory
+// floor: a loop that only reads the times and points and writes the results.
+#include "libraries.hpp"
+
+#include <hamilton/georeference.hpp>
+#include <hamilton/navigation_frames.hpp>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace {
+
+struct Survey {
+  std::vector<double> key_t;
+  std::vector<hamilton::Quaterniond> key_q;
+  std::vector<Eigen::Vector3d> key_p, key_v;
+  std::vector<double> t;
+  std::vector<Eigen::Vector3d> points;
+  hamilton::GeoreferenceParameters<double> g;
+  Survey() {
+    std::mt19937_64 rng(8);
+    std::normal_distribution<double> d(0, 1);
+    Eigen::Vector3d rph(0, 0.03, 0.4), p(512345, 5412345, 300);
+    for (int i = 0; i <= 2 * 200 + 20; ++i) {  // 2.1 s of keys
+      key_t.push_back(i / 200.0);
+      key_q.push_back(hamilton::from_roll_pitch_heading(rph.x(), rph.y(), rph.z()));
+      const Eigen::Vector3d v(60 * std::sin(rph.z()), 60 * std::cos(rph.z()), 0.1 * d(rng));
+      key_p.push_back(p);
+      key_v.push_back(v);
+      p += v / 200.0;
+      rph += 0.0005 * Eigen::Vector3d(d(rng), d(rng), d(rng));
+    }
+    for (int line = 0; line < 200; ++line) {  // 2 s at 100 lines/s
+      for (int k = 0; k < 5000; ++k) {
+        t.push_back(0.02 + line / 100.0 + k / 500000.0);
+        const double a = (-30 + 60 * k / 4999.0) * 3.14159265358979323846 / 180;
+        const double range = 300 / std::cos(a);
+        points.emplace_back(0, range * std::sin(a), range * std::cos(a));
+      }
+    }
+    g.boresight = hamilton::from_roll_pitch_heading(0.001, -0.0008, 0.003);
+    g.lever_arm = Eigen::Vector3d(0.3, -0.1, 0.5);
+    g.navigation_to_mapping = hamilton::ned_to_grid_enu(0.02);
+    g.origin = Eigen::Vector3d(512000, 5412000, 0);
+  }
+};
+
+const Survey& survey() {
+  static const Survey s;
+  return s;
+}
+
+void georeference(benchmark::State& state, hamilton::AttitudeInterpolation attitude) {
+  const Survey& s = survey();
+  hamilton::PoseOptions<double> o;
+  o.attitude = attitude;
+  if (attitude == hamilton::AttitudeInterpolation::slerp) o.position = hamilton::PositionInterpolation::linear;
+  const hamilton::PoseTrajectory<double> traj(s.key_t, s.key_q, s.key_p, s.key_v, o);
+  auto out = bench::output<Eigen::Vector3d>(s.t.size());
+  for (auto _ : state) {
+    hamilton::to_mapping_frame(traj, s.g, s.t.data(), s.points.data(), s.t.size(), out.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(s.t.size()));
+}
+
+void georeference_spline(benchmark::State& state) { georeference(state, hamilton::AttitudeInterpolation::spline); }
+void georeference_slerp(benchmark::State& state) { georeference(state, hamilton::AttitudeInterpolation::slerp); }
+
+// The plain loop: binary search, Eigen's slerp, linear position, the matrices.
+void georeference_eigen(benchmark::State& state) {
+  const Survey& s = survey();
+  std::vector<Eigen::Quaterniond> q;
+  for (const auto& k : s.key_q) q.emplace_back(k.w(), k.x(), k.y(), k.z());
+  const Eigen::Matrix3d B = hamilton::to_rotation_matrix(s.g.boresight);
+  const Eigen::Matrix3d N = hamilton::to_rotation_matrix(s.g.navigation_to_mapping);
+  auto out = bench::output<Eigen::Vector3d>(s.t.size());
+  for (auto _ : state) {
+    for (std::size_t n = 0; n < s.t.size(); ++n) {
+      const double t = s.t[n];
+      const auto it = std::upper_bound(s.key_t.begin(), s.key_t.end(), t);
+      std::size_t i = it == s.key_t.begin() ? 0 : static_cast<std::size_t>(it - s.key_t.begin()) - 1;
+      i = std::min(i, s.key_t.size() - 2);
+      const double tau = (t - s.key_t[i]) / (s.key_t[i + 1] - s.key_t[i]);
+      const Eigen::Matrix3d R = q[i].slerp(tau, q[i + 1]).toRotationMatrix();
+      const Eigen::Vector3d p = s.key_p[i] + tau * (s.key_p[i + 1] - s.key_p[i]);
+      out[n] = p + N * (R * (B * s.points[n] + s.g.lever_arm)) - s.g.origin;
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(s.t.size()));
+}
+
+// The memory floor: read each time and point, write a result.
+void memory_floor(benchmark::State& state) {
+  const Survey& s = survey();
+  auto out = bench::output<Eigen::Vector3d>(s.t.size());
+  for (auto _ : state) {
+    const double* HAMILTON_RESTRICT t = s.t.data();
+    const Eigen::Vector3d* HAMILTON_RESTRICT p = s.points.data();
+    Eigen::Vector3d* HAMILTON_RESTRICT o = out.data();
+    for (std::size_t n = 0; n < s.t.size(); ++n) o[n] = p[n] + Eigen::Vector3d::Constant(t[n]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(s.t.size()));
+}
+
+}  // namespace
+
+BENCHMARK(georeference_spline)->Name("georeference/double/hamilton_spline")->Unit(benchmark::kMillisecond);
+BENCHMARK(georeference_slerp)->Name("georeference/double/hamilton_slerp")->Unit(benchmark::kMillisecond);
+BENCHMARK(georeference_eigen)->Name("georeference/double/Eigen")->Unit(benchmark::kMillisecond);
+BENCHMARK(memory_floor)->Name("georeference/double/memory_floor")->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();

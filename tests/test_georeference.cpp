@@ -1,0 +1,349 @@
+// Tests of hamilton/georeference.hpp (issue 11): a synthetic survey whose ground truth is
+// computed here in long double from the true motion (explicit matrices, no hamilton
+// rotation code) and georeferenced back through a 200 Hz SBET; the equation against a
+// long-double evaluation of the same trajectory; inverse ∘ forward; time offset, float
+// points and outputs with a local origin; unsorted times, extrapolation, refusals with the
+// point's index, nothing written past n.
+#include <hamilton/georeference.hpp>
+#include <hamilton/navigation_frames.hpp>
+
+#include "support/reference.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+using hamilton::GeoreferenceParameters;
+using hamilton::PoseTrajectory;
+using hamilton::Quaterniond;
+using hamilton_test::LD;
+using hamilton_test::Mat3L;
+using hamilton_test::Vec3L;
+using Eigen::Vector3d;
+using Eigen::Vector3f;
+
+namespace {
+
+const LD pi = hamilton_test::pi_ld();
+const LD deg = pi / 180;
+
+Mat3L rx(LD a) {
+  Mat3L m;
+  m << 1, 0, 0, 0, std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a);
+  return m;
+}
+Mat3L ry(LD a) {
+  Mat3L m;
+  m << std::cos(a), 0, std::sin(a), 0, 1, 0, -std::sin(a), 0, std::cos(a);
+  return m;
+}
+Mat3L rz(LD a) {
+  Mat3L m;
+  m << std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1;
+  return m;
+}
+
+// The true flight, in a projected ENU grid frame: 60 m/s north, an S-turn of 150 m east
+// between two flight lines (a tanh step), 300 m over flat ground (U = 0) with a gentle
+// vertical oscillation; attitude from the velocity (grid azimuth + convergence = true
+// heading, flight-path pitch + 2°, coordinated-turn bank) plus turbulence.
+struct Flight {
+  LD gamma = LD(1.2) * deg;  // grid convergence
+  LD e0 = 500000, n0 = 5500000;
+  static constexpr LD D = 150, tau = 3, tc = 1;
+  Vec3L position(LD t) const {
+    return Vec3L(e0 + D * (1 + std::tanh((t - tc) / tau)) / 2, n0 + 60 * t,
+                 300 + LD(0.5) * std::sin(2 * pi * LD(0.2) * t));
+  }
+  Vec3L velocity(LD t) const {
+    const LD c = 1 / std::cosh((t - tc) / tau);
+    return Vec3L(D * c * c / (2 * tau), 60, LD(0.5) * 2 * pi * LD(0.2) * std::cos(2 * pi * LD(0.2) * t));
+  }
+  LD east_acceleration(LD t) const {
+    const LD u = (t - tc) / tau, c = 1 / std::cosh(u);
+    return -D * c * c * std::tanh(u) / (tau * tau);
+  }
+  // roll, pitch, true heading
+  Vec3L rph(LD t) const {
+    const Vec3L v = velocity(t);
+    const LD vh2 = v.x() * v.x() + v.y() * v.y();
+    const LD azimuth_rate = (v.y() * east_acceleration(t)) / vh2;  // d/dt atan2(vE, vN), aN = 0
+    const LD heading = std::atan2(v.x(), v.y()) + gamma + LD(0.2) * deg * std::sin(2 * pi * LD(0.5) * t);
+    const LD pitch = std::atan2(v.z(), std::sqrt(vh2)) + 2 * deg + LD(0.3) * deg * std::sin(2 * pi * LD(1.1) * t);
+    const LD roll = std::atan(std::sqrt(vh2) * azimuth_rate / LD(9.81)) +
+                    LD(0.5) * deg * std::sin(2 * pi * LD(0.7) * t + LD(0.3));
+    return Vec3L(roll, pitch, heading);
+  }
+  // R_b^m = R_n^m R_b^n, R_n^m = (NED → ENU swap) R_z(−γ).
+  Mat3L body_to_mapping(LD t) const {
+    const Vec3L a = rph(t);
+    Mat3L swap;
+    swap << 0, 1, 0, 1, 0, 0, 0, 0, -1;
+    return swap * rz(-gamma) * rz(a.z()) * ry(a.y()) * rx(a.x());
+  }
+};
+
+struct Mount {
+  Mat3L boresight = rz(LD(0.2) * deg) * ry(LD(-0.05) * deg) * rx(LD(0.1) * deg);
+  Vec3L lever{LD(0.3), LD(-0.1), LD(0.5)};
+};
+
+// The attitude an INS would report for a long-double rotation matrix (hamilton's
+// four-branch extraction run in long double, then rounded).
+Quaterniond quaternion_of(const Mat3L& R) { return hamilton_test::to<double>(hamilton::from_rotation_matrix(R)); }
+
+// The SBET: 200 Hz from t0 to t1, positions, velocities and attitudes of the true flight.
+PoseTrajectory<double> sbet(const Flight& f, LD t0, LD t1, hamilton::PoseOptions<double> o, bool velocities) {
+  std::vector<double> t;
+  std::vector<Quaterniond> q;
+  std::vector<Vector3d> p, v;
+  for (int i = 0; LD(i) / 200 <= t1 - t0 + LD(1e-9); ++i) {
+    const LD ti = t0 + LD(i) / 200;
+    t.push_back(static_cast<double>(ti));
+    const Vec3L a = f.rph(ti);
+    q.push_back(quaternion_of(rz(a.z()) * ry(a.y()) * rx(a.x())));  // body → NED, as an INS reports it
+    p.push_back(f.position(ti).cast<double>());
+    v.push_back(f.velocity(ti).cast<double>());
+  }
+  if (velocities) return PoseTrajectory<double>(t, q, p, v, o);
+  return PoseTrajectory<double>(t, q, p, o);
+}
+
+struct Scan {
+  std::vector<double> t;
+  std::vector<Vector3d> point;  // sensor frame
+  std::vector<Vec3L> ground;    // truth, mapping frame
+};
+
+// 100 lines/s, `per_line` points sweeping −30° … +30° across track; ray (0, sin α, cos α)
+// in the scanner frame; the range to the flat ground U = 0 from the true pose.
+Scan scan(const Flight& f, const Mount& m, LD t0, int lines, int per_line) {
+  Scan s;
+  for (int l = 0; l < lines; ++l) {
+    for (int k = 0; k < per_line; ++k) {
+      const LD t = t0 + LD(l) / 100 + LD(k) / (LD(100) * per_line);
+      const LD alpha = (-30 + 60 * LD(k) / (per_line - 1)) * deg;
+      const Vec3L ray(0, std::sin(alpha), std::cos(alpha));
+      const Mat3L R = f.body_to_mapping(t);
+      const Vec3L o = f.position(t) + R * m.lever;
+      const Vec3L d = R * m.boresight * ray;
+      const LD range = -o.z() / d.z();
+      s.t.push_back(static_cast<double>(t));
+      s.point.push_back((range * ray).cast<double>());
+      s.ground.push_back(o + range * d);
+    }
+  }
+  return s;
+}
+
+GeoreferenceParameters<double> parameters(const Flight& f, const Mount& m, bool origin) {
+  GeoreferenceParameters<double> g;
+  g.boresight = quaternion_of(m.boresight);
+  g.lever_arm = m.lever.cast<double>();
+  g.navigation_to_mapping = hamilton::ned_to_grid_enu(static_cast<double>(f.gamma));
+  if (origin) g.origin = Vector3d(static_cast<double>(f.e0), static_cast<double>(f.n0), 0);
+  return g;
+}
+
+}  // namespace
+
+TEST_CASE("georeference: a synthetic survey back onto its ground truth, spline ≤ 1 mm RMS at 200 Hz", "[georeference]") {
+  const Flight f;
+  const Mount m;
+  const Scan s = scan(f, m, LD(0.25), 150, 400);  // 1.5 s through the S-turn, 6·10⁴ points
+  const GeoreferenceParameters<double> g = parameters(f, m, true);
+  const Vec3L o(f.e0, f.n0, 0);
+  const auto rms_error = [&](const PoseTrajectory<double>& traj, double* worst) {
+    std::vector<Vector3d> out(s.t.size());
+    hamilton::to_mapping_frame(traj, g, s.t.data(), s.point.data(), s.t.size(), out.data());
+    LD sum = 0;
+    *worst = 0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const LD e = (out[i].cast<LD>() + o - s.ground[i]).norm();
+      sum += e * e;
+      *worst = std::max(*worst, static_cast<double>(e));
+    }
+    return static_cast<double>(std::sqrt(sum / LD(out.size())));
+  };
+  hamilton::PoseOptions<double> spline;
+  hamilton::PoseOptions<double> slerp;
+  slerp.attitude = hamilton::AttitudeInterpolation::slerp;
+  slerp.position = hamilton::PositionInterpolation::linear;
+  double worst_spline = 0, worst_slerp = 0;
+  const double rms_spline = rms_error(sbet(f, 0, 2, spline, true), &worst_spline);
+  const double rms_slerp = rms_error(sbet(f, 0, 2, slerp, false), &worst_slerp);
+  INFO("spline + Hermite: RMS " << rms_spline * 1e3 << " mm, max " << worst_spline * 1e3 << " mm; SLERP + linear: RMS "
+                                << rms_slerp * 1e3 << " mm, max " << worst_slerp * 1e3 << " mm");
+  CHECK(rms_spline <= 1e-3);
+  CHECK(worst_spline <= 1e-3);
+  CHECK(rms_slerp > rms_spline);  // the second-order interpolation is the worse one
+}
+
+TEST_CASE("georeference: the equation, against the same trajectory evaluated in long double", "[georeference]") {
+  const Flight f;
+  const Mount m;
+  const PoseTrajectory<double> traj = sbet(f, 0, 2, hamilton::PoseOptions<double>(), true);
+  GeoreferenceParameters<double> g = parameters(f, m, false);
+  g.time_offset = 0.0013;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> ut(0.1, 1.9), ur(-400, 400);
+  std::vector<double> t(5000);
+  std::vector<Vector3d> pts(t.size()), out(t.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    t[i] = ut(rng);
+    pts[i] = Vector3d(ur(rng), ur(rng), ur(rng));
+  }
+  std::sort(t.begin(), t.end());
+  hamilton::to_mapping_frame(traj, g, t.data(), pts.data(), t.size(), out.data());
+  double worst = 0;
+  const Mat3L B = hamilton_test::reference_matrix(g.boresight), N = hamilton_test::reference_matrix(g.navigation_to_mapping);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double ti = t[i] + g.time_offset;
+    const Mat3L R = hamilton_test::reference_matrix(traj.attitude(ti));
+    const Vec3L expect = traj.position(ti).cast<LD>() + N * R * (B * pts[i].cast<LD>() + g.lever_arm.cast<LD>());
+    worst = std::max(worst, static_cast<double>((out[i].cast<LD>() - expect).norm() / expect.norm()));
+    REQUIRE((out[i] - hamilton::to_mapping_frame(traj, g, t[i], pts[i])).norm() <= 1e-8);  // one point
+  }
+  CHECK(worst <= 4 * std::numeric_limits<double>::epsilon());
+  // The offset: sensor time t with δt is INS time t + δt.
+  GeoreferenceParameters<double> g0 = g;
+  g0.time_offset = 0;
+  CHECK(hamilton::to_mapping_frame(traj, g0, 1.0 + 0.0013, pts[0]) == hamilton::to_mapping_frame(traj, g, 1.0, pts[0]));
+}
+
+TEST_CASE("georeference: inverse ∘ forward is the identity to 4 eps of the coordinates", "[georeference]") {
+  const Flight f;
+  const Mount m;
+  for (const bool origin : {false, true}) {
+    const PoseTrajectory<double> traj = sbet(f, 0, 2, hamilton::PoseOptions<double>(), true);
+    const GeoreferenceParameters<double> g = parameters(f, m, origin);
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> ut(0, 2), ur(-500, 500);
+    std::vector<double> t(20000);
+    std::vector<Vector3d> pts(t.size()), there(t.size()), back(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      t[i] = ut(rng);  // unsorted
+      pts[i] = Vector3d(ur(rng), ur(rng), ur(rng));
+    }
+    hamilton::to_mapping_frame(traj, g, t.data(), pts.data(), t.size(), there.data());
+    hamilton::to_sensor_frame(traj, g, t.data(), there.data(), t.size(), back.data());
+    double worst = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const double scale = std::max((there[i] + g.origin).norm(), pts[i].norm());
+      worst = std::max(worst, (back[i] - pts[i]).norm() / scale);
+    }
+    INFO("origin " << origin << ": " << worst / std::numeric_limits<double>::epsilon() << " eps");
+    CHECK(worst <= 4 * std::numeric_limits<double>::epsilon());
+  }
+}
+
+TEST_CASE("georeference: float points and outputs keep millimetres with a local origin", "[georeference]") {
+  const Flight f;
+  const Mount m;
+  const PoseTrajectory<float> traj = [&] {
+    const PoseTrajectory<double> d = sbet(f, 0, 2, hamilton::PoseOptions<double>(), true);
+    std::vector<hamilton::Quaternionf> q;
+    std::vector<Vector3d> v;
+    for (const double t : d.times()) {
+      q.push_back(d.attitude(t).cast<float>());
+      v.push_back(d.velocity(t));
+    }
+    return PoseTrajectory<float>(d.times(), q, d.positions(), v);
+  }();
+  const PoseTrajectory<double> traj_d = sbet(f, 0, 2, hamilton::PoseOptions<double>(), true);
+  const Scan s = scan(f, m, LD(0.5), 20, 200);
+  const GeoreferenceParameters<double> gd = parameters(f, m, true);
+  GeoreferenceParameters<float> gf;
+  gf.boresight = gd.boresight;
+  gf.lever_arm = gd.lever_arm;
+  gf.navigation_to_mapping = gd.navigation_to_mapping;
+  gf.origin = gd.origin;
+  std::vector<Vector3f> pf(s.point.size()), out_f(s.point.size());
+  for (std::size_t i = 0; i < pf.size(); ++i) pf[i] = s.point[i].cast<float>();
+  std::vector<Vector3d> out_d(s.point.size());
+  hamilton::to_mapping_frame(traj, gf, s.t.data(), pf.data(), pf.size(), out_f.data());
+  hamilton::to_mapping_frame(traj_d, gd, s.t.data(), s.point.data(), s.point.size(), out_d.data());
+  double worst = 0;
+  for (std::size_t i = 0; i < pf.size(); ++i) worst = std::max(worst, (out_f[i].cast<double>() - out_d[i]).norm());
+  INFO("float attitudes, points and outputs against double: " << worst * 1e3 << " mm");
+  CHECK(worst <= 1e-3);  // float attitudes (6e-8 rad at 400 m) and points (30 µm at 400 m)
+}
+
+TEST_CASE("georeference: unsorted times, extrapolation, refusals naming the point, nothing past n", "[georeference]") {
+  const Flight f;
+  const Mount m;
+  const PoseTrajectory<double> traj = sbet(f, 0, 1, hamilton::PoseOptions<double>(), true);
+  const GeoreferenceParameters<double> g = parameters(f, m, true);
+  const std::size_t n = 2000;
+  std::vector<double> t(n);
+  std::vector<Vector3d> pts(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    t[i] = 0.0005 * static_cast<double>(i);
+    pts[i] = Vector3d(0, 10 * std::sin(0.01 * static_cast<double>(i)), 300);
+  }
+  const Vector3d sentinel(-7, -7, -7);
+  std::vector<Vector3d> sorted(n + 3, sentinel);
+  hamilton::to_mapping_frame(traj, g, t.data(), pts.data(), n, sorted.data());
+  for (std::size_t i = n; i < n + 3; ++i) CHECK(sorted[i] == sentinel);
+  // Scan lines in reverse order, each sorted, and a full shuffle: the same points.
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = (n / 100 - 1 - i / 100) * 100 + i % 100;
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) std::shuffle(order.begin(), order.end(), std::mt19937(2));
+    std::vector<double> t2(n);
+    std::vector<Vector3d> p2(n), out(n + 3, sentinel);
+    for (std::size_t i = 0; i < n; ++i) {
+      t2[i] = t[order[i]];
+      p2[i] = pts[order[i]];
+    }
+    hamilton::to_mapping_frame(traj, g, t2.data(), p2.data(), n, out.data());
+    double worst = 0;
+    for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, (out[i] - sorted[order[i]]).norm());
+    CHECK(worst <= 1e-9);
+    for (std::size_t i = n; i < n + 3; ++i) CHECK(out[i] == sentinel);
+  }
+  // Outside the span: out_of_range naming the point and its time; NaN times and
+  // non-finite points: invalid_argument naming the point; the earlier offender wins.
+  const auto message = [&](std::vector<double> tt, std::vector<Vector3d> pp) -> std::string {
+    std::vector<Vector3d> out(n + 3, sentinel);
+    try {
+      hamilton::to_mapping_frame(traj, g, tt.data(), pp.data(), n, out.data());
+    } catch (const std::out_of_range& e) {
+      for (std::size_t i = n; i < n + 3; ++i) REQUIRE(out[i] == sentinel);
+      return std::string("range: ") + e.what();
+    } catch (const std::invalid_argument& e) {
+      for (std::size_t i = n; i < n + 3; ++i) REQUIRE(out[i] == sentinel);
+      return std::string("argument: ") + e.what();
+    }
+    return "no throw";
+  };
+  std::vector<double> late = t;
+  late[1500] = 1.25;
+  CHECK_THAT(message(late, pts), Catch::StartsWith("range: hamilton::to_mapping_frame: point 1500 (time 1.25)") &&
+                                     Catch::Contains("outside the trajectory's span"));
+  std::vector<double> nan = late;
+  nan[1499] = std::nan("");
+  CHECK_THAT(message(nan, pts), Catch::StartsWith("argument: hamilton::to_mapping_frame: point 1499") &&
+                                    Catch::Contains("NaN"));
+  std::vector<Vector3d> bad = pts;
+  bad[700] = Vector3d(0, std::numeric_limits<double>::infinity(), 1);
+  CHECK_THAT(message(late, bad), Catch::StartsWith("argument: hamilton::to_mapping_frame: point 700") &&
+                                     Catch::Contains("not finite"));
+  bad[700] = pts[700];
+  bad[1600] = Vector3d(std::nan(""), 0, 0);
+  CHECK_THAT(message(late, bad), Catch::StartsWith("range: hamilton::to_mapping_frame: point 1500"));
+  // With clamp, a late point takes the end pose.
+  hamilton::PoseOptions<double> clamp;
+  clamp.extrapolation = hamilton::Extrapolation::clamp;
+  const PoseTrajectory<double> clamped = sbet(f, 0, 1, clamp, true);
+  const Vector3d at_end = hamilton::to_mapping_frame(clamped, g, 1.0, pts[3]);
+  CHECK(hamilton::to_mapping_frame(clamped, g, 1.25, pts[3]) == at_end);
+  // The inverse refuses in the same words.
+  CHECK_THROWS_WITH(hamilton::to_sensor_frame(traj, g, 2.0, Vector3d(0, 0, 0)),
+                    Catch::StartsWith("hamilton::to_sensor_frame: point 0 (time 2)"));
+}
