@@ -382,3 +382,28 @@ TEST_CASE("attitude spline: the series exp is within 2 eps of exp in long double
   CHECK(worst <= 2 * eps);  // 1.34 measured
   CHECK(worst_f <= 2 * std::numeric_limits<float>::epsilon());  // 1.26 measured
 }
+
+TEST_CASE("attitude spline: the short series exp is within 2 eps of exp in long double up to its bound", "[spline][accuracy]") {
+  // The segments of INS streams (|r| ≤ 0.3 rad) take the series to n ≤ 5 (float 3).
+  std::mt19937_64 g(6);
+  const double bound = hamilton::detail::short_series_bound;
+  std::uniform_real_distribution<double> angle(0, bound);
+  const double eps = std::numeric_limits<double>::epsilon();
+  double worst = 0;
+  float worst_f = 0;
+  for (int n = 0; n < 200000; ++n) {
+    const double th = n % 7 == 0 ? angle(g) * 1e-6 : n % 11 == 0 ? bound * (1 - 1e-3 * angle(g)) : angle(g);
+    const Vector3d r = th * random_unit_vector(g).cast<double>();
+    const hamilton::Quaternion<long double> ref = hamilton::from_rotation_vector(r.cast<long double>());
+    const Quaterniond q = hamilton::detail::exp_rotation_vector<double, true>(r.x(), r.y(), r.z());
+    for (int i = 0; i < 4; ++i) worst = std::max(worst, static_cast<double>(std::abs(q[i] - ref[i])));
+    const Eigen::Vector3f rf = r.cast<float>();
+    const hamilton::Quaternion<long double> ref_f = hamilton::from_rotation_vector(rf.cast<long double>());
+    const Quaternionf qf = hamilton::detail::exp_rotation_vector<float, true>(rf.x(), rf.y(), rf.z());
+    for (int i = 0; i < 4; ++i) worst_f = std::max(worst_f, static_cast<float>(std::abs(qf[i] - ref_f[i])));
+  }
+  INFO("worst " << worst / eps << " eps (double), " << worst_f / std::numeric_limits<float>::epsilon()
+                << " eps (float)");
+  CHECK(worst <= 2 * eps);
+  CHECK(worst_f <= 2 * std::numeric_limits<float>::epsilon());
+}

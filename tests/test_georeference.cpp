@@ -343,6 +343,24 @@ TEST_CASE("georeference: unsorted times, extrapolation, refusals naming the poin
   const PoseTrajectory<double> clamped = sbet(f, 0, 1, clamp, true);
   const Vector3d at_end = hamilton::to_mapping_frame(clamped, g, 1.0, pts[3]);
   CHECK(hamilton::to_mapping_frame(clamped, g, 1.25, pts[3]) == at_end);
+  // Parameters: rotations unit to 10⁻³ (normalised), everything finite, else refused.
+  GeoreferenceParameters<double> off = g;
+  off.boresight = Quaterniond(1.0005 * g.boresight.w(), 1.0005 * g.boresight.x(), 1.0005 * g.boresight.y(),
+                              1.0005 * g.boresight.z());
+  CHECK((hamilton::to_mapping_frame(traj, off, 0.5, pts[3]) - hamilton::to_mapping_frame(traj, g, 0.5, pts[3])).norm() <=
+        1e-9);
+  off.boresight = Quaterniond(0.9, 0, 0, 0);
+  CHECK_THROWS_WITH(hamilton::to_mapping_frame(traj, off, 0.5, pts[3]), Catch::Contains("boresight") &&
+                                                                          Catch::Contains("not a unit quaternion"));
+  off = g;
+  off.navigation_to_mapping = Quaterniond(0, 0, 0, 0);
+  CHECK_THROWS_WITH(hamilton::to_mapping_frame(traj, off, 0.5, pts[3]), Catch::Contains("navigation_to_mapping"));
+  off = g;
+  off.lever_arm.y() = std::nan("");
+  CHECK_THROWS_WITH(hamilton::to_mapping_frame(traj, off, 0.5, pts[3]), Catch::Contains("lever arm is not finite"));
+  off = g;
+  off.time_offset = std::numeric_limits<double>::infinity();
+  CHECK_THROWS_WITH(hamilton::to_sensor_frame(traj, off, 0.5, pts[3]), Catch::Contains("time offset is not finite"));
   // The inverse refuses in the same words.
   CHECK_THROWS_WITH(hamilton::to_sensor_frame(traj, g, 2.0, Vector3d(0, 0, 0)),
                     Catch::StartsWith("hamilton::to_sensor_frame: point 0 (time 2)"));

@@ -195,15 +195,48 @@ Eigen::Matrix<W, 3, 1> jacobian_rate_term(const Eigen::Matrix<W, 3, 1>& r, const
   return r.dot(rdot) * (k.c1 * cp + k.c2 * cross(r, cp)) + k.k2 * cross(rdot, cp);
 }
 
+/// The largest |r| (radians) for exp_rotation_vector's short series.
+constexpr double short_series_bound = 0.3;
+
 /// exp(r) = (cos(θ/2); sin(θ/2)/θ · r) for a rotation vector r with θ = |r| ≤ π, without
 /// square root, division or branch (so that loops over it vectorise): both factors are
 /// even functions of θ, summed as their Taylor series in z = θ²/4 (x = θ/2 ≤ π/2: the first
 /// neglected terms are below 2^-55, float 2^-28). Absolute error ≤ 2 eps (1.34, float 1.26,
 /// measured against long double: tests/test_attitude_spline.cpp). Other scalars,
 /// and any θ: from_rotation_vector.
-template <typename T>
+///
+/// short_range = true: the same series to n ≤ 5 (double) and n ≤ 3 (float), for θ ≤ 0.3 rad
+/// (short_series_bound), where the first neglected term is below 2^-61 (float 2^-37): the
+/// segments of any INS stream at 100–200 Hz, at less than half the cost.
+template <typename T, bool short_range = false>
 HAMILTON_ALWAYS_INLINE Quaternion<T> exp_rotation_vector(const T& x, const T& y, const T& z) {
-  if constexpr (std::is_same_v<T, double>) {
+  if constexpr (short_range && std::is_same_v<T, double>) {
+    const double u = 0.25 * (x * x + y * y + z * z);
+    double c = -1.0 / 3628800.0;
+    c = c * u + 1.0 / 40320.0;
+    c = c * u - 1.0 / 720.0;
+    c = c * u + 1.0 / 24.0;
+    c = c * u - 0.5;
+    c = c * u + 1.0;
+    double k = -1.0 / 39916800.0;
+    k = k * u + 1.0 / 362880.0;
+    k = k * u - 1.0 / 5040.0;
+    k = k * u + 1.0 / 120.0;
+    k = k * u - 1.0 / 6.0;
+    k = (k * u + 1.0) * 0.5;
+    return Quaternion<double>(c, k * x, k * y, k * z);
+  } else if constexpr (short_range && std::is_same_v<T, float>) {
+    const float u = 0.25f * (x * x + y * y + z * z);
+    float c = -1.0f / 720.0f;
+    c = c * u + 1.0f / 24.0f;
+    c = c * u - 0.5f;
+    c = c * u + 1.0f;
+    float k = -1.0f / 5040.0f;
+    k = k * u + 1.0f / 120.0f;
+    k = k * u - 1.0f / 6.0f;
+    k = (k * u + 1.0f) * 0.5f;
+    return Quaternion<float>(c, k * x, k * y, k * z);
+  } else if constexpr (std::is_same_v<T, double>) {
     const double u = 0.25 * (x * x + y * y + z * z);  // (θ/2)²
     // cos √u = Σ (−u)^n/(2n)!, n ≤ 10; sin(θ/2)/θ = ½ Σ (−u)^n/(2n+1)!, n ≤ 10.
     double c = 1.0 / 2432902008176640000.0;
@@ -445,6 +478,7 @@ class AttitudeSpline {
     const T y = T(T(T(g.a.y() * s + g.b.y()) * s + g.c.y()) * s);
     const T z = T(T(T(g.a.z() * s + g.b.z()) * s + g.c.z()) * s);
     if (beyond_half_turn_[i]) return attitudes_[i] * from_rotation_vector(Vector3(x, y, z));
+    if (short_series_[i]) return attitudes_[i] * detail::exp_rotation_vector<T, true>(x, y, z);
     return attitudes_[i] * detail::exp_rotation_vector(x, y, z);
   }
 
@@ -456,6 +490,16 @@ class AttitudeSpline {
       for (std::size_t j = 0; j < m; ++j) out[j] = evaluate(i, t[j]);
       return;
     }
+    if (short_series_[i]) {
+      evaluate_series_run<true>(i, t, out, m);
+    } else {
+      evaluate_series_run<false>(i, t, out, m);
+    }
+  }
+
+  template <bool short_range>
+  void evaluate_series_run(std::size_t i, const Time* HAMILTON_RESTRICT t, Quaternion<T>* HAMILTON_RESTRICT out,
+                           std::size_t m) const {
     const Segment& g = segments_[i];
     const Time t0 = times_[i], inv = g.inverse_duration;
     const T ax = g.a.x(), ay = g.a.y(), az = g.a.z(), bx = g.b.x(), by = g.b.y(), bz = g.b.z();
@@ -469,7 +513,7 @@ class AttitudeSpline {
         const T x = T(T(T(ax * s + bx) * s + cx) * s);
         const T y = T(T(T(ay * s + by) * s + cy) * s);
         const T z = T(T(T(az * s + bz) * s + cz) * s);
-        out[j] = q0 * detail::exp_rotation_vector(x, y, z);
+        out[j] = q0 * detail::exp_rotation_vector<T, short_range>(x, y, z);
       }
     });
   }
@@ -644,6 +688,7 @@ class AttitudeSpline {
     for (std::size_t i = 0; i < n; ++i) key_rates_[i] = narrowed(w[i]);
     segments_.resize(m);
     beyond_half_turn_.assign(m, 0);
+    short_series_.assign(m, 0);
     for (std::size_t i = 0; i < m; ++i) {
       const Vec3W c = w[i] * dt[i];  // Δ ω_i
       const Vec3W e = detail::inverse_right_jacobian_times(rho[i], coef[i], w[i + 1]) * dt[i];  // Δ d_i
@@ -667,6 +712,7 @@ class AttitudeSpline {
       const W bound = detail::scaled_norm(Vec3W(W(-2) * rho[i] + c + e)) +
                       detail::scaled_norm(Vec3W(W(3) * rho[i] - W(2) * c - e)) + detail::scaled_norm(c);
       beyond_half_turn_[i] = !(bound <= W(3.1));
+      short_series_[i] = bound <= W(detail::short_series_bound);
       // A segment that may turn through 2^50 rad (rate × duration) has attitudes whose
       // angle is lost to rounding, and kinematics whose squares overflow: refused.
       if (!(bound <= W(1125899906842624.0))) {
@@ -694,6 +740,7 @@ class AttitudeSpline {
   std::vector<Segment> segments_;
   std::vector<Vector3> key_rates_;
   std::vector<unsigned char> beyond_half_turn_;  // per segment: |r(s)| may exceed 3.1 rad
+  std::vector<unsigned char> short_series_;      // per segment: |r(s)| ≤ short_series_bound
   int iterations_ = 0;
 };
 

@@ -43,10 +43,10 @@ template <typename T, typename Time = default_time_t<T>>
 struct GeoreferenceParameters {
   using Position = typename PoseTrajectory<T, Time>::Position;
   using P = typename PoseTrajectory<T, Time>::PositionScalar;
-  Quaternion<P> boresight = Quaternion<P>::identity();  ///< R_s^b: sensor → body (unit)
+  Quaternion<P> boresight = Quaternion<P>::identity();  ///< R_s^b: sensor → body (unit to 10⁻³)
   Position lever_arm = Position::Zero();                 ///< a_b: the sensor origin in the body frame
   Time time_offset = Time(0);                            ///< δt: INS time = sensor time + δt
-  Quaternion<P> navigation_to_mapping = Quaternion<P>::identity();  ///< R_n^m (unit)
+  Quaternion<P> navigation_to_mapping = Quaternion<P>::identity();  ///< R_n^m (unit to 10⁻³)
   Position origin = Position::Zero();  ///< o: subtracted from every mapping-frame result
 };
 
@@ -80,9 +80,28 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
   std::vector<Time> t(c);
   std::vector<Quaternion<T>> q(c);
   std::vector<Position> r(c);
+  // The parameters: finite, rotations unit to within 10⁻³ (then normalised), else refused.
+  const auto refuse = [&](const std::string& what) {
+    throw std::invalid_argument(std::string("hamilton::") + who + ": " + what);
+  };
+  const auto rotation = [&](const Quaternion<P>& rot, const char* name) {
+    const P norm = rot.norm();
+    if (!(is_finite(norm) && abs_value(P(norm - P(1))) <= P(1) / P(1000))) {
+      std::ostringstream os;
+      os.precision(17);
+      os << "the " << name << " (" << rot.w() << ", " << rot.x() << ", " << rot.y() << ", " << rot.z()
+         << ") is not a unit quaternion";
+      refuse(os.str());
+    }
+    return Eigen::Matrix<P, 3, 3>(to_rotation_matrix(Quaternion<P>(rot / norm)));
+  };
+  const auto finite3 = [](const Position& v) { return is_finite(v.x()) && is_finite(v.y()) && is_finite(v.z()); };
+  if (!finite3(g.lever_arm)) refuse("the lever arm is not finite");
+  if (!finite3(g.origin)) refuse("the origin is not finite");
+  if (!is_finite(g.time_offset)) refuse("the time offset is not finite");
   // R_s^b and R_n^m as matrices, and the lever arm and origin, by value for the loop.
-  const Eigen::Matrix<P, 3, 3> B = to_rotation_matrix(g.boresight);
-  const Eigen::Matrix<P, 3, 3> N = to_rotation_matrix(g.navigation_to_mapping);
+  const Eigen::Matrix<P, 3, 3> B = rotation(g.boresight, "boresight");
+  const Eigen::Matrix<P, 3, 3> N = rotation(g.navigation_to_mapping, "navigation_to_mapping rotation");
   const P b00 = B(0, 0), b01 = B(0, 1), b02 = B(0, 2), b10 = B(1, 0), b11 = B(1, 1), b12 = B(1, 2), b20 = B(2, 0),
           b21 = B(2, 1), b22 = B(2, 2);
   const P n00 = N(0, 0), n01 = N(0, 1), n02 = N(0, 2), n10 = N(1, 0), n11 = N(1, 1), n12 = N(1, 2), n20 = N(2, 0),
@@ -200,7 +219,9 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
 /// order of times (sorted runs, e.g. scan lines, take one pass over the trajectory each;
 /// other orders are correct, only slower). Points and outputs in float or double; the
 /// arithmetic in double.
-/// Throws, naming the point's index and time: std::invalid_argument for a NaN time or a
+/// Throws std::invalid_argument for parameters that are not finite or rotations that are
+/// not unit to within 10⁻³ (those within are normalised). Throws, naming the point's index
+/// and time: std::invalid_argument for a NaN time or a
 /// non-finite point, std::out_of_range for a time outside the trajectory's span when its
 /// extrapolation is none (or too far out for constant_velocity). Outputs of points before
 /// the refused one (in its chunk of 512 or earlier) may have been written; nothing at or

@@ -168,6 +168,16 @@ def batch_seeds():
         yield f"n{n}_b{before}_s{shift}_float", FLOAT + index(n) + index(before) + index(shift)
 
 
+def georeference_seeds():
+    # The first index picks double (0), float (1) or the frames' round trips (2); what
+    # follows is read as the trajectory, the parameters and the points: varied lengths of
+    # random bytes, so that trajectories of 2 to 9 keys and batches up to 39 points occur.
+    rng = random.Random(11)
+    for kind, label in ((0, "double"), (1, "float"), (2, "frames")):
+        for size in (64, 400, 1500):
+            yield f"{label}_{size}", index(kind) + bytes(rng.randrange(256) for _ in range(size))
+
+
 def main():
     rng = random.Random(15)
     harnesses = {
@@ -177,6 +187,7 @@ def main():
         "slerp": slerp_seeds,
         "trajectory": trajectory_seeds,
         "batch": batch_seeds,
+        "georeference": georeference_seeds,
     }
     for name, seeds in harnesses.items():
         folder = os.path.join(HERE, "corpus", name)
