@@ -162,3 +162,25 @@ TEST_CASE("pose trajectory: extrapolation and validation", "[pose][input]") {
   hermite_without.position = PositionInterpolation::cubic_hermite;
   CHECK_THROWS_WITH(PoseTrajectory<double>(t, q, p, hermite_without), Catch::Contains("need the velocities"));
 }
+
+TEST_CASE("pose trajectory: a segment of 10^304 s (found by fuzz_georeference)", "[pose][input]") {
+  // Two keys: the natural spline's second derivatives are 0, and h² overflows; the cubic's
+  // terms are formed as (h M) h, so the positions stay the straight line.
+  const std::vector<double> t = {-1e6, 6.7e304};
+  const std::vector<Quaterniond> q(2, Quaterniond::identity());
+  const std::vector<Vector3d> p = {Vector3d(-77340.4, 620565, -1e5), Vector3d(-972551, 388569, 0)};
+  hamilton::PoseOptions<double> o;
+  o.attitude = AttitudeInterpolation::slerp;
+  const PoseTrajectory<double> natural(t, q, p, o);
+  CHECK(natural.position(-1e6) == p[0]);
+  const Vector3d mid = natural.position(3.35e304);
+  CHECK((mid - (p[0] + p[1]) / 2).norm() <= 1e-9 * p[1].norm());
+  std::vector<hamilton::Quaterniond> qs(3);
+  std::vector<Vector3d> ps(3);
+  const std::vector<double> times = {-1e6, 1e300, 6.7e304};
+  natural.sample(times.data(), times.size(), qs.data(), ps.data());
+  for (const Vector3d& x : ps) CHECK(x.allFinite());
+  // Velocities that the duration turns into more than the double range: refused, named.
+  const std::vector<Vector3d> v = {Vector3d(1e5, 0, 0), Vector3d(0, 0, 0)};
+  CHECK_THROWS_WITH(PoseTrajectory<double>(t, q, p, v, o), Catch::Contains("segment 0's position cubic"));
+}

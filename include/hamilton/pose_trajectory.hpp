@@ -77,7 +77,8 @@ class PoseTrajectory {
 
   /// Validates (std::invalid_argument naming the sample: AttitudeTrajectory's checks on
   /// times and attitudes, and a position count other than the times' or a non-finite
-  /// position) and precomputes (the natural cubic spline: one tridiagonal solve).
+  /// position, or a segment whose position cubic overflows) and precomputes (the natural cubic
+  /// spline: one tridiagonal solve).
   PoseTrajectory(std::vector<Time> times, std::vector<Quaternion<T>> attitudes, std::vector<Position> positions,
                  PoseOptions<T> options = PoseOptions<T>())
       : PoseTrajectory(std::move(times), std::move(attitudes), std::move(positions), std::vector<Position>(), options,
@@ -268,12 +269,23 @@ class PoseTrajectory {
           break;
         }
         case PositionInterpolation::natural_cubic: {
-          const P h2 = h * h;
-          k.c1 = dp - (h2 / P(6)) * (P(2) * second_[i] + second_[i + 1]);
-          k.c2 = (h2 / P(2)) * second_[i];
-          k.c3 = (h2 / P(6)) * (second_[i + 1] - second_[i]);
+          // (h M) h: a zero M gives 0 however long the segment (h² first would be ∞ · 0).
+          const Position m0 = (h * second_[i]) * h, m1 = (h * second_[i + 1]) * h;
+          k.c1 = dp - (P(2) * m0 + m1) / P(6);
+          k.c2 = m0 / P(2);
+          k.c3 = (m1 - m0) / P(6);
           break;
         }
+      }
+      bool finite = true;
+      for (int c = 0; c < 3; ++c) {
+        finite = finite && detail::is_finite(k.c1(c)) && detail::is_finite(k.c2(c)) && detail::is_finite(k.c3(c));
+      }
+      if (!finite) {
+        std::ostringstream os;
+        os << "segment " << i << "'s position cubic is not representable (a velocity or curvature too large for "
+           << "the segment's duration)";
+        fail(os.str());
       }
     }
   }

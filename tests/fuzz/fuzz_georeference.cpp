@@ -71,7 +71,12 @@ void run(hamilton_fuzz::Input& in) {
     }
     HAMILTON_FUZZ_CHECK(out[n] == sentinel && out[n + 1] == sentinel);  // nothing past n
     if (threw) return;
-    bool moderate = std::abs(g.time_offset) <= Time(1);
+    // Moderate: the inverse's cancellation (r_m − r_ins) leaves the point to rounding of
+    // the positions, so those must be ordinary too.
+    bool moderate = std::abs(g.time_offset) <= Time(1) && g.origin.norm() <= P(1e7);
+    for (std::size_t i = 0; i < k; ++i) {
+      moderate = moderate && positions[i].norm() <= P(1e7) && (!with_velocities || velocities[i].norm() <= P(1e3));
+    }
     for (std::size_t i = 0; i < n; ++i) {
       moderate = moderate && points[i].norm() <= T(1e6) && qt[i] >= times.front() && qt[i] <= times.back();
     }
@@ -82,7 +87,9 @@ void run(hamilton_fuzz::Input& in) {
       if (moderate) {
         HAMILTON_FUZZ_CHECK(hamilton::detail::is_finite(out[i].x()) && hamilton::detail::is_finite(out[i].y()) &&
                             hamilton::detail::is_finite(out[i].z()));
-        const Out back = hamilton::to_sensor_frame(traj, g, qt[i], out[i]);
+        // Back through the one-point forward, whose attitude is the inverse's to the bit
+        // (the batch's may differ by an ulp of T where a vector clone contracts FMAs).
+        const Out back = hamilton::to_sensor_frame(traj, g, qt[i], one);
         HAMILTON_FUZZ_CHECK((back - points[i].template cast<P>()).norm() <= P(1e-9) * scale);
       }
     }
