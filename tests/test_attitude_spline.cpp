@@ -388,7 +388,6 @@ TEST_CASE("attitude spline: the short series exp is within 2 eps of exp in long 
   std::mt19937_64 g(6);
   const double bound = hamilton::detail::short_series_bound;
   std::uniform_real_distribution<double> angle(0, bound);
-  const double eps = std::numeric_limits<double>::epsilon();
   double worst = 0;
   float worst_f = 0;
   for (int n = 0; n < 200000; ++n) {

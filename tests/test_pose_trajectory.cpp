@@ -171,6 +171,16 @@ TEST_CASE("pose trajectory: a segment of 10^304 s (found by fuzz_georeference)",
   const std::vector<Vector3d> p = {Vector3d(-77340.4, 620565, -1e5), Vector3d(-972551, 388569, 0)};
   hamilton::PoseOptions<double> o;
   o.attitude = AttitudeInterpolation::slerp;
+#ifdef __FAST_MATH__
+  // -ffast-math may reassociate (h M) h into h² M = ∞ · 0: then a clear refusal instead.
+  try {
+    const PoseTrajectory<double> natural(t, q, p, o);
+    CHECK(natural.position(-1e6) == p[0]);
+  } catch (const std::invalid_argument& e) {
+    CHECK_THAT(e.what(), Catch::Contains("segment 0's position cubic"));
+  }
+  return;
+#endif
   const PoseTrajectory<double> natural(t, q, p, o);
   CHECK(natural.position(-1e6) == p[0]);
   const Vector3d mid = natural.position(3.35e304);
