@@ -513,7 +513,7 @@ class AttitudeSpline {
         const T x = T(T(T(ax * s + bx) * s + cx) * s);
         const T y = T(T(T(ay * s + by) * s + cy) * s);
         const T z = T(T(T(az * s + bz) * s + cz) * s);
-        out[j] = q0 * detail::exp_rotation_vector<T, short_range>(x, y, z);
+        out[j] = detail::product_by_components(q0, detail::exp_rotation_vector<T, short_range>(x, y, z));
       }
     });
   }

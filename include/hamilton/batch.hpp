@@ -57,7 +57,7 @@ void multiply(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAM
         }
       }
 #endif
-      for (std::size_t j = done; j < count; ++j) dst[j] = a[first + j] * b[first + j];
+      for (std::size_t j = done; j < count; ++j) dst[j] = detail::product_by_components(a[first + j], b[first + j]);
     };
     detail::batch_loop<detail::stream_large_outputs>(out, n, fill);
   });

@@ -92,7 +92,7 @@ struct GreatCircle {
     // Written with selects rather than branches, so that loops over slerp vectorise; each
     // select chooses between values computed anyway, never a constant that folds what
     // follows (see detail/fast_trig.hpp: that would put arithmetic under a branch).
-    const Quaternion<T> r0 = q1.conjugate() * q2;  // scalar part: q1·q2
+    const Quaternion<T> r0 = product_by_components(q1.conjugate(), q2);  // scalar part: q1·q2
     const bool flip = r0.w() < T(0);
     // (Written out, not as loops over the four components: GCC's -O2 does not unroll those,
     // and a loop nest does not vectorise.)
