@@ -92,6 +92,48 @@ TEST_CASE("product formula (a0 b0 - a.b, a0 b + b0 a + a x b) against the compon
   CHECK(worst <= 3.0);  // four terms: at most 2 eps from the sum, plus slack for contraction
 }
 
+TEMPLATE_TEST_CASE("operator* and the written-out formula of the batch loops agree, float and double",
+                   "[quaternion]", float, double) {
+  // In baseline x86-64 builds operator* runs in SSE2 registers with its products summed in
+  // pairs (HAMILTON_SSE_PRODUCT); hamilton's vectorised loops use product_by_components.
+  // Both are checked against the long-double table product: 4 products, ≤ 2 roundings each
+  // way of sums bounded by |a||b|, so ≤ 2 eps (3 allowed for contraction), and against each
+  // other; non-finite results agree in kind.
+  using T = TestType;
+  using Q = hamilton::Quaternion<T>;
+  constexpr double e = std::numeric_limits<T>::epsilon();
+  std::mt19937_64 g(7);
+  std::uniform_real_distribution<T> u(T(-2), T(2));
+  double worst_sse = 0, worst_formula = 0;
+  for (int n = 0; n < 100000; ++n) {
+    const Q a(u(g), u(g), u(g), u(g)), b(u(g), u(g), u(g), u(g));
+    const Q p = a * b, f = hamilton::detail::product_by_components(a, b);
+    const QuatL ref = table_product(a.template cast<LD>(), b.template cast<LD>());
+    const LD scale = a.template cast<LD>().norm() * b.template cast<LD>().norm();
+    for (int c = 0; c < 4; ++c) {
+      worst_sse = std::max(worst_sse, static_cast<double>(std::abs(LD(p[c]) - ref[c]) / scale) / e);
+      worst_formula = std::max(worst_formula, static_cast<double>(std::abs(LD(f[c]) - ref[c]) / scale) / e);
+    }
+  }
+  INFO("operator*: " << worst_sse << " eps, written out: " << worst_formula << " eps of |a||b|");
+  CHECK(worst_sse <= 3.0);
+  CHECK(worst_formula <= 3.0);
+  // Exact cases: the basis table, and integers small enough that every sum is exact.
+  const Q a(T(1), T(-2), T(3), T(4)), b(T(5), T(6), T(-7), T(8));
+  CHECK(a * b == hamilton::detail::product_by_components(a, b));
+  CHECK(a * b == Q(T(6), T(48), T(48), T(24)));  // by hand: w = 5 + 12 + 21 - 32, ...
+  if constexpr (nan_propagates) {
+    const T inf = std::numeric_limits<T>::infinity(), nan = std::numeric_limits<T>::quiet_NaN();
+    for (const Q& bad : {Q(nan, 0, 0, 0), Q(0, 0, inf, 0), Q(inf, inf, 0, 0)}) {
+      const Q p = bad * a, f = hamilton::detail::product_by_components(bad, a);
+      for (int c = 0; c < 4; ++c) {
+        CHECK(std::isnan(p[c]) == std::isnan(f[c]));
+        CHECK(std::isinf(p[c]) == std::isinf(f[c]));
+      }
+    }
+  }
+}
+
 TEST_CASE("product against Eigen's quaternion product, coefficient orders mapped", "[quaternion]") {
   std::mt19937_64 g(2);
   for (int n = 0; n < 10000; ++n) {
