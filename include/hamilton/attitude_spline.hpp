@@ -378,13 +378,20 @@ class AttitudeSpline {
   /// time, before writing anything.
   void sample(const Time* query_times, std::size_t n, Quaternion<T>* out) const {
     if (n == 0) return;
-    const detail::QueryScan scan = detail::scan_queries(query_times, n, start_time(), end_time());
-    if (!scan.inside) {
-      for (std::size_t i = 0; i < n; ++i) {  // throws for the first time at() would refuse
-        if (detail::is_nan(query_times[i])) fail("query time is NaN");
-        if (!(query_times[i] >= start_time() && query_times[i] <= end_time())) (void)outside(query_times[i]);
-      }
-    }
+    sample_checked(query_times, n, out, checked_queries(query_times, n));
+  }
+
+  /// The check of sample(): scans the n times once (span, NaN, order) and throws as at()
+  /// does for the first time it refuses; what it found, for sample_checked().
+  detail::QueryScan checked_queries(const Time* query_times, std::size_t n) const {
+    return detail::checked_queries(
+        query_times, n, start_time(), end_time(), [&] { fail("query time is NaN"); },
+        [&](const Time& t) { (void)outside(t); });
+  }
+
+  /// sample() for times that checked_queries() has passed, given what it found (so that
+  /// PoseTrajectory and georeferencing scan a batch once).
+  void sample_checked(const Time* query_times, std::size_t n, Quaternion<T>* out, const detail::QueryScan& scan) const {
     if (!scan.sorted) {
       for (std::size_t i = 0; i < n; ++i) out[i] = at(query_times[i]);
       return;

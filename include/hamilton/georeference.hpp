@@ -142,7 +142,8 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
       }
     }
     // The times: inside the span, or what the trajectory's extrapolation says of them.
-    if (!scan_queries(t.data(), m, trajectory.start_time(), trajectory.end_time()).inside) {
+    const QueryScan scan = scan_queries(t.data(), m, trajectory.start_time(), trajectory.end_time());
+    if (!scan.inside) {
       for (std::size_t j = 0; j < std::min(m, bad_point); ++j) {
         if (is_nan(times[base + j])) fail(base + j, "the time is NaN", false);
         if (is_nan(t[j])) fail(base + j, "the time plus the offset is NaN", false);
@@ -166,7 +167,8 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
          << ")";
       fail(base + bad_point, os.str(), false);
     }
-    trajectory.sample(t.data(), m, q.data(), r.data());
+    // (Checked above, so the trajectory does not scan the times again.)
+    trajectory.sample_checked(t.data(), m, q.data(), r.data(), scan);
     const Quaternion<T>* HAMILTON_RESTRICT qs = q.data();
     const Position* HAMILTON_RESTRICT rs = r.data();
     Eigen::Matrix<Q, 3, 1>* HAMILTON_RESTRICT o = out + base;

@@ -122,8 +122,22 @@ class PoseTrajectory {
   /// Poses at n times: attitudes by the interpolator's batch sampling (one pass if
   /// sorted), positions alongside. Throws as pose() does before writing anything.
   void sample(const Time* query_times, std::size_t n, Quaternion<T>* attitudes, Position* positions) const {
-    std::visit([&](const auto& a) { a.sample(query_times, n, attitudes); }, attitude_);  // validates the times
-    if (!detail::scan_queries(query_times, n, start_time(), end_time()).sorted) {
+    if (n == 0) return;
+    sample_checked(query_times, n, attitudes, positions, checked_queries(query_times, n));
+  }
+
+  /// The check of sample(), by the attitude interpolator's rules: one scan of the n times,
+  /// the first refused one thrown; what it found, for sample_checked().
+  detail::QueryScan checked_queries(const Time* query_times, std::size_t n) const {
+    return std::visit([&](const auto& a) { return a.checked_queries(query_times, n); }, attitude_);
+  }
+
+  /// sample() for times that checked_queries() has passed (georeferencing checks its own
+  /// way, naming points), given what the scan found.
+  void sample_checked(const Time* query_times, std::size_t n, Quaternion<T>* attitudes, Position* positions,
+                      const detail::QueryScan& scan) const {
+    std::visit([&](const auto& a) { a.sample_checked(query_times, n, attitudes, scan); }, attitude_);
+    if (!scan.sorted) {
       for (std::size_t i = 0; i < n; ++i) positions[i] = position(query_times[i]);
       return;
     }

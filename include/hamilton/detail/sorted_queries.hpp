@@ -61,6 +61,23 @@ QueryScan scan_queries(const Time* HAMILTON_RESTRICT t, std::size_t n, const Tim
   }
 }
 
+/// scan_queries, and where it finds a time outside [lo, hi] or NaN, at()'s checks time by
+/// time in order: on_nan() for a NaN, on_outside(t) for a time outside the span, each
+/// throwing (or, for on_outside under an extrapolating policy, returning), so that a batch
+/// reports its first offending time before it writes anything.
+template <typename Time, typename OnNan, typename OnOutside>
+QueryScan checked_queries(const Time* t, std::size_t n, const Time& lo, const Time& hi, OnNan&& on_nan,
+                          OnOutside&& on_outside) {
+  const QueryScan scan = scan_queries(t, n, lo, hi);
+  if (!scan.inside) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (is_nan(t[i])) on_nan();
+      if (!(t[i] >= lo && t[i] <= hi)) on_outside(t[i]);
+    }
+  }
+  return scan;
+}
+
 /// Splits the sorted queries t[i, n) that lie in the knots' span into runs inside one
 /// segment [t_k, t_{k+1}) and calls run(k, first, count) for each (count may be 0 for
 /// the last segment); the end of a run is found by galloping, segments without a query are skipped by a
