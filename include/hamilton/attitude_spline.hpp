@@ -381,16 +381,14 @@ class AttitudeSpline {
     sample_checked(query_times, n, out, checked_queries(query_times, n));
   }
 
-  /// The check of sample(): scans the n times once (span, NaN, order) and throws as at()
-  /// does for the first time it refuses; what it found, for sample_checked().
+  /// As AttitudeTrajectory's: sample()'s one scan of the times, throwing as at() does.
   detail::QueryScan checked_queries(const Time* query_times, std::size_t n) const {
-    return detail::checked_queries(
-        query_times, n, start_time(), end_time(), [&] { fail("query time is NaN"); },
-        [&](const Time& t) { (void)outside(t); });
+    const auto refuse_nan = [] { fail("query time is NaN"); };
+    return detail::checked_queries(query_times, n, start_time(), end_time(), refuse_nan,
+                                   [&](const Time& t) { (void)outside(t); });
   }
 
-  /// sample() for times that checked_queries() has passed, given what it found (so that
-  /// PoseTrajectory and georeferencing scan a batch once).
+  /// As AttitudeTrajectory's: sample() after checked_queries(), given what it found.
   void sample_checked(const Time* query_times, std::size_t n, Quaternion<T>* out, const detail::QueryScan& scan) const {
     if (!scan.sorted) {
       for (std::size_t i = 0; i < n; ++i) out[i] = at(query_times[i]);
