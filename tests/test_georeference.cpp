@@ -7,6 +7,7 @@
 #include <hamilton/georeference.hpp>
 #include <hamilton/navigation_frames.hpp>
 
+#include "support/euler_reference.hpp"
 #include "support/reference.hpp"
 
 #include <catch2/catch.hpp>
@@ -23,6 +24,9 @@ using hamilton::PoseTrajectory;
 using hamilton::Quaterniond;
 using hamilton_test::LD;
 using hamilton_test::Mat3L;
+using hamilton_test::rx;
+using hamilton_test::ry;
+using hamilton_test::rz;
 using hamilton_test::Vec3L;
 using Eigen::Vector3d;
 using Eigen::Vector3f;
@@ -32,21 +36,6 @@ namespace {
 const LD pi = hamilton_test::pi_ld();
 const LD deg = pi / 180;
 
-Mat3L rx(LD a) {
-  Mat3L m;
-  m << 1, 0, 0, 0, std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a);
-  return m;
-}
-Mat3L ry(LD a) {
-  Mat3L m;
-  m << std::cos(a), 0, std::sin(a), 0, 1, 0, -std::sin(a), 0, std::cos(a);
-  return m;
-}
-Mat3L rz(LD a) {
-  Mat3L m;
-  m << std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1;
-  return m;
-}
 
 // The true flight, in a projected ENU grid frame: 60 m/s north, an S-turn of 150 m east
 // between two flight lines (a tanh step), 300 m over flat ground (U = 0) with a gentle

@@ -5,6 +5,7 @@
 // quaternion ↔ omega-phi-kappa on 10⁵ random attitudes and at pitch ±90°.
 #include <hamilton/navigation_frames.hpp>
 
+#include "support/euler_reference.hpp"
 #include "support/reference.hpp"
 
 #include <catch2/catch.hpp>
@@ -16,6 +17,9 @@ using hamilton::Quaterniond;
 using hamilton::RollPitchHeading;
 using hamilton_test::LD;
 using hamilton_test::Mat3L;
+using hamilton_test::rx;
+using hamilton_test::ry;
+using hamilton_test::rz;
 using hamilton_test::Vec3L;
 using Eigen::Vector3d;
 
@@ -24,22 +28,6 @@ namespace {
 const double pi = 3.14159265358979323846;
 const double deg = pi / 180;
 
-// The elementary matrices of the definition, in long double, written out.
-Mat3L rx(LD a) {
-  Mat3L m;
-  m << 1, 0, 0, 0, std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a);
-  return m;
-}
-Mat3L ry(LD a) {
-  Mat3L m;
-  m << std::cos(a), 0, std::sin(a), 0, 1, 0, -std::sin(a), 0, std::cos(a);
-  return m;
-}
-Mat3L rz(LD a) {
-  Mat3L m;
-  m << std::cos(a), -std::sin(a), 0, std::sin(a), std::cos(a), 0, 0, 0, 1;
-  return m;
-}
 
 // The angle of the rotation between two quaternions, q and −q equal.
 double between(const Quaterniond& a, const Quaterniond& b) {

@@ -45,6 +45,11 @@ inline Mat3L elementary(int axis, LD a) {
   return m;
 }
 
+/// R_x(a), R_y(a), R_z(a): the elementary matrices by name (roll, pitch, heading).
+inline Mat3L rx(LD a) { return elementary(0, a); }
+inline Mat3L ry(LD a) { return elementary(1, a); }
+inline Mat3L rz(LD a) { return elementary(2, a); }
+
 /// R_i(a) R_j(b) R_k(c) in long double.
 inline Mat3L product_of_elementary(hamilton::EulerSequence s, LD a, LD b, LD c) {
   const auto l = letters(s);
