@@ -278,6 +278,15 @@ using Quaterniond = Quaternion<double>;
 using Quaternionld = Quaternion<long double>;
 
 namespace detail {
+/// 2^e as a constant expression (|e| within T's exponent range).
+template <typename T>
+constexpr T power_of_two(int e) {
+  T r = T(1);
+  for (; e > 0; --e) r *= T(2);
+  for (; e < 0; ++e) r /= T(2);
+  return r;
+}
+
 /// The Hamilton product a b written out component by component: operator*'s formula, and
 /// the form that hamilton's own batch and trajectory loops use, since compilers vectorise it
 /// across elements (they do not widen a product already in SSE registers).
@@ -348,6 +357,25 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> product_sse2(const Quaternion<T>& a, const 
 /// depend on |q| (to_euler, to_axis_angle, to_rotation_vector). q itself when it is already
 /// there, when it is zero or not finite, and for scalars other than float, double and long
 /// double.
+template <typename T>
+Quaternion<T> scaled_into_safe_range(const Quaternion<T>& q);
+
+/// Whether scaled_into_safe_range would change q: its largest coefficient outside
+/// [2^(min_exponent/8), 2^(max_exponent/8)] (and finite, non-zero). Plain comparisons with
+/// constants, for the fast path of the functions that call it. False for other scalars.
+template <typename T>
+HAMILTON_ALWAYS_INLINE bool needs_scaling(const Quaternion<T>& q) {
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double> || std::is_same_v<T, long double>) {
+    constexpr T hi = power_of_two<T>(std::numeric_limits<T>::max_exponent / 8);
+    constexpr T lo = power_of_two<T>(std::numeric_limits<T>::min_exponent / 8);
+    const T a = std::abs(q.w()), b = std::abs(q.x()), c = std::abs(q.y()), d = std::abs(q.z());
+    const T m = std::max(std::max(a, b), std::max(c, d));
+    return (m > hi && m <= std::numeric_limits<T>::max()) || (m < lo && m > T(0));
+  } else {
+    return false;
+  }
+}
+
 template <typename T>
 Quaternion<T> scaled_into_safe_range(const Quaternion<T>& q) {
   if constexpr (std::is_floating_point_v<T>) {

@@ -85,12 +85,16 @@ AxisAngle<T> to_axis_angle(const Quaternion<T>& q) {
 /// q need not be unit (any finite scale, as to_axis_angle); precondition: q ≠ 0.
 template <typename T>
 Eigen::Matrix<T, 3, 1> to_rotation_vector(const Quaternion<T>& q) {
-  const Quaternion<T> s0 = detail::scaled_into_safe_range(q);  // any finite scale
-  const Quaternion<T> p = s0.w() < T(0) ? -s0 : s0;
-  const Eigen::Matrix<T, 3, 1> v = p.vec();
-  const T s = v.norm();
-  const T k = s > T(0) ? T(T(2) * detail::arc_tangent2(s, p.w()) / s) : T(T(2) / p.w());
-  return k * v;
+  // Component by component, in registers: a copy of q read back through its vector part
+  // had stalled on store forwarding (1.9x Eigen's AngleAxis(q)). The rare q whose squares
+  // would over- or underflow is scaled first (any finite scale).
+  const Quaternion<T> s0 = detail::needs_scaling(q) ? detail::scaled_into_safe_range(q) : q;
+  const bool flip = s0.w() < T(0);
+  const T w = flip ? T(-s0.w()) : s0.w();
+  const T x = flip ? T(-s0.x()) : s0.x(), y = flip ? T(-s0.y()) : s0.y(), z = flip ? T(-s0.z()) : s0.z();
+  const T s = detail::square_root(T(x * x + y * y + z * z));
+  const T k = s > T(0) ? T(T(2) * detail::arc_tangent2(s, w) / s) : T(T(2) / w);
+  return Eigen::Matrix<T, 3, 1>(T(k * x), T(k * y), T(k * z));
 }
 
 /// The unit quaternion of the rotation vector θu: (cos(θ/2); sin(θ/2)/θ · θu), the
@@ -100,19 +104,28 @@ template <typename Derived>
 Quaternion<typename Derived::Scalar> from_rotation_vector(const Eigen::MatrixBase<Derived>& rv) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 3)
   using T = typename Derived::Scalar;
-  T theta = rv.norm();
+  // Components in registers (as to_rotation_vector).
+  const T x = rv(0), y = rv(1), z = rv(2);
+  const T n2 = T(x * x + y * y + z * z);
+  T theta = detail::square_root(n2);
   if constexpr (std::is_floating_point_v<T>) {
-    // Where the squares would over- or underflow (|rv| beyond 2^±(max_exponent/4)): |rv|
-    // from rv scaled by its largest component.
-    const T m = rv.cwiseAbs().maxCoeff();
-    const T hi = std::ldexp(T(1), std::numeric_limits<T>::max_exponent / 4);
-    if (m > T(0) && detail::is_finite(m) && (m > hi || m < T(1) / hi)) theta = T(m * (rv / m).norm());
+    // Where the squares would over- or underflow (|rv| beyond 2^±(max_exponent/4), which the
+    // sum of squares shows without looking at each component): |rv| from rv scaled by its
+    // largest component.
+    using std::abs;
+    constexpr T hi = detail::power_of_two<T>(std::numeric_limits<T>::max_exponent / 4);
+    constexpr T hi2 = T(hi * hi);
+    const T m = n2 >= T(1) / hi2 && n2 <= hi2 ? T(1) : std::max(std::max(T(abs(x)), T(abs(y))), T(abs(z)));
+    if (m > T(0) && detail::is_finite(m) && (m > hi || m < T(1) / hi)) {
+      const T xs = T(x / m), ys = T(y / m), zs = T(z / m);
+      theta = T(m * detail::square_root(T(xs * xs + ys * ys + zs * zs)));
+    }
   }
   T s;
   T c;
   detail::sine_cosine(T(theta / T(2)), s, c);
   const T k = theta > T(0) ? T(s / theta) : T(T(1) / T(2));
-  return Quaternion<T>(c, T(k * rv(0)), T(k * rv(1)), T(k * rv(2)));
+  return Quaternion<T>(c, T(k * x), T(k * y), T(k * z));
 }
 
 /// The vector v rotated by the unit quaternion q: the seed's q v q* with v the pure
