@@ -20,6 +20,7 @@ set(HAMILTON_BENCHMARKS
   bench_slerp
   bench_spline
   bench_georeference
+  bench_tangent
 )
 foreach(name IN LISTS HAMILTON_BENCHMARKS)
   foreach(variant IN LISTS HAMILTON_BENCH_VARIANTS)

@@ -16,6 +16,7 @@ set(HAMILTON_TEST_SOURCES
   test_sorted_queries.cpp
   test_navigation_frames.cpp
   test_georeference.cpp
+  test_tangent.cpp
   test_euler.cpp
   test_batch.cpp
   test_fast_trig.cpp

@@ -33,6 +33,7 @@
 #include <hamilton/dispatch.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
+#include <hamilton/tangent.hpp>
 #include <hamilton/trajectory.hpp>
 
 #include <Eigen/Core>
@@ -77,83 +78,6 @@ struct SplineSegment {
 };
 
 namespace detail {
-
-/// The coefficients of the right Jacobian of SO(3), its inverse and its derivative at the
-/// rotation angle θ (see the top of this file).
-template <typename W>
-struct So3JacobianCoefficients {
-  W k1, k2, k3, c1, c2;
-
-  explicit So3JacobianCoefficients(const W& theta) {
-    using std::cos;
-    using std::sin;
-    const W x = theta * theta;
-    if (theta < W(1) / W(2)) {
-      // Taylor series in x = θ²: k1 = Σ (−x)^n/(2n+2)!, k2 = Σ (−x)^n/(2n+3)!,
-      // c1 = Σ 2(n+1)(−x)^n/(2n+4)!, c2 = −Σ 2(n+1)(−x)^n/(2n+5)!, and
-      // k3 = Σ |B_{2n}| x^{n−1}/(2n)! (Bernoulli numbers). Ten terms: the first neglected
-      // is below 2^-64 of the sum at θ = 1/2.
-      W f2 = W(1) / W(2);  // 1/(2n+2)! at n = 0, and so on
-      W f3 = W(1) / W(6);
-      W f4 = W(1) / W(24);
-      W f5 = W(1) / W(120);
-      W p = W(1);  // (−x)^n
-      k1 = k2 = c1 = c2 = W(0);
-      for (int n = 0; n < 10; ++n) {
-        k1 += p * f2;
-        k2 += p * f3;
-        c1 += W(2 * (n + 1)) * p * f4;
-        c2 -= W(2 * (n + 1)) * p * f5;
-        p *= -x;
-        f2 = f4;
-        f3 = f5;
-        f4 = f4 / W((2 * n + 5) * (2 * n + 6));
-        f5 = f5 / W((2 * n + 6) * (2 * n + 7));
-      }
-      // |B_{2n}|/(2n)! for n = 1 … 9 as integer ratios.
-      static constexpr std::uint64_t num[9] = {1, 1, 1, 1, 1, 691, 1, 3617, 43867};
-      static constexpr std::uint64_t den[9] = {12,
-                                               720,
-                                               30240,
-                                               1209600,
-                                               47900160,
-                                               1307674368000ull,
-                                               74724249600ull,
-                                               10670622842880000ull,
-                                               5109094217170944000ull};
-      k3 = W(0);
-      W xp = W(1);
-      for (int n = 0; n < 9; ++n) {
-        k3 += xp * W(num[n]) / W(den[n]);
-        xp *= x;
-      }
-    } else {
-      const W s = sin(theta), c = cos(theta);
-      const W sh = sin(theta / W(2)), ch = cos(theta / W(2));
-      const W one_minus_cos = W(2) * sh * sh;
-      k1 = one_minus_cos / x;
-      k2 = (theta - s) / (x * theta);
-      c1 = (W(2) * one_minus_cos - theta * s) / (x * x);
-      c2 = (W(3) * s - W(2) * theta - theta * c) / (x * x * theta);
-      k3 = (W(1) - (theta / W(2)) * ch / sh) / x;
-    }
-  }
-};
-
-/// |v| without over- or underflow of the squares: the largest component times the norm of
-/// v scaled by it (Eigen's stableNorm prints a GCC 12 warning at -march=native).
-template <typename W>
-W scaled_norm(const Eigen::Matrix<W, 3, 1>& v) {
-  const W m = v.cwiseAbs().maxCoeff();
-  return m > W(0) && is_finite(m) ? W(m * (v / m).norm()) : m;
-}
-
-/// a × b (without Eigen/Geometry, which hamilton does not otherwise need).
-template <typename W>
-Eigen::Matrix<W, 3, 1> cross(const Eigen::Matrix<W, 3, 1>& a, const Eigen::Matrix<W, 3, 1>& b) {
-  return Eigen::Matrix<W, 3, 1>(a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(),
-                                a.x() * b.y() - a.y() * b.x());
-}
 
 /// The inverse of a 3×3 matrix by its cofactors (the solver's diagonal blocks: a multiple
 /// of I minus a small correction, far from singular).

@@ -10,6 +10,7 @@
 #include <hamilton/rotation.hpp>
 #include <hamilton/rotation_matrix.hpp>
 #include <hamilton/slerp.hpp>
+#include <hamilton/tangent.hpp>
 #include <hamilton/euler.hpp>
 #include <hamilton/trajectory.hpp>
 #include <hamilton/attitude_spline.hpp>
