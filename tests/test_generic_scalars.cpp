@@ -103,6 +103,22 @@ void check_everything() {
   const hamilton::AttitudeTrajectory<T> traj(std::vector<T>{T(0), T(1)}, std::vector<Q>{Q::identity(), q});
   CHECK(hamilton::is_same_rotation(traj.at(T(1) / T(2)), half, tol));
   CHECK(traj.sample(std::vector<T>{T(0), T(1)})[1] == traj.attitudes()[1]);
+
+  // Tangent space: exp of the log, the factor 2, ⊕/⊖, a Jacobian times its inverse, and the
+  // half power of a third of a turn (the sixth of a turn above).
+  const Q g(T(1) / T(2), T(-1) / T(3), T(2), T(1) / T(5));
+  const Q eg = hamilton::exp(hamilton::log(g));
+  for (int i = 0; i < 4; ++i) CHECK(abs(T(eg[i] - g[i])) <= T(4) * tol);
+  const V3 theta(T(3) / T(10), T(-1) / T(2), T(1));
+  const Q lq = hamilton::log(hamilton::from_rotation_vector(theta));
+  CHECK(abs(lq.w()) <= tol);
+  CHECK(abs(T(lq.x() - theta.x() / T(2))) <= tol);
+  CHECK((hamilton::minus_right(hamilton::plus_right(q, theta), q) - theta).cwiseAbs().maxCoeff() <= T(8) * tol);
+  CHECK((hamilton::minus_left(hamilton::plus_left(q, theta), q) - theta).cwiseAbs().maxCoeff() <= T(8) * tol);
+  CHECK((hamilton::right_jacobian(theta) * hamilton::right_jacobian_inverse(theta) - M3::Identity()).cwiseAbs().maxCoeff() <=
+        T(8) * tol);
+  CHECK((hamilton::left_jacobian(theta) - hamilton::right_jacobian(theta).transpose()).cwiseAbs().maxCoeff() <= tol);
+  CHECK(hamilton::is_same_rotation(hamilton::pow(q, T(1) / T(2)), half, T(4) * tol));
 }
 
 }  // namespace
