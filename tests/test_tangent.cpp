@@ -32,6 +32,15 @@ using VMP = Eigen::Matrix<MP, 3, 1>;
 using MMP = Eigen::Matrix<MP100, 3, 3>;
 
 constexpr double eps = std::numeric_limits<double>::epsilon();
+
+// 10⁵ random inputs (the figures in the README) where the build optimises; unoptimised builds
+// (CI's sanitizer run, where multiprecision arithmetic is some 30× slower) check the same
+// bounds on 5·10³, plus every adversarial input.
+#ifdef __OPTIMIZE__
+constexpr int random_count = 100000;
+#else
+constexpr int random_count = 5000;
+#endif
 const double pi = 3.14159265358979323846;
 
 QMP to_mp(const Quaterniond& q) { return QMP(MP(q.w()), MP(q.x()), MP(q.y()), MP(q.z())); }
@@ -144,7 +153,7 @@ TEST_CASE("exp and log of quaternions against 50-digit references, any norm, <= 
   std::uniform_real_distribution<double> scale_exp(-6, 6);
   double worst_exp = 0, worst_exp_far = 0, worst_log = 0, worst_log_unit = 0;
   std::vector<Quaterniond> qs;
-  for (int n = 0; n < 100000; ++n) {
+  for (int n = 0; n < random_count; ++n) {
     const double s = std::pow(10.0, scale_exp(g));
     qs.emplace_back(s * u(g), s * u(g), s * u(g), s * u(g));
   }
@@ -216,7 +225,7 @@ TEST_CASE("pow(q, t) against 50 digits, pow(q, 0) = 1, pow(q, 1) = q, pow(q, 1/2
   std::mt19937_64 g(5);
   std::uniform_real_distribution<double> ut(-3, 3);
   double worst = 0, worst_far = 0;
-  for (const Vector3d& th : rotation_vectors(100000, 6)) {
+  for (const Vector3d& th : rotation_vectors(random_count, 6)) {
     for (const double sign : {1.0, -1.0}) {
       const Quaterniond q = sign * hamilton::from_rotation_vector(th);
       const double t = ut(g);
@@ -266,7 +275,7 @@ TEST_CASE("plus and minus, right and left: the identities, and left = right thro
 
 TEST_CASE("J_r, J_l and inverses against 100-digit closed forms: <= 4 eps relative, near 0 and at pi", "[tangent]") {
   double wr = 0, wl = 0, wri = 0, wli = 0;
-  for (const Vector3d& t : rotation_vectors(100000, 8)) {
+  for (const Vector3d& t : rotation_vectors(random_count, 8)) {
     const MMP r = right_jacobian_reference(t), ri = right_jacobian_inverse_reference(t);
     const MMP l = right_jacobian_reference(Vector3d(-t)), li = right_jacobian_inverse_reference(Vector3d(-t));
     wr = std::max(wr, matrix_error(hamilton::right_jacobian(t), r));
@@ -291,7 +300,7 @@ TEST_CASE("the Jacobians against central differences of Exp and Log in 50 digits
   // O(h) = 10⁻²⁰; J_l from Exp(θ + h e_i) Exp(θ)*; J_r⁻¹ e_i = (Log(Exp(θ) Exp(h e_i)) − θ)/h.
   const MP h("1e-20");
   double worst = 0;
-  for (const Vector3d& t : rotation_vectors(300, 9)) {
+  for (const Vector3d& t : rotation_vectors(random_count / 300, 9)) {
     if (t.norm() > pi - 1e-15) continue;  // a step across π would wrap Log
     const VMP tm = to_mp(t);
     const QMP e = hamilton::from_rotation_vector(tm);
