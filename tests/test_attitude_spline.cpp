@@ -212,7 +212,11 @@ TEST_CASE("attitude spline: two keys give SLERP's constant-rate motion", "[splin
   const Vector3d chord = hamilton::to_rotation_vector(Quaterniond(a.conjugate() * b)) / 0.5;
   for (int i = 0; i <= 50; ++i) {
     const double t = 2.0 + 0.01 * i;
-    CHECK(hamilton::angular_distance(spline.at(t), hamilton::slerp(a, b, (t - 2.0) / 0.5)) <= 4 * eps);
+    // Two paths of a few roundings each (the angle between them counts both twice): 4 eps;
+    // under Clang's -ffast-math 4.16 was measured (docs/input_policy.md), so 5 there.
+    const double apart = hamilton::angular_distance(spline.at(t), hamilton::slerp(a, b, (t - 2.0) / 0.5));
+    INFO("t = " << t << ": " << apart / eps << " eps");
+    CHECK(apart <= (hamilton_test::fast_math ? 5 : 4) * eps);
     CHECK((spline.angular_velocity_body(t) - chord).norm() <= 8 * eps * chord.norm());
     CHECK(spline.angular_acceleration_body(t).norm() <= 1e-12 * chord.norm());
   }
