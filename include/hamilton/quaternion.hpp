@@ -357,9 +357,6 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> product_sse2(const Quaternion<T>& a, const 
 /// depend on |q| (to_euler, to_axis_angle, to_rotation_vector). q itself when it is already
 /// there, when it is zero or not finite, and for scalars other than float, double and long
 /// double.
-template <typename T>
-Quaternion<T> scaled_into_safe_range(const Quaternion<T>& q);
-
 /// Whether scaled_into_safe_range would change q: its largest coefficient outside
 /// [2^(min_exponent/8), 2^(max_exponent/8)] (and finite, non-zero). Plain comparisons with
 /// constants, for the fast path of the functions that call it. False for other scalars.

@@ -115,7 +115,7 @@ W scaled_norm(const Eigen::Matrix<W, 3, 1>& v) {
   if constexpr (std::is_floating_point_v<W>) {
     // Where the squares can neither overflow nor underflow, the plain norm (≤ 1 ulp; the
     // scaled one rounds twice more).
-    const W hi = std::ldexp(W(1), std::numeric_limits<W>::max_exponent / 4);
+    constexpr W hi = power_of_two<W>(std::numeric_limits<W>::max_exponent / 4);
     if (m <= hi && m >= W(1) / hi) return v.norm();
   }
   return m > W(0) && is_finite(m) ? W(m * (v / m).norm()) : m;
@@ -143,7 +143,7 @@ T log_norm(const Quaternion<T>& q) {
   if constexpr (std::is_floating_point_v<T>) {
     T m = T(0);
     for (int i = 0; i < 4; ++i) m = std::max(m, T(abs(q[i])));
-    const T hi = std::ldexp(T(1), std::numeric_limits<T>::max_exponent / 4);
+    constexpr T hi = power_of_two<T>(std::numeric_limits<T>::max_exponent / 4);
     if (m > hi || (m < T(1) / hi && m > T(0))) {
       int e = 0;
       (void)std::frexp(m, &e);
@@ -181,8 +181,8 @@ T norm_to_half_ulp(const Eigen::Matrix<T, 3, 1>& v) {
   }
 }
 
-/// The unit direction of v and |v| (scaled, no over- or underflow); (x axis, 0) for v = 0;
-/// NaN for a NaN or infinite component.
+/// The unit direction of v and |v| (no over- or underflow; within ½ ulp and a little where
+/// the squares are safe); (x axis, 0) for v = 0; NaN for a NaN or infinite component.
 template <typename T>
 void direction_and_norm(const Eigen::Matrix<T, 3, 1>& v, Eigen::Matrix<T, 3, 1>& u, T& n) {
   if (is_nan(v.x()) || is_nan(v.y()) || is_nan(v.z())) {  // (Eigen's maxCoeff may skip NaN)
@@ -190,23 +190,28 @@ void direction_and_norm(const Eigen::Matrix<T, 3, 1>& v, Eigen::Matrix<T, 3, 1>&
     u = v;
     return;
   }
-  n = scaled_norm(v);
-  if (n > T(0)) {
-    const T m = v.cwiseAbs().maxCoeff();
-    if constexpr (std::is_floating_point_v<T>) {
-      const T hi = std::ldexp(T(1), std::numeric_limits<T>::max_exponent / 4);
-      if (m <= hi && m >= T(1) / hi) {
-        n = norm_to_half_ulp(v);
-        u = v / n;
-        return;
-      }
+  // The largest component decides once: the wide norm where the squares are safe (the
+  // common case, one norm), else v scaled by it.
+  const T m = v.cwiseAbs().maxCoeff();
+  if constexpr (std::is_floating_point_v<T>) {
+    constexpr T hi = power_of_two<T>(std::numeric_limits<T>::max_exponent / 4);
+    if (m <= hi && m >= T(1) / hi) {
+      n = norm_to_half_ulp(v);
+      u = v / n;
+      return;
     }
+  }
+  if (m > T(0) && is_finite(m)) {
     const Eigen::Matrix<T, 3, 1> vs = v / m;
-    u = vs / vs.norm();
-  } else if (n == T(0)) {
+    const T ns = vs.norm();
+    n = T(m * ns);
+    u = vs / ns;
+  } else if (m == T(0)) {
+    n = T(0);
     u = Eigen::Matrix<T, 3, 1>::UnitX();
   } else {
-    u = v;  // NaN: carried into the result
+    n = m;  // an infinite component: ∞, and NaN in the direction
+    u = v / m;
   }
 }
 
