@@ -72,24 +72,14 @@ void so3_log(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
-void quaternion_exp(benchmark::State& state) {
+// The quaternion exp or log of each of the n quaternions.
+template <bool logarithm>
+void quaternion_exp_log(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const auto& d = bench::cached<TangentData>(n);
   auto out = bench::output<hamilton::Quaterniond>(n);
   for (auto _ : state) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = hamilton::exp(d.q[i]);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(state.iterations() * state.range(0));
-}
-
-void quaternion_log(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  const auto& d = bench::cached<TangentData>(n);
-  auto out = bench::output<hamilton::Quaterniond>(n);
-  for (auto _ : state) {
-    for (std::size_t i = 0; i < n; ++i) out[i] = hamilton::log(d.q[i]);
+    for (std::size_t i = 0; i < n; ++i) out[i] = logarithm ? hamilton::log(d.q[i]) : hamilton::exp(d.q[i]);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
@@ -117,8 +107,8 @@ BENCHMARK_TEMPLATE(so3_exp, bench::Hamilton)->Name("so3_exp/double/hamilton")->A
 BENCHMARK_TEMPLATE(so3_exp, bench::EigenLib)->Name("so3_exp/double/Eigen")->Arg(1024);
 BENCHMARK_TEMPLATE(so3_log, bench::Hamilton)->Name("so3_log/double/hamilton")->Arg(1024);
 BENCHMARK_TEMPLATE(so3_log, bench::EigenLib)->Name("so3_log/double/Eigen")->Arg(1024);
-BENCHMARK(quaternion_exp)->Name("quaternion_exp/double/hamilton")->Arg(1024);
-BENCHMARK(quaternion_log)->Name("quaternion_log/double/hamilton")->Arg(1024);
+BENCHMARK_TEMPLATE(quaternion_exp_log, false)->Name("quaternion_exp/double/hamilton")->Arg(1024);
+BENCHMARK_TEMPLATE(quaternion_exp_log, true)->Name("quaternion_log/double/hamilton")->Arg(1024);
 BENCHMARK_TEMPLATE(right_jacobian, false)->Name("right_jacobian/double/hamilton")->Arg(1024);
 BENCHMARK_TEMPLATE(right_jacobian, true)->Name("right_jacobian_inverse/double/hamilton")->Arg(1024);
 
