@@ -17,6 +17,7 @@ set(HAMILTON_TEST_SOURCES
   test_navigation_frames.cpp
   test_georeference.cpp
   test_tangent.cpp
+  test_jacobians.cpp
   test_euler.cpp
   test_batch.cpp
   test_fast_trig.cpp
@@ -33,6 +34,19 @@ foreach(src IN LISTS HAMILTON_TEST_SOURCES)
   hamilton_set_warnings(${name})
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
 endforeach()
+
+# Ceres' automatic differentiation (ceres::Jet) through hamilton's functions, against the
+# closed-form Jacobians: built where Ceres is installed (Debian's libceres-dev; CI installs it).
+find_package(Ceres QUIET)
+if(Ceres_FOUND)
+  add_executable(test_jet test_jet.cpp)
+  target_include_directories(test_jet PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_jet PRIVATE hamilton::hamilton Catch2::Catch2WithMain Ceres::ceres)
+  hamilton_set_warnings(test_jet)
+  catch_discover_tests(test_jet TEST_PREFIX "test_jet: ")
+else()
+  message(STATUS "hamilton: Ceres not found, test_jet (Jet autodiff against the Jacobians) not built")
+endif()
 
 # The whole suite again built with -ffast-math (compiled and linked with it, so the start-up
 # code sets flush-to-zero as in a user's fast-math program). The tests hold under it with

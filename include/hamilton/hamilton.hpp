@@ -11,6 +11,7 @@
 #include <hamilton/rotation_matrix.hpp>
 #include <hamilton/slerp.hpp>
 #include <hamilton/tangent.hpp>
+#include <hamilton/jacobians.hpp>
 #include <hamilton/euler.hpp>
 #include <hamilton/trajectory.hpp>
 #include <hamilton/attitude_spline.hpp>

@@ -107,6 +107,16 @@ Quaternion<typename Derived::Scalar> from_rotation_vector(const Eigen::MatrixBas
   // Components in registers (as to_rotation_vector).
   const T x = rv(0), y = rv(1), z = rv(2);
   const T n2 = T(x * x + y * y + z * z);
+  if constexpr (!std::is_floating_point_v<T>) {
+    // At the origin without the square root, whose derivative there is infinite: an
+    // autodiff scalar (Ceres' Jet) then carries cos' = 0 and the factor ½'s derivative
+    // through the series cos(θ/2) = 1 − θ²/8 + …, sin(θ/2)/θ = ½ − θ²/48 + … (the values are
+    // those of the closed form, 1 and ½).
+    if (n2 == T(0)) {
+      const T k0 = T(T(1) / T(2) - n2 / T(48));
+      return Quaternion<T>(T(T(1) - n2 / T(8)), T(k0 * x), T(k0 * y), T(k0 * z));
+    }
+  }
   T theta = detail::square_root(n2);
   if constexpr (std::is_floating_point_v<T>) {
     // Where the squares would over- or underflow (|rv| beyond 2^±(max_exponent/4), which the

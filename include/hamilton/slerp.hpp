@@ -160,6 +160,15 @@ struct GreatCircle {
     } else {
       sin_cos(angle_at(t, theta), s, c);
     }
+    if constexpr (!std::is_floating_point_v<T>) {
+      // Equal ends for an autodiff scalar (Ceres' Jet): |v| = √0 carries an infinite
+      // derivative, so the point is taken from the series cos(tθ) = 1 − t²|v|²/2 + …,
+      // sin(tθ)/sin θ = t + …, whose derivatives there are the limits (values: q1, as below).
+      if (perp_norm == T(0)) {
+        const T c0 = T(T(1) - t * t * perp.squared_norm() / T(2));
+        return c0 * start + t * perp;
+      }
+    }
     // sin(tθ)/sin θ, with p and |v| scaled alike. Where v = 0 (equal ends) θ = 0 and
     // sin(tθ) = 0, so dividing by 1 instead keeps k·p = 0, the right answer.
     const T k = T(s / T(perp_norm + (perp_norm > T(0) ? T(0) : T(1))));
