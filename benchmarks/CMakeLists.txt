@@ -21,6 +21,7 @@ set(HAMILTON_BENCHMARKS
   bench_spline
   bench_georeference
   bench_tangent
+  bench_estimation
 )
 foreach(name IN LISTS HAMILTON_BENCHMARKS)
   foreach(variant IN LISTS HAMILTON_BENCH_VARIANTS)

@@ -18,6 +18,10 @@ set(HAMILTON_TEST_SOURCES
   test_georeference.cpp
   test_tangent.cpp
   test_jacobians.cpp
+  test_mean.cpp
+  test_alignment.cpp
+  test_random.cpp
+  test_conventions.cpp
   test_euler.cpp
   test_batch.cpp
   test_fast_trig.cpp

@@ -12,6 +12,10 @@
 #include <hamilton/slerp.hpp>
 #include <hamilton/tangent.hpp>
 #include <hamilton/jacobians.hpp>
+#include <hamilton/mean.hpp>
+#include <hamilton/alignment.hpp>
+#include <hamilton/random.hpp>
+#include <hamilton/conventions.hpp>
 #include <hamilton/euler.hpp>
 #include <hamilton/trajectory.hpp>
 #include <hamilton/attitude_spline.hpp>
