@@ -7,6 +7,7 @@
 #include <hamilton/rotation_matrix.hpp>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <boost/multiprecision/cpp_bin_float.hpp>
 #include <boost/multiprecision/eigen.hpp>
@@ -90,12 +91,17 @@ TEST_CASE("from_two_vectors: u to v within 8 eps, angle equal, for 1e-15 ... pi 
           "[alignment]") {
   std::mt19937_64 g(3);
   std::uniform_real_distribution<double> len(-3, 3);
-  double worst = 0, worst_angle = 0;
+  double worst = 0, worst_angle = 0, worst_eigen = 0;
   int cases = 0;
+  bool compare_eigen = true;  // (on the sweep; the special inputs below are ours alone)
   const auto check = [&](const Vector3d& u, const Vector3d& v) {
     const Quaterniond q = hamilton::from_two_vectors(u, v);
     const V3L ul = to_long(u) / to_long(u).norm(), vl = to_long(v) / to_long(v).norm();
     worst = std::max(worst, static_cast<double>((rotate_long(q, ul) - vl).norm()) / eps);
+    // Eigen's setFromTwoVectors on the same input, for the comparison (1 + cos θ cancels near π).
+    Eigen::Quaterniond e;
+    e.setFromTwoVectors(u, v);
+    if (compare_eigen) worst_eigen = std::max(worst_eigen, static_cast<double>((rotate_long(Quaterniond(e.w(), e.x(), e.y(), e.z()), ul) - vl).norm()) / eps);
     const long double between = std::atan2(ul.cross(vl).norm(), ul.dot(vl));
     const long double angle = 2 * std::atan2(V3L(q.x(), q.y(), q.z()).norm(), static_cast<long double>(q.w()));
     worst_angle = std::max(worst_angle, static_cast<double>(std::abs(angle - between)) / eps);
@@ -118,14 +124,17 @@ TEST_CASE("from_two_vectors: u to v within 8 eps, angle equal, for 1e-15 ... pi 
     check(u, v);
   }
   // Exactly antipodal, also along the axes, and exactly parallel.
+  compare_eigen = false;
   for (const Vector3d& u : {Vector3d(1, 0, 0), Vector3d(0, -2, 0), Vector3d(0, 0, 5), Vector3d(1, 2, 3), Vector3d(-1e-300, 1e-300, 0)}) {
     check(u, Vector3d(-u));
     check(u, Vector3d(-7.5 * u));
     check(u, u);
     check(u, Vector3d(3 * u));
   }
-  INFO(cases << " cases: |R u - v| worst " << worst << " eps, angle worst " << worst_angle << " eps");
+  INFO(cases << " cases: |R u - v| worst " << worst << " eps, angle worst " << worst_angle << " eps; Eigen's setFromTwoVectors "
+              << worst_eigen << " eps");
   CHECK(worst <= 8);
+  CHECK(worst < worst_eigen);
   CHECK(worst_angle <= 8);
   // Deterministic: the same antipodal input gives the same rotation, a half turn about an axis
   // perpendicular to u.

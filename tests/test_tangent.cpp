@@ -195,6 +195,78 @@ TEST_CASE("exp and log of quaternions against 50-digit references, any norm, <= 
   CHECK(worst_log <= 2.0);
 }
 
+// Sophus's SO(3) exp and log (SO3::expAndTheta, SO3Base::logAndTheta of strasdat/Sophus, as
+// of 2023), written out from their formulas so that their accuracy can be measured on the same
+// inputs: Constants<double>::epsilon() = 1e-10; exp from the series below θ² = ε², else
+// cos(θ/2) and sin(θ/2)/θ; log on w ≥ 0 from the series 2/w − (2/3)n²/w³ below n² = ε², else
+// θ = 4 atan(n/(w + 1)) (which takes |q| = 1), θ = π for w < ε.
+Quaterniond sophus_exp(const Vector3d& t) {
+  const double eps_s = 1e-10;
+  const double t2 = t.squaredNorm();
+  double re, im;
+  if (t2 < eps_s * eps_s) {
+    re = 1 - t2 / 8 + t2 * t2 / 384;
+    im = 0.5 - t2 / 48 + t2 * t2 / 3840;
+  } else {
+    const double th = std::sqrt(t2);
+    re = std::cos(th / 2);
+    im = std::sin(th / 2) / th;
+  }
+  return Quaterniond(re, im * t.x(), im * t.y(), im * t.z());
+}
+Vector3d sophus_log(const Quaterniond& q) {
+  const double eps_s = 1e-10;
+  const double n2 = q.vec().squaredNorm(), n = std::sqrt(n2);
+  double w = q.w(), sign = 1;
+  if (w < 0) {
+    sign = -1;
+    w = -w;
+  }
+  double k;
+  if (n2 < eps_s * eps_s) {
+    k = 2 / w - (2.0 / 3.0) * n2 / (w * w * w);
+  } else {
+    const double th = w < eps_s ? pi : 4 * std::atan(n / (w + 1));
+    k = th / n;
+  }
+  return Vector3d(k * sign * q.vec());
+}
+
+TEST_CASE("SO(3) Exp and Log beside Sophus's formulas on the same inputs, against 50 digits", "[tangent]") {
+  // Exp: the unit quaternion of θ, ∞-norm error in eps. Log: of the double quaternion Exp(θ)
+  // (an exact input), the rotation vector's ∞-norm error over |θ|, in eps.
+  double ours_exp = 0, theirs_exp = 0, ours_log = 0, theirs_log = 0;
+  for (const Vector3d& t : rotation_vectors(random_count, 21)) {
+    const VMP tm = to_mp(t);
+    const MP a = sqrt(tm.squaredNorm());
+    const QMP e = a > 0 ? QMP(cos(a / 2), sin(a / 2) / a * tm.x(), sin(a / 2) / a * tm.y(), sin(a / 2) / a * tm.z())
+                        : QMP(1, 0, 0, 0);
+    ours_exp = std::max(ours_exp, error_in_eps(hamilton::from_rotation_vector(t), e, MP(1)));
+    theirs_exp = std::max(theirs_exp, error_in_eps(sophus_exp(t), e, MP(1)));
+    const Quaterniond q = hamilton::from_rotation_vector(t);
+    if (q.w() <= 0) continue;  // (at π: the two take opposite, equally right, signs)
+    const QMP qm = to_mp(q);
+    const MP n = sqrt(qm.x() * qm.x() + qm.y() * qm.y() + qm.z() * qm.z());
+    if (n == 0) continue;
+    const MP k = 2 * atan2(n, qm.w()) / n;
+    const VMP ref(k * qm.x(), k * qm.y(), k * qm.z());
+    const MP scale = std::max(MP(ref.cwiseAbs().maxCoeff()), MP(1e-300));
+    const auto err = [&](const Vector3d& got) {
+      MP m = 0;
+      for (int i = 0; i < 3; ++i) m = std::max(m, MP(abs(MP(got(i)) - ref(i))));
+      return static_cast<double>(m / scale) / eps;
+    };
+    ours_log = std::max(ours_log, err(hamilton::to_rotation_vector(q)));
+    theirs_log = std::max(theirs_log, err(sophus_log(q)));
+  }
+  INFO("Exp: hamilton " << ours_exp << " eps, Sophus's formulas " << theirs_exp << " eps; Log: hamilton " << ours_log
+                        << " eps, Sophus's formulas " << theirs_log << " eps");
+  CHECK(ours_exp <= 2);
+  CHECK(ours_log <= 2);
+  CHECK(ours_exp <= theirs_exp);
+  CHECK(ours_log <= theirs_log);
+}
+
 TEST_CASE("exp(log q) = q, log of a unit quaternion is (0; theta/2), the factor 2 between the exponentials",
           "[tangent]") {
   for (const Vector3d& t : rotation_vectors(2000, 4)) {

@@ -57,30 +57,18 @@ void check_mean_input(const Quaternion<T>* q, std::size_t n, const T* weights, c
   if (!any) throw std::invalid_argument(std::string(who) + ": all weights are zero");
 }
 
-}  // namespace detail
-
-/// The weighted chordal L2 mean of n rotations (see the top of this file), w ≥ 0. weights
-/// may be null (all 1). The qᵢ need not be unit or on one hemisphere (each enters as qᵢ/|qᵢ|,
-/// and its sign does not matter). For rotations spread so widely that M's two largest
-/// eigenvalues coincide (e.g. two rotations a half turn apart, equally weighted) the mean is
-/// not unique and one of the candidates is returned. Throws std::invalid_argument for n = 0,
-/// negative or non-finite weights, all weights zero, or a zero or non-finite quaternion.
-namespace detail {
-
 /// The ten sums of M = Σ wᵢ qᵢ qᵢᵀ/|qᵢ|² (upper triangle, row by row), and the smallest weight.
 /// Each term is Eigen's outer product of fixed-size 4-vectors (SIMD across the entries of M, as
-/// Eigen writes it, at every flag set), into two accumulators taken in turn (half the add
-/// latency per rotation). 1/|qᵢ|² is 1 − d for d = |qᵢ|² − 1 within 2⁻²⁷ (the unit quaternions
-/// users pass: the truncated d² is below ½ ulp), else a division. With `robust`, each qᵢ is
-/// first scaled by its largest component (for |qᵢ|² that would over- or underflow).
+/// Eigen writes it, at every flag set); the weights' minimum in a pass of its own. With
+/// `robust`, each qᵢ is first scaled by its largest component (for |qᵢ|² that would over- or
+/// underflow).
 template <typename T, bool Weighted, bool Robust>
 void mean_sums(const Quaternion<T>* q, std::size_t n, const T* weights, T (&s)[10], T& smallest_weight) {
   using Vector4 = Eigen::Matrix<T, 4, 1>;
   using Matrix4 = Eigen::Matrix<T, 4, 4>;
-  Matrix4 acc0 = Matrix4::Zero(), acc1 = Matrix4::Zero();
+  Matrix4 acc = Matrix4::Zero();
   T low = T(1);
-  const T near = power_of_two<T>(-27);
-  const auto term = [&](std::size_t i, Matrix4& acc) {
+  for (std::size_t i = 0; i < n; ++i) {
     Vector4 v(q[i].w(), q[i].x(), q[i].y(), q[i].z());
     if constexpr (Robust) {
       const T m = v.cwiseAbs().maxCoeff();
@@ -88,23 +76,16 @@ void mean_sums(const Quaternion<T>* q, std::size_t n, const T* weights, T (&s)[1
     }
     T wi = T(1);
     if constexpr (Weighted) wi = weights[i];
-    low = wi < low ? wi : low;
-    const T n2 = v.squaredNorm();
-    const T d = T(n2 - T(1));
-    const T k = abs_value(d) <= near ? T(wi * T(T(1) - d)) : T(wi / n2);
+    const T k = T(wi / v.squaredNorm());
     acc.noalias() += (k * v) * v.transpose();
-  };
-  std::size_t i = 0;
-  for (; i + 2 <= n; i += 2) {
-    term(i, acc0);
-    term(i + 1, acc1);
   }
-  if (i < n) term(i, acc0);
+  if constexpr (Weighted) {
+    for (std::size_t i = 0; i < n; ++i) low = weights[i] < low ? weights[i] : low;
+  }
   smallest_weight = low;
-  const Matrix4 m = acc0 + acc1;
   int e = 0;
   for (int r = 0; r < 4; ++r)
-    for (int c = r; c < 4; ++c) s[e++] = m(r, c);
+    for (int c = r; c < 4; ++c) s[e++] = acc(r, c);
 }
 
 template <typename T, bool Robust>
