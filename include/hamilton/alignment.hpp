@@ -253,25 +253,42 @@ VectorAlignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a, c
   }
   const std::size_t n = a.size();
   const auto w = [&](std::size_t i) { return weights.empty() ? T(1) : weights[i]; };
-  std::size_t infinite = n, infinities = 0, nonzero = 0, last_nonzero = 0;
-  T total = T(0);
-  bool bad = false;
-  for (std::size_t i = 0; i < n; ++i) {  // (no call in the loop: the sums stay in registers)
+  // One pass for B = Σ wᵢ aᵢ bᵢᵀ and the weights' sum, minimum and non-zero count (no call in
+  // the loop: the sums stay in registers). An infinite, NaN or negative weight, or a non-finite
+  // component, shows in them; only then are the weights scanned one by one.
+  Matrix3 B = Matrix3::Zero();
+  std::size_t infinite = n, nonzero = 0, last_nonzero = 0;
+  T total = T(0), low = T(1);
+  for (std::size_t i = 0; i < n; ++i) {
     const T wi = w(i);
-    bad = bad || detail::is_nan(wi) || wi < T(0);
-    const bool finite = detail::is_finite(wi);
-    infinities += finite ? 0 : 1;
-    infinite = finite ? infinite : i;
-    total += finite ? wi : T(0);
+    B.noalias() += wi * (a[i] * b[i].transpose());
+    total += wi;
+    low = wi < low ? wi : low;
     nonzero += wi > T(0) ? 1 : 0;
     last_nonzero = wi > T(0) ? i : last_nonzero;
   }
-  if (bad) detail::check_alignment_input(a, b, weights, who);
-  if (infinities > 1) throw std::invalid_argument(std::string(who) + ": more than one infinite weight");
+  if (!detail::is_finite(total) || !detail::is_finite(B.sum()) || low < T(0)) {
+    std::size_t infinities = 0;
+    bool bad = false;
+    total = T(0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const T wi = w(i);
+      bad = bad || detail::is_nan(wi) || wi < T(0);
+      if (!detail::is_finite(wi)) {
+        ++infinities;
+        infinite = i;
+      } else {
+        total += wi;
+      }
+    }
+    if (bad) detail::check_alignment_input(a, b, weights, who);
+    if (infinities > 1) throw std::invalid_argument(std::string(who) + ": more than one infinite weight");
+    if (infinite == n) detail::check_alignment_input(a, b, weights, who);  // a non-finite component
+    B.setZero();  // (not used with an infinite weight: no covariance)
+  }
   if (nonzero == 0) throw std::invalid_argument(std::string(who) + ": all weights are zero");
 
   VectorAlignment<T> out;
-  Matrix3 B = Matrix3::Zero();  // (formed for the q-method case only: the covariance uses it)
   if (infinite != n) {
     const Quaternion<T> q0 = from_two_vectors(b[infinite], a[infinite]);
     std::vector<Vector3> c(n);
@@ -281,8 +298,6 @@ VectorAlignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a, c
   } else if (nonzero == 1) {
     out.rotation = from_two_vectors(b[last_nonzero], a[last_nonzero]);
   } else {
-    for (std::size_t i = 0; i < n; ++i) B.noalias() += w(i) * (a[i] * b[i].transpose());
-    if (!detail::is_finite(B.sum())) detail::check_alignment_input(a, b, weights, who);
     Quaternion<T> q0;
     if (!detail::polar_rotation(B, q0)) q0 = nearest_rotation(B);
     out.rotation = detail::refine_wahba(q0, B);
@@ -297,7 +312,7 @@ VectorAlignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a, c
   for (std::size_t i = 0; i < n; ++i) {
     if (i != infinite) sum += w(i) * (a[i] - R * b[i]).squaredNorm();
   }
-  if (!detail::is_finite(sum) || !detail::is_finite(B.sum())) detail::check_alignment_input(a, b, weights, who);
+  if (!detail::is_finite(sum)) detail::check_alignment_input(a, b, weights, who);
   const Matrix3 M = B * R.transpose();  // Σ wᵢ aᵢ (R bᵢ)ᵀ
   using std::sqrt;
   out.rssd = sqrt(sum);
