@@ -386,3 +386,18 @@ TEST_CASE("issue 15.10: batch::slerp with one pair gives the scalar slerp's resu
     }
   }
 }
+
+TEST_CASE("fuzzing (fuzz_estimation): from_two_vectors with an axis whose squares are denormal", "[edge][alignment]") {
+  // Reproducer (corpus/estimation/finding_from_two_vectors_denormal_axis): nearly antipodal
+  // directions, one of them of norm 1.4e161 and the other with denormal components, gave an
+  // axis of components ~1e-161 whose norm underflowed: the quaternion was not unit (found by
+  // the assert in align_vectors' single-pair path). The axis is now scaled before its norm.
+  const Eigen::Vector3d a(1.3662108059871574e+161, -1.7763455326684549e-15, -10);
+  const Eigen::Vector3d b(-9.9999999301508069, 2.6737150204071048e-312, 5.3713167212093105e-314);
+  const hamilton::Quaterniond q = hamilton::from_two_vectors(b, a);
+  CHECK(std::abs(q.squared_norm() - 1) <= 4 * std::numeric_limits<double>::epsilon());
+  const Eigen::Vector3d image = hamilton::rotate(q, Eigen::Vector3d(-1, 0, 0));
+  CHECK((image - Eigen::Vector3d(1, 0, 0)).norm() <= 1e-15);
+  const auto r = hamilton::align_vectors<double>({a}, {b});
+  CHECK(std::abs(r.rotation.squared_norm() - 1) <= 4 * std::numeric_limits<double>::epsilon());
+}

@@ -83,9 +83,12 @@ Quaternion<typename DerivedU::Scalar> from_two_vectors(const Eigen::MatrixBase<D
   const T c = (a + b).norm(), s = (a - b).norm();
   Eigen::Matrix<T, 3, 1> axis = detail::cross(a, b);
   axis -= axis.dot(a) * a;
-  const T n = axis.norm();
-  if (n > T(0)) {
-    axis /= n;
+  // (Near the half turn or for nearly parallel û, v̂ the axis can be tiny, its squares denormal:
+  // scaled by its largest component first.)
+  const T m = axis.cwiseAbs().maxCoeff();
+  if (m > T(0)) {
+    axis /= m;
+    axis /= axis.norm();
   } else if (s > c) {  // antipodal to rounding: a half turn about a perpendicular
     const Eigen::Matrix<T, 3, 1> p = detail::perpendicular(a);
     return Quaternion<T>(T(0), p.x(), p.y(), p.z());
@@ -197,7 +200,8 @@ bool polar_rotation(const Eigen::Matrix<T, 3, 3>& B, Quaternion<T>& q) {
     // Quadratic convergence: after a change of 10⁻⁵ X is within ~10⁻¹⁰ of the polar factor,
     // which refine_wahba's Newton step then takes to rounding.
     if (change <= T(1e-5)) {
-      q = from_rotation_matrix(X);
+      const Quaternion<T> r = from_rotation_matrix(X);  // (X orthogonal to ~10⁻¹⁰: r unit after scaling)
+      q = r / r.norm();
       return true;
     }
   }
@@ -261,7 +265,7 @@ VectorAlignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a, c
   T total = T(0), low = T(1);
   for (std::size_t i = 0; i < n; ++i) {
     const T wi = w(i);
-    B.noalias() += wi * (a[i] * b[i].transpose());
+    if (wi > T(0)) B.noalias() += wi * (a[i] * b[i].transpose());  // (zero weights: ignored, even if a bᵀ overflows)
     total += wi;
     low = wi < low ? wi : low;
     nonzero += wi > T(0) ? 1 : 0;
@@ -283,7 +287,10 @@ VectorAlignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a, c
     }
     if (bad) detail::check_alignment_input(a, b, weights, who);
     if (infinities > 1) throw std::invalid_argument(std::string(who) + ": more than one infinite weight");
-    if (infinite == n) detail::check_alignment_input(a, b, weights, who);  // a non-finite component
+    if (infinite == n) {
+      detail::check_alignment_input(a, b, weights, who);  // a non-finite component throws
+      throw std::invalid_argument(std::string(who) + ": the products w a bᵀ overflow (scale the vectors down)");
+    }
     B.setZero();  // (not used with an infinite weight: no covariance)
   }
   if (nonzero == 0) throw std::invalid_argument(std::string(who) + ": all weights are zero");
@@ -310,7 +317,7 @@ VectorAlignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a, c
   const Matrix3 R = to_rotation_matrix(out.rotation);
   T sum = T(0);
   for (std::size_t i = 0; i < n; ++i) {
-    if (i != infinite) sum += w(i) * (a[i] - R * b[i]).squaredNorm();
+    if (i != infinite && w(i) > T(0)) sum += w(i) * (a[i] - R * b[i]).squaredNorm();
   }
   if (!detail::is_finite(sum)) detail::check_alignment_input(a, b, weights, who);
   const Matrix3 M = B * R.transpose();  // Σ wᵢ aᵢ (R bᵢ)ᵀ

@@ -178,6 +178,20 @@ def georeference_seeds():
             yield f"{label}_{size}", index(kind) + bytes(rng.randrange(256) for _ in range(size))
 
 
+def estimation_seeds():
+    # n = 3 pairs: quaternions, vectors, weights; then two vectors for from_two_vectors.
+    pair = index(1) + quat(0.9, 0.1, -0.3, 0.2) + vec(1, 0, 0) + vec(0, 1, 0) + index(1) + raw(1.0)
+    yield "three_pairs", DOUBLE + index(3) + pair * 3 + index(1) + vec(1, 2, 3) + vec(-1, -2, -3)
+    yield "antipodal_float", FLOAT + index(1) + index(1) + quat(1, 0, 0, 0, rawf) + vec(1, 0, 0) + vec(1, 0, 0) + index(1) + rawf(1) + index(0) + rawf(0) * 3 + rawf(1) * 3
+    # a zero weight, an infinite weight, a NaN
+    yield "infinite_weight", DOUBLE + index(2) + pair + index(1) + quat(0.5, 0.5, 0.5, 0.5) + vec(0, 0, 1) + vec(1, 0, 0) + index(0) + any_double(INF) + index(1)
+    yield "nan_weight", DOUBLE + index(2) + pair + index(1) + quat(0.5, 0.5, 0.5, 0.5) + vec(0, 0, 1) + vec(1, 0, 0) + index(0) + any_double(NAN) + index(1)
+    yield "huge", DOUBLE + index(2) + (index(0) + quat(1e300, 1e300, 0, 0) + vec(1e300, 0, 0) + vec(0, 1e300, 0) + index(1) + raw(1.0)) * 2 + index(1)
+    rng = random.Random(13)
+    for size in (64, 400, 1500):
+        yield f"random_{size}", bytes(rng.randrange(256) for _ in range(size))
+
+
 def main():
     rng = random.Random(15)
     harnesses = {
@@ -188,6 +202,7 @@ def main():
         "trajectory": trajectory_seeds,
         "batch": batch_seeds,
         "georeference": georeference_seeds,
+        "estimation": estimation_seeds,
     }
     for name, seeds in harnesses.items():
         folder = os.path.join(HERE, "corpus", name)
