@@ -131,6 +131,11 @@ TEST_CASE("from_two_vectors: u to v within 8 eps, angle equal, for 1e-15 ... pi 
     check(u, u);
     check(u, Vector3d(3 * u));
   }
+  // Components near the largest double (their sum, and their squares, overflow).
+  const Vector3d huge(1e308, 1e308, -1e308);
+  check(huge, Vector3d(-huge));
+  check(huge, Vector3d(1e308, -1e308, 0));
+  check(Vector3d(1e-320, 0, 5e-324), huge);
   INFO(cases << " cases: |R u - v| worst " << worst << " eps, angle worst " << worst_angle << " eps; Eigen's setFromTwoVectors "
               << worst_eigen << " eps");
   CHECK(worst <= 8);

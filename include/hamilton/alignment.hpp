@@ -4,12 +4,14 @@
 // Convention: every result maps the second set onto the first, a ≈ R b (scipy's
 // Rotation.align_vectors(a, b)), R = R(rotation) an active rotation.
 //
-// align_vectors minimises L(R) = ½ Σ wᵢ |aᵢ − R bᵢ|² by Davenport's q-method: L = const −
-// tr(Bᵀ R) with the attitude profile matrix B = Σ wᵢ aᵢ bᵢᵀ, and tr(Bᵀ R(q)) = qᵀ K q for a
-// symmetric 4×4 K, so q is K's dominant eigenvector — the computation of nearest_rotation(B)
-// (rotation_matrix.hpp), which needs no SVD and no det-sign fix, followed by one Newton step
-// on tr(Bᵀ R) (detail::refine_wahba). align_points adds the weighted centroids and an optional
-// scale (Umeyama 1991).
+// align_vectors minimises L(R) = ½ Σ wᵢ |aᵢ − R bᵢ|² = const − tr(Bᵀ R) with the attitude
+// profile matrix B = Σ wᵢ aᵢ bᵢᵀ. Where det B > 0 and B is well conditioned (the common case)
+// the optimum is B's orthogonal polar factor, found by Higham's Newton iteration
+// (detail::polar_rotation); otherwise by Davenport's q-method: tr(Bᵀ R(q)) = qᵀ K q for a
+// symmetric 4×4 K, q its dominant eigenvector, the computation of nearest_rotation(B)
+// (rotation_matrix.hpp), which needs no SVD and no det-sign fix. Either is followed by one
+// Newton step on tr(Bᵀ R) (detail::refine_wahba). align_points adds the weighted centroids and
+// an optional scale (Umeyama 1991).
 #pragma once
 
 #include <hamilton/quaternion.hpp>
@@ -36,10 +38,10 @@ namespace detail {
 /// The unit vector of v, or std::invalid_argument naming `what` for a zero or non-finite v.
 template <typename T>
 Eigen::Matrix<T, 3, 1> checked_direction(const Eigen::Matrix<T, 3, 1>& v, const char* what) {
-  const T m = v.cwiseAbs().maxCoeff();
-  if (!is_finite(T(v.x() + v.y() + v.z())) || !is_finite(m)) {
+  if (!is_finite(v.x()) || !is_finite(v.y()) || !is_finite(v.z())) {
     throw std::invalid_argument(std::string(what) + " has a non-finite component");
   }
+  const T m = v.cwiseAbs().maxCoeff();
   if (!(m > T(0))) throw std::invalid_argument(std::string(what) + " is the zero vector: it has no direction");
   if constexpr (std::is_floating_point_v<T>) {
     constexpr T hi = power_of_two<T>(std::numeric_limits<T>::max_exponent / 4);
@@ -65,10 +67,11 @@ Eigen::Matrix<T, 3, 1> perpendicular(const Eigen::Matrix<T, 3, 1>& u) {
 
 /// The smallest rotation taking the direction of u to that of v: angle θ = the angle between
 /// them, axis u × v. Stable everywhere: cos(θ/2) and sin(θ/2) from |û + v̂| and |û − v̂| (no
-/// acos and no 1 + û·v̂, accurate at 0 and π; θ = 2 atan2(|û − v̂|, |û + v̂|)); the axis made exactly perpendicular to û (which near the half turn, where u × v is
-/// tiny and rounded, decides where û goes); for antipodal u, v (u × v = 0) the axis is
-/// detail::perpendicular(û), deterministic. Throws std::invalid_argument for a zero or
-/// non-finite u or v.
+/// acos and no 1 + û·v̂; accurate at 0 and π); the axis made exactly perpendicular to û (near
+/// the half turn, where u × v is tiny and rounded, it decides where û goes); for antipodal
+/// u, v (u × v = 0) a half turn about detail::perpendicular(û), deterministic, w = 0. Any
+/// finite non-zero u, v (scaled where their squares would over- or underflow). Throws
+/// std::invalid_argument for a zero or non-finite u or v.
 template <typename DerivedU, typename DerivedV>
 Quaternion<typename DerivedU::Scalar> from_two_vectors(const Eigen::MatrixBase<DerivedU>& u,
                                                        const Eigen::MatrixBase<DerivedV>& v) {
