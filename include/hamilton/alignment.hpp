@@ -237,10 +237,12 @@ Quaternion<T> refine_wahba(const Quaternion<T>& q, const Eigen::Matrix<T, 3, 3>&
 
 }  // namespace detail
 
-/// The rotation R minimising Σ wᵢ |aᵢ − R bᵢ|² (Wahba's problem), by Davenport's q-method.
+/// The rotation R minimising Σ wᵢ |aᵢ − R bᵢ|² (Wahba's problem): B's polar factor or
+/// Davenport's q-method, then a Newton step (see the top of this file).
 ///
 /// - weights empty: all 1. Weights must be non-negative; the vectors need not be unit (a
-///   vector's length weighs it as well, as in scipy).
+///   vector's length weighs it as well, as in scipy). Pairs of weight 0 are left out entirely
+///   (their components are not examined).
 /// - One pair, or a single pair of non-zero weight: the smallest rotation taking bᵢ to aᵢ's
 ///   direction (from_two_vectors).
 /// - One infinite weight (the "primary" pair, scipy ≥ 1.11): that pair aligned exactly in
@@ -351,8 +353,8 @@ struct PointAlignment {
 };
 
 /// The similarity (or rigid motion, scale = false) minimising Σ wᵢ |aᵢ − (s R bᵢ + t)|²
-/// (Kabsch; Umeyama 1991 with the scale): the weighted centroids ā, b̄, R the q-method
-/// rotation of the centred sets (as align_vectors), s = Σ wᵢ (aᵢ − ā)·R(bᵢ − b̄) / Σ wᵢ |bᵢ − b̄|²
+/// (Kabsch; Umeyama 1991 with the scale): the weighted centroids ā, b̄, R the optimal
+/// rotation of the centred sets (computed as align_vectors'), s = Σ wᵢ (aᵢ − ā)·R(bᵢ − b̄) / Σ wᵢ |bᵢ − b̄|²
 /// (the best scale for that R; positive for any sensible data), t = ā − s R b̄. At least
 /// three points not on one line fix the rotation (else one of the optimal ones is returned).
 /// Throws std::invalid_argument as align_vectors does; weights must be finite.
