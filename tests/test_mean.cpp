@@ -2,6 +2,7 @@
 // tests/data/make_estimation_reference.py) and against the closed form for two rotations; its
 // sign invariance; the geodesic mean against the weighted mean angle about a common axis and
 // by its first-order condition; bad input.
+#include <hamilton/dispatch.hpp>
 #include <hamilton/mean.hpp>
 #include <hamilton/slerp.hpp>
 
@@ -194,4 +195,42 @@ TEST_CASE("mean refuses bad input with a message", "[mean]") {
   CHECK_THROWS_WITH(hamilton::mean<double>({q, Quaterniond(0, 0, 0, 0)}, {}), Catch::Contains("rotation 1 is zero"));
   CHECK_THROWS_WITH(hamilton::mean<double>({Quaterniond(std::nan(""), 0, 0, 0)}, {}), Catch::Contains("not finite"));
   CHECK_THROWS_AS(hamilton::mean<double>(nullptr, 3, nullptr), std::invalid_argument);
+}
+
+TEST_CASE("mean: every dispatch path equals the long-double mean to 4 eps", "[mean][dispatch]") {
+  // The float and double sums run in dispatched clones (dispatch.hpp): each level the CPU runs
+  // is forced in turn and checked against the same mean in long double (the per-rotation form).
+  struct Reset {
+    ~Reset() { hamilton::set_simd_limit(hamilton::SimdLevel::avx512); }
+  } reset;
+  std::mt19937_64 g(33);
+  std::uniform_real_distribution<double> u(0, 1);
+  const Quaterniond c = random_rotation(g);
+  for (const std::size_t n : {std::size_t(1), std::size_t(7), std::size_t(8), std::size_t(9), std::size_t(1001)}) {
+    std::vector<Quaterniond> q;
+    std::vector<double> w;
+    std::vector<hamilton::Quaternion<long double>> ql;
+    std::vector<long double> wl;
+    for (std::size_t i = 0; i < n; ++i) {
+      q.push_back(hamilton::plus_right(c, Vector3d(0.7 * u(g) * random_unit(g))) * (i % 3 ? 1.0 : -2.0));
+      w.push_back(0.1 + u(g));
+      ql.push_back(q.back().cast<long double>());
+      wl.push_back(w.back());
+    }
+    const hamilton::Quaternion<long double> ref = hamilton::mean(ql, wl);
+    const Quaterniond refd = ref.cast<double>();
+    for (const auto level : {hamilton::SimdLevel::baseline, hamilton::SimdLevel::avx2, hamilton::SimdLevel::avx512}) {
+      hamilton::set_simd_limit(level);
+      INFO("n " << n << ", level " << static_cast<int>(hamilton::simd_level()));
+      CHECK(distance_in_eps(hamilton::mean(q, w), refd) <= 4);
+      CHECK(distance_in_eps(hamilton::mean(q, {}), hamilton::mean(q, std::vector<double>(n, 1.0))) <= 2);
+      std::vector<hamilton::Quaternionf> qf;
+      for (const auto& x : q) qf.push_back(x.cast<float>());
+      std::vector<float> wf(w.begin(), w.end());
+      const hamilton::Quaternionf mf = hamilton::mean(qf, wf);
+      double d = 0;
+      for (int i = 0; i < 4; ++i) d = std::max(d, std::min(std::abs(double(mf[i]) - refd[i]), std::abs(double(mf[i]) + refd[i])));
+      CHECK(d <= 8 * std::numeric_limits<float>::epsilon());
+    }
+  }
 }

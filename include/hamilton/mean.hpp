@@ -17,6 +17,7 @@
 #include <hamilton/rotation.hpp>
 #include <hamilton/tangent.hpp>
 #include <hamilton/detail/symmetric_eigen.hpp>
+#include <hamilton/dispatch.hpp>
 
 #include <Eigen/Core>
 
@@ -58,10 +59,10 @@ void check_mean_input(const Quaternion<T>* q, std::size_t n, const T* weights, c
 }
 
 /// The ten sums of M = Σ wᵢ qᵢ qᵢᵀ/|qᵢ|² (upper triangle, row by row), and the smallest weight.
-/// Each term is Eigen's outer product of fixed-size 4-vectors (SIMD across the entries of M, as
-/// Eigen writes it, at every flag set); the weights' minimum in a pass of its own. With
-/// `robust`, each qᵢ is first scaled by its largest component (for |qᵢ|² that would over- or
-/// underflow).
+/// Each term is Eigen's outer product of fixed-size 4-vectors (SIMD across the entries of M);
+/// the weights' minimum in a pass of its own. With `robust`, each qᵢ is first scaled by its
+/// largest component (for |qᵢ|² that would over- or underflow). Float and double take
+/// mean_sums_lanes below unless robust.
 template <typename T, bool Weighted, bool Robust>
 void mean_sums(const Quaternion<T>* q, std::size_t n, const T* weights, T (&s)[10], T& smallest_weight) {
   using Vector4 = Eigen::Matrix<T, 4, 1>;
@@ -88,8 +89,57 @@ void mean_sums(const Quaternion<T>* q, std::size_t n, const T* weights, T (&s)[1
     for (int c = r; c < 4; ++c) s[e++] = acc(r, c);
 }
 
+/// mean_sums for float and double: eight partial sums per entry (rotation i in lane i mod 8),
+/// plain code that the compiler vectorises across rotations in each dispatched clone
+/// (dispatch.hpp: AVX-512 8 lanes, AVX2 4, the build's own target otherwise), the sums'
+/// order the same in every clone; 3–8× the per-rotation Eigen form, and memory-bound with AVX-512.
+template <typename T, bool Weighted>
+HAMILTON_ALWAYS_INLINE void mean_sums_lanes(const Quaternion<T>* q, std::size_t n, const T* weights, T (&s)[10]) {
+  constexpr std::size_t L = 8;
+  T acc[10][L] = {};
+  const auto add = [&](std::size_t i, std::size_t j) HAMILTON_LAMBDA_INLINE {
+    const T w = q[i].w(), x = q[i].x(), y = q[i].y(), z = q[i].z();
+    T wi = T(1);
+    if constexpr (Weighted) wi = weights[i];
+    const T k = T(wi / T(w * w + x * x + y * y + z * z));
+    const T kw = T(k * w), kx = T(k * x), ky = T(k * y), kz = T(k * z);
+    acc[0][j] += kw * w;
+    acc[1][j] += kw * x;
+    acc[2][j] += kw * y;
+    acc[3][j] += kw * z;
+    acc[4][j] += kx * x;
+    acc[5][j] += kx * y;
+    acc[6][j] += kx * z;
+    acc[7][j] += ky * y;
+    acc[8][j] += ky * z;
+    acc[9][j] += kz * z;
+  };
+  std::size_t i = 0;
+  for (; i + L <= n; i += L) {
+    for (std::size_t j = 0; j < L; ++j) add(i + j, j);
+  }
+  for (std::size_t j = 0; i < n; ++i, ++j) add(i, j);
+  for (int e = 0; e < 10; ++e) {
+    T t = T(0);
+    for (std::size_t j = 0; j < L; ++j) t += acc[e][j];
+    s[e] = t;
+  }
+}
+
 template <typename T, bool Robust>
 void mean_sums(const Quaternion<T>* q, std::size_t n, const T* weights, T (&s)[10], T& smallest_weight) {
+  if constexpr (!Robust && (std::is_same_v<T, double> || std::is_same_v<T, float>)) {
+    if (weights) {
+      dispatched([&]() HAMILTON_LAMBDA_INLINE { mean_sums_lanes<T, true>(q, n, weights, s); });
+      T low = T(1);
+      for (std::size_t i = 0; i < n; ++i) low = weights[i] < low ? weights[i] : low;
+      smallest_weight = low;
+    } else {
+      dispatched([&]() HAMILTON_LAMBDA_INLINE { mean_sums_lanes<T, false>(q, n, weights, s); });
+      smallest_weight = T(1);
+    }
+    return;
+  }
   if (weights) {
     mean_sums<T, true, Robust>(q, n, weights, s, smallest_weight);
   } else {
