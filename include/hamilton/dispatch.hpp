@@ -1,5 +1,5 @@
-// hamilton/dispatch.hpp — which vector instructions the batch functions and trajectory
-// sampling run on.
+// hamilton/dispatch.hpp — which vector instructions the batch functions, trajectory
+// sampling and mean() run on.
 //
 // A binary built for baseline x86-64 (a distribution package, CMake's Release without
 // -march) still runs hamilton's hot loops with AVX2 + FMA or AVX-512 on CPUs that have them:

@@ -94,13 +94,17 @@ void mean_sums(const Quaternion<T>* q, std::size_t n, const T* weights, T (&s)[1
 /// (dispatch.hpp: AVX-512 8 lanes, AVX2 4, the build's own target otherwise), the sums'
 /// order the same in every clone; 3–8× the per-rotation Eigen form, and memory-bound with AVX-512.
 template <typename T, bool Weighted>
-HAMILTON_ALWAYS_INLINE void mean_sums_lanes(const Quaternion<T>* q, std::size_t n, const T* weights, T (&s)[10]) {
+HAMILTON_ALWAYS_INLINE void mean_sums_lanes(const Quaternion<T>* q, std::size_t n, const T* weights, T (&s)[10],
+                                            T& smallest_weight) {
   constexpr std::size_t L = 8;
   T acc[10][L] = {};
+  T low[L];
+  for (std::size_t j = 0; j < L; ++j) low[j] = T(1);
   const auto add = [&](std::size_t i, std::size_t j) HAMILTON_LAMBDA_INLINE {
     const T w = q[i].w(), x = q[i].x(), y = q[i].y(), z = q[i].z();
     T wi = T(1);
     if constexpr (Weighted) wi = weights[i];
+    low[j] = wi < low[j] ? wi : low[j];
     const T k = T(wi / T(w * w + x * x + y * y + z * z));
     const T kw = T(k * w), kx = T(k * x), ky = T(k * y), kz = T(k * z);
     acc[0][j] += kw * w;
@@ -124,19 +128,17 @@ HAMILTON_ALWAYS_INLINE void mean_sums_lanes(const Quaternion<T>* q, std::size_t 
     for (std::size_t j = 0; j < L; ++j) t += acc[e][j];
     s[e] = t;
   }
+  smallest_weight = low[0];
+  for (std::size_t j = 1; j < L; ++j) smallest_weight = low[j] < smallest_weight ? low[j] : smallest_weight;
 }
 
 template <typename T, bool Robust>
 void mean_sums(const Quaternion<T>* q, std::size_t n, const T* weights, T (&s)[10], T& smallest_weight) {
   if constexpr (!Robust && (std::is_same_v<T, double> || std::is_same_v<T, float>)) {
     if (weights) {
-      dispatched([&]() HAMILTON_LAMBDA_INLINE { mean_sums_lanes<T, true>(q, n, weights, s); });
-      T low = T(1);
-      for (std::size_t i = 0; i < n; ++i) low = weights[i] < low ? weights[i] : low;
-      smallest_weight = low;
+      dispatched([&]() HAMILTON_LAMBDA_INLINE { mean_sums_lanes<T, true>(q, n, weights, s, smallest_weight); });
     } else {
-      dispatched([&]() HAMILTON_LAMBDA_INLINE { mean_sums_lanes<T, false>(q, n, weights, s); });
-      smallest_weight = T(1);
+      dispatched([&]() HAMILTON_LAMBDA_INLINE { mean_sums_lanes<T, false>(q, n, weights, s, smallest_weight); });
     }
     return;
   }
