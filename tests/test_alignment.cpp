@@ -6,6 +6,8 @@
 #include <hamilton/alignment.hpp>
 #include <hamilton/rotation_matrix.hpp>
 
+#include "support/build_flags.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
@@ -135,7 +137,7 @@ TEST_CASE("from_two_vectors: u to v within 8 eps, angle equal, for 1e-15 ... pi 
   const Vector3d huge(1e308, 1e308, -1e308);
   check(huge, Vector3d(-huge));
   check(huge, Vector3d(1e308, -1e308, 0));
-  check(Vector3d(1e-320, 0, 5e-324), huge);
+  if (hamilton_test::denormals_work()) check(Vector3d(1e-320, 0, 5e-324), huge);  // (-ffast-math flushes denormals to 0)
   INFO(cases << " cases: |R u - v| worst " << worst << " eps, angle worst " << worst_angle << " eps; Eigen's setFromTwoVectors "
               << worst_eigen << " eps");
   CHECK(worst <= 8);
