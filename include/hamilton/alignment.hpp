@@ -96,8 +96,10 @@ Quaternion<typename DerivedU::Scalar> from_two_vectors(const Eigen::MatrixBase<D
   axis -= axis.dot(a) * a;
   // (Near the half turn or for nearly parallel û, v̂ the axis can be tiny, its squares denormal:
   // scaled by its largest component first.)
+  // Below 2 eps the cross product is rounding (with FMA contraction exactly antipodal inputs
+  // leave a residue of any direction): û and v̂ are parallel or antipodal to within ~3.5 eps.
   const T m = axis.cwiseAbs().maxCoeff();
-  if (m > T(0)) {
+  if (m > T(2) * detail::epsilon<T>()) {
     axis /= m;
     axis /= axis.norm();
   } else if (s > c) {  // antipodal to rounding: a half turn about a perpendicular
