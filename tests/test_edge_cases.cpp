@@ -401,3 +401,16 @@ TEST_CASE("fuzzing (fuzz_estimation): from_two_vectors with an axis whose square
   const auto r = hamilton::align_vectors<double>({a}, {b});
   CHECK(std::abs(r.rotation.squared_norm() - 1) <= 4 * std::numeric_limits<double>::epsilon());
 }
+
+TEST_CASE("fuzzing (fuzz_estimation_native): from_two_vectors of exactly antipodal inputs under FMA", "[edge][alignment]") {
+  // Reproducer (corpus/estimation/finding_from_two_vectors_fma_antipodal): u = −c(1, 1, 1),
+  // v = c′(1, 1, 1). With FMA contraction (-march=native) u × v was not exactly 0 but a residue
+  // of arbitrary direction, taken for the axis: û missed v̂ by more than 16 eps. A cross product
+  // below 2 eps is now treated as parallel or antipodal. test_edge_cases_native runs it with FMA.
+  const Eigen::Vector3d u(-5.3725490196078427, -5.3725490196078427, -5.3725490196078427);
+  const Eigen::Vector3d v(0.19607843137254832, 0.19607843137254832, 0.19607843137254832);
+  const hamilton::Quaterniond q = hamilton::from_two_vectors(u, v);
+  const Eigen::Vector3d image = hamilton::rotate(q, Eigen::Vector3d(u.normalized()));
+  CHECK((image - v.normalized()).norm() <= 8 * std::numeric_limits<double>::epsilon());
+  CHECK(std::abs(q.w()) <= std::numeric_limits<double>::epsilon());
+}
