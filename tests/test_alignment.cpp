@@ -13,6 +13,8 @@
 #include <Eigen/SVD>
 #include <boost/multiprecision/cpp_bin_float.hpp>
 #include <boost/multiprecision/eigen.hpp>
+#include "support/random_double.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -29,20 +31,14 @@ using hamilton::Quaterniond;
 
 namespace {
 
+using hamilton_test::random_rotation;
+using hamilton_test::random_unit;
+
 constexpr double eps = std::numeric_limits<double>::epsilon();
 const double pi = 3.14159265358979323846;
 using V3L = Eigen::Matrix<long double, 3, 1>;
 using MP = boost::multiprecision::cpp_bin_float_50;
 
-Vector3d random_unit(std::mt19937_64& g) {
-  std::normal_distribution<double> n;
-  Vector3d v(n(g), n(g), n(g));
-  return v / v.norm();
-}
-Quaterniond random_rotation(std::mt19937_64& g) {
-  std::normal_distribution<double> n;
-  return Quaterniond(n(g), n(g), n(g), n(g)).normalized();
-}
 
 // The rotation angle between two unit quaternions (the shorter way), in long double.
 double angle_between(const Quaterniond& a, const Quaterniond& b) {

@@ -7,6 +7,8 @@
 #include <hamilton/rotation_matrix.hpp>
 
 #include <Eigen/Geometry>
+#include "support/random_double.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -20,12 +22,11 @@ using hamilton::Quaterniond;
 
 namespace {
 
+using hamilton_test::random_rotation;
+using hamilton_test::random_unit;
+
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
-Quaterniond random_rotation(std::mt19937_64& g) {
-  std::normal_distribution<double> n;
-  return Quaterniond(n(g), n(g), n(g), n(g)).normalized();
-}
 
 Matrix3d skew(const Vector3d& v) {
   Matrix3d k;

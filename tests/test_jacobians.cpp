@@ -8,6 +8,8 @@
 
 #include <boost/multiprecision/cpp_bin_float.hpp>
 #include <boost/multiprecision/eigen.hpp>
+#include "support/random_double.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -21,6 +23,9 @@ using Eigen::Vector3d;
 using hamilton::Quaterniond;
 
 namespace {
+
+using hamilton_test::random_rotation;
+using hamilton_test::random_unit;
 
 using MP = cpp_bin_float_50;
 using QMP = hamilton::Quaternion<MP>;
@@ -96,15 +101,6 @@ double relative(const Eigen::MatrixXd& got, const MMP& ref) {
   return static_cast<double>(e / n);
 }
 
-Vector3d random_unit(std::mt19937_64& g) {
-  std::normal_distribution<double> n;
-  Vector3d v(n(g), n(g), n(g));
-  return v / v.norm();
-}
-Quaterniond random_rotation(std::mt19937_64& g) {
-  std::normal_distribution<double> n;
-  return Quaterniond(n(g), n(g), n(g), n(g)).normalized();
-}
 
 // Pairs (q1, q2) with q2 = q1 Exp(τ): τ of random angle, and 10⁻¹ … 10⁻¹⁷ from 0, 10⁻¹ … 10⁻¹²
 // from π, and 0, along coordinate axes and random ones.

@@ -7,6 +7,8 @@
 #include <hamilton/slerp.hpp>
 
 #include <ceres/jet.h>
+#include "support/random_double.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -18,6 +20,9 @@ using Eigen::Vector3d;
 using hamilton::Quaterniond;
 
 namespace {
+
+using hamilton_test::random_rotation;
+using hamilton_test::random_unit;
 
 using J3 = ceres::Jet<double, 3>;
 using QJ = hamilton::Quaternion<J3>;
@@ -42,15 +47,6 @@ double relative(const Eigen::MatrixXd& got, const Eigen::MatrixXd& ref) {
   return (got - ref).lpNorm<Eigen::Infinity>() / (n > 0 ? n : 1.0);
 }
 
-Vector3d random_unit(std::mt19937_64& g) {
-  std::normal_distribution<double> n;
-  Vector3d v(n(g), n(g), n(g));
-  return v / v.norm();
-}
-Quaterniond random_rotation(std::mt19937_64& g) {
-  std::normal_distribution<double> n;
-  return Quaterniond(n(g), n(g), n(g), n(g)).normalized();
-}
 
 // Arcs: random, 10⁻¹ … 10⁻¹⁷ from 0, 10⁻¹ … 10⁻¹² from π, and exactly 0.
 std::vector<Vector3d> arcs(std::mt19937_64& g) {

@@ -6,6 +6,8 @@
 #include <hamilton/mean.hpp>
 #include <hamilton/slerp.hpp>
 
+#include "support/random_double.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -21,17 +23,11 @@ using hamilton::Quaterniond;
 
 namespace {
 
+using hamilton_test::random_rotation;
+using hamilton_test::random_unit;
+
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
-Vector3d random_unit(std::mt19937_64& g) {
-  std::normal_distribution<double> n;
-  Vector3d v(n(g), n(g), n(g));
-  return v / v.norm();
-}
-Quaterniond random_rotation(std::mt19937_64& g) {
-  std::normal_distribution<double> n;
-  return Quaterniond(n(g), n(g), n(g), n(g)).normalized();
-}
 
 // ∞-norm distance of unit quaternions up to sign, in eps.
 double distance_in_eps(const Quaterniond& a, const Quaterniond& b) {
