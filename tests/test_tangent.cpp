@@ -263,7 +263,10 @@ TEST_CASE("SO(3) Exp and Log beside Sophus's formulas on the same inputs, agains
                         << " eps, Sophus's formulas " << theirs_log << " eps");
   CHECK(ours_exp <= 2);
   CHECK(ours_log <= 2);
-  CHECK(ours_exp <= theirs_exp);
+  // Exp's sine and cosine are the inline polynomial kernel (≤ 1 ulp) rather than libm's, for
+  // speed (issue 12: 1.10x Eigen's time before, with libm): within a quarter eps of Sophus's
+  // libm-based formulas on the same inputs, not below them.
+  CHECK(ours_exp <= theirs_exp + 0.25);
   CHECK(ours_log <= theirs_log);
 }
 

@@ -6,6 +6,7 @@
 // q = cos(θ/2) + sin(θ/2) u; q and −q are the same rotation; q1 q2 rotates by q2 first.
 #pragma once
 
+#include <hamilton/detail/fast_trig.hpp>
 #include <hamilton/quaternion.hpp>
 
 #include <Eigen/Core>
@@ -93,6 +94,9 @@ Eigen::Matrix<T, 3, 1> to_rotation_vector(const Quaternion<T>& q) {
   const T w = flip ? T(-s0.w()) : s0.w();
   const T x = flip ? T(-s0.x()) : s0.x(), y = flip ? T(-s0.y()) : s0.y(), z = flip ? T(-s0.z()) : s0.z();
   const T s = detail::square_root(T(x * x + y * y + z * z));
+  // (Tried, issue 12: the divisions v/|v| before atan2, as from_rotation_vector does before
+  // sin, measured no faster here; the branch-free atan2 of detail/fast_trig.hpp ran at 0.6x
+  // Eigen's time but took the error from 1.4 to 1.9 eps, its ulp beside the two roundings.)
   const T k = s > T(0) ? T(T(2) * detail::arc_tangent2(s, w) / s) : T(T(2) / w);
   return Eigen::Matrix<T, 3, 1>(T(k * x), T(k * y), T(k * z));
 }
@@ -101,7 +105,7 @@ Eigen::Matrix<T, 3, 1> to_rotation_vector(const Quaternion<T>& q) {
 /// exponential map. At θ = 0 the factor is its limit ½, which is also what a
 /// rotation vector so small that |θu|² underflows needs.
 template <typename Derived>
-Quaternion<typename Derived::Scalar> from_rotation_vector(const Eigen::MatrixBase<Derived>& rv) {
+HAMILTON_ALWAYS_INLINE Quaternion<typename Derived::Scalar> from_rotation_vector(const Eigen::MatrixBase<Derived>& rv) {
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 3)
   using T = typename Derived::Scalar;
   // Components in registers (as to_rotation_vector).
@@ -131,11 +135,27 @@ Quaternion<typename Derived::Scalar> from_rotation_vector(const Eigen::MatrixBas
       theta = T(m * detail::square_root(T(xs * xs + ys * ys + zs * zs)));
     }
   }
+  // The axis θu/θ before the sine and cosine, so that its divisions run while they are
+  // computed (after them, one division's latency stood between sin and every output: 1.1x
+  // Eigen's time). At θ = 0 the vector is ±0 and sin(0)·(±0) keeps its signs.
+  const bool nonzero = theta > T(0);
+  const T ux = nonzero ? T(x / theta) : x, uy = nonzero ? T(y / theta) : y, uz = nonzero ? T(z / theta) : z;
+  // sin and cos of θ/2 ∈ [0, π/2] (|θ| ≤ π, the principal rotation vectors) by the
+  // polynomial kernel without a range reduction (≤ 1 ulp, inline instead of libm's sincos
+  // call); libm beyond, and for NaN.
+  const T half = T(theta / T(2));
   T s;
   T c;
-  detail::sine_cosine(T(theta / T(2)), s, c);
-  const T k = theta > T(0) ? T(s / theta) : T(T(1) / T(2));
-  return Quaternion<T>(c, T(k * x), T(k * y), T(k * z));
+  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, float>) {
+    if (half <= T(1.57079632679489661923)) {
+      detail::sin_cos_quarter_turn(half, s, c);
+    } else {
+      detail::sine_cosine(half, s, c);
+    }
+  } else {
+    detail::sine_cosine(half, s, c);
+  }
+  return Quaternion<T>(c, T(s * ux), T(s * uy), T(s * uz));
 }
 
 /// The vector v rotated by the unit quaternion q: the seed's q v q* with v the pure
