@@ -414,3 +414,34 @@ TEST_CASE("fuzzing (fuzz_estimation_native): from_two_vectors of exactly antipod
   CHECK((image - v.normalized()).norm() <= 8 * std::numeric_limits<double>::epsilon());
   CHECK(std::abs(q.w()) <= std::numeric_limits<double>::epsilon());
 }
+
+// Beyond 2^1022 (4.5e307 in double) 1/m is denormal: a division by such an m, which
+// -ffast-math compiles as a multiplication by 1/m under flush-to-zero, gave 0 and then NaN or
+// a zero vector in the scaled paths (found in review after issue 13; they scale by ldexp now).
+// Each value here is checked against the same call on the input divided by 1e308, whose
+// squares are safe (or a closed form), in every build, -ffast-math included.
+TEST_CASE("coefficients near the largest double: the scaled paths hold under -ffast-math too", "[edge]") {
+  using Eigen::Vector3d;
+  for (const double big : {5e307, 1e308, 1.7e308}) {
+    INFO("scale " << big);
+    const Vector3d axis(big, big / 2, -big);
+    CHECK(hamilton::is_approx(hamilton::from_axis_angle(axis, 0.7),
+                              hamilton::from_axis_angle(Vector3d(1, 0.5, -1), 0.7), 2 * eps));
+    const Quaterniond q(big, -big, big / 2, big);
+    const Quaterniond n = q.checked_normalized();
+    CHECK(hamilton::is_approx(n, Quaterniond(1, -1, 0.5, 1) / std::sqrt(3.25), 2 * eps));
+    // log of (1; v) with |v| huge: (ln|q|; atan2(|v|, 1) v/|v|) = (ln|v|; (π/2) v/|v|) to rounding.
+    const Quaterniond l = hamilton::log(Quaterniond(1, big, big / 2, -big));
+    // (|(1, 1/2, −1)| = 3/2.)
+    CHECK(std::abs(l.w() - (std::log(1.5) + std::log(big))) <= 4 * eps * std::abs(l.w()));
+    CHECK((l.vec() - std::acos(0.0) * Vector3d(1, 0.5, -1) / 1.5).cwiseAbs().maxCoeff() <= 4 * eps);
+    if (big > 1e308) continue;  // |v| = 1.5 big overflows beyond: exp and Exp are NaN there
+    // exp of a pure quaternion with a huge vector part: still a unit quaternion.
+    const Quaterniond e = hamilton::exp(Quaterniond(0, big, big / 2, -big));
+    CHECK(std::abs(e.norm() - 1) <= 4 * eps);
+    // The rotation vector's Exp: unit, and along the vector's direction (or the identity's w).
+    const Quaterniond r = hamilton::from_rotation_vector(axis);
+    CHECK(std::abs(r.norm() - 1) <= 4 * eps);
+    CHECK(std::abs(r.vec().cross(Vector3d(1, 0.5, -1)).norm()) <= 4 * eps);
+  }
+}

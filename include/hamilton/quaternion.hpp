@@ -149,7 +149,8 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
   Quaternion checked_normalized() const {
     const T m = largest_coefficient_or_throw(
         "hamilton::Quaternion::checked_normalized: cannot normalise a zero or non-finite quaternion");
-    const Quaternion s = *this / m;
+    const detail::PowerOfTwoScale<T> k(m);
+    const Quaternion s(k.down(c_[0]), k.down(c_[1]), k.down(c_[2]), k.down(c_[3]));
     return s / s.norm();
   }
 
@@ -171,8 +172,10 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
   Quaternion checked_inverse() const {
     const T m = largest_coefficient_or_throw(
         "hamilton::Quaternion::checked_inverse: the zero (or non-finite) quaternion has no inverse");
-    const Quaternion s = *this / m;
-    const Quaternion r = (s.conjugate() / s.squared_norm()) / m;
+    const detail::PowerOfTwoScale<T> k(m);
+    const Quaternion s(k.down(c_[0]), k.down(c_[1]), k.down(c_[2]), k.down(c_[3]));
+    const Quaternion si = s.conjugate() / s.squared_norm();
+    const Quaternion r(k.down(si.c_[0]), k.down(si.c_[1]), k.down(si.c_[2]), k.down(si.c_[3]));
     for (int i = 0; i < 4; ++i) {
       if (!detail::is_finite(r.c_[i])) {
         throw std::domain_error(

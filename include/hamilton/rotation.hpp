@@ -39,7 +39,10 @@ Quaternion<typename Derived::Scalar> from_axis_angle(const Eigen::MatrixBase<Der
   if constexpr (std::is_floating_point_v<T>) {
     // Where the squares would over- or underflow: the axis scaled by its largest component.
     const T hi = std::ldexp(T(1), std::numeric_limits<T>::max_exponent / 4);
-    if (detail::is_finite(m) && (m > hi || m < T(1) / hi)) u = axis / m;
+    if (detail::is_finite(m) && (m > hi || m < T(1) / hi)) {
+      const detail::PowerOfTwoScale<T> k(m);
+      u = Eigen::Matrix<T, 3, 1>(k.down(T(axis(0))), k.down(T(axis(1))), k.down(T(axis(2))));
+    }
   }
   const T n = u.norm();
   T s;
@@ -72,7 +75,8 @@ AxisAngle<T> to_axis_angle(const Quaternion<T>& q) {
   // |v|² underflows (angles below 1e-154 rad in double).
   const T m = v.cwiseAbs().maxCoeff();
   if (m > T(0)) {
-    const Eigen::Matrix<T, 3, 1> vs = v / m;
+    const detail::PowerOfTwoScale<T> k(m);
+    const Eigen::Matrix<T, 3, 1> vs(k.down(v.x()), k.down(v.y()), k.down(v.z()));
     out.axis = vs / vs.norm();
   } else {
     out.axis = Eigen::Matrix<T, 3, 1>::UnitX();
@@ -122,6 +126,11 @@ HAMILTON_ALWAYS_INLINE Quaternion<typename Derived::Scalar> from_rotation_vector
     }
   }
   T theta = detail::square_root(n2);
+  // The axis θu/θ before the sine and cosine, so that its divisions run while they are
+  // computed (after them, one division's latency stood between sin and every output: 1.1x
+  // Eigen's time). At θ = 0 the vector is ±0 and sin(0)·(±0) keeps its signs.
+  const bool nonzero = theta > T(0);
+  T ux = nonzero ? T(x / theta) : x, uy = nonzero ? T(y / theta) : y, uz = nonzero ? T(z / theta) : z;
   if constexpr (std::is_floating_point_v<T>) {
     // Where the squares would over- or underflow (|rv| beyond 2^±(max_exponent/4), which the
     // sum of squares shows without looking at each component): |rv| from rv scaled by its
@@ -131,15 +140,17 @@ HAMILTON_ALWAYS_INLINE Quaternion<typename Derived::Scalar> from_rotation_vector
     constexpr T hi2 = T(hi * hi);
     const T m = n2 >= T(1) / hi2 && n2 <= hi2 ? T(1) : std::max(std::max(T(abs(x)), T(abs(y))), T(abs(z)));
     if (m > T(0) && detail::is_finite(m) && (m > hi || m < T(1) / hi)) {
-      const T xs = T(x / m), ys = T(y / m), zs = T(z / m);
-      theta = T(m * detail::square_root(T(xs * xs + ys * ys + zs * zs)));
+      const detail::PowerOfTwoScale<T> k(m);
+      const T xs = k.down(x), ys = k.down(y), zs = k.down(z);
+      const T ns = detail::square_root(T(xs * xs + ys * ys + zs * zs));
+      theta = k.up(ns);
+      // (The axis from the scaled vector: x/θ for θ beyond 2^1022 is x·(1/θ) under
+      // -ffast-math, a denormal factor flushed to 0.)
+      ux = T(xs / ns);
+      uy = T(ys / ns);
+      uz = T(zs / ns);
     }
   }
-  // The axis θu/θ before the sine and cosine, so that its divisions run while they are
-  // computed (after them, one division's latency stood between sin and every output: 1.1x
-  // Eigen's time). At θ = 0 the vector is ±0 and sin(0)·(±0) keeps its signs.
-  const bool nonzero = theta > T(0);
-  const T ux = nonzero ? T(x / theta) : x, uy = nonzero ? T(y / theta) : y, uz = nonzero ? T(z / theta) : z;
   // sin and cos of θ/2 ∈ [0, π/2] (|θ| ≤ π, the principal rotation vectors) by the
   // polynomial kernel without a range reduction (≤ 1 ulp, inline instead of libm's sincos
   // call); libm beyond, and for NaN.

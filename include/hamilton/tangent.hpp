@@ -118,7 +118,9 @@ W scaled_norm(const Eigen::Matrix<W, 3, 1>& v) {
     constexpr W hi = power_of_two<W>(std::numeric_limits<W>::max_exponent / 4);
     if (m <= hi && m >= W(1) / hi) return v.norm();
   }
-  return m > W(0) && is_finite(m) ? W(m * (v / m).norm()) : m;
+  if (!(m > W(0) && is_finite(m))) return m;
+  const PowerOfTwoScale<W> k(m);
+  return k.up(Eigen::Matrix<W, 3, 1>(k.down(v.x()), k.down(v.y()), k.down(v.z())).norm());
 }
 
 /// a × b (without Eigen/Geometry, which hamilton does not otherwise need).
@@ -202,9 +204,10 @@ void direction_and_norm(const Eigen::Matrix<T, 3, 1>& v, Eigen::Matrix<T, 3, 1>&
     }
   }
   if (m > T(0) && is_finite(m)) {
-    const Eigen::Matrix<T, 3, 1> vs = v / m;
+    const PowerOfTwoScale<T> k(m);
+    const Eigen::Matrix<T, 3, 1> vs(k.down(v.x()), k.down(v.y()), k.down(v.z()));
     const T ns = vs.norm();
-    n = T(m * ns);
+    n = k.up(ns);
     u = vs / ns;
   } else if (m == T(0)) {
     n = T(0);

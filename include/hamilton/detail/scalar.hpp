@@ -234,6 +234,36 @@ inline T narrow_to(const W& x) {
   return x > big ? std::numeric_limits<T>::infinity() : x < -big ? -std::numeric_limits<T>::infinity() : T(x);
 }
 
+/// Scaling by the power of two of m (m = f·2^e, f ∈ [½, 1), as frexp): down(x) = x·2^-e and
+/// up(x) = x·2^e, exact, by ldexp for IEEE scalars. Not x / m: -ffast-math compiles that as
+/// x·(1/m), and for m beyond 2^(max_exponent − 2) (4.5e307 in double) 1/m is denormal and
+/// flushed to zero. Other scalars divide and multiply by m. Precondition: m finite, > 0.
+template <typename T>
+class PowerOfTwoScale {
+ public:
+  explicit PowerOfTwoScale(const T& m) : m_(m) {
+    if constexpr (std::is_floating_point_v<T>) (void)std::frexp(m, &e_);
+  }
+  T down(const T& x) const {
+    if constexpr (std::is_floating_point_v<T>) {
+      return std::ldexp(x, -e_);
+    } else {
+      return T(x / m_);
+    }
+  }
+  T up(const T& x) const {
+    if constexpr (std::is_floating_point_v<T>) {
+      return std::ldexp(x, e_);
+    } else {
+      return T(x * m_);
+    }
+  }
+
+ private:
+  T m_;
+  int e_ = 0;
+};
+
 /// atan2(y, x) through ADL.
 template <typename T>
 inline T arc_tangent2(const T& y, const T& x) {
