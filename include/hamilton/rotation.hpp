@@ -84,6 +84,23 @@ AxisAngle<T> to_axis_angle(const Quaternion<T>& q) {
   return out;
 }
 
+namespace detail {
+
+/// to_rotation_vector's body for any finite scale: q scaled first where its squares would
+/// over- or underflow (and NaN or infinite q, which give NaN).
+template <typename T>
+Eigen::Matrix<T, 3, 1> rotation_vector_of_scaled(const Quaternion<T>& q) {
+  const Quaternion<T> s0 = needs_scaling(q) ? scaled_into_safe_range(q) : q;
+  const T x = s0.x(), y = s0.y(), z = s0.z();
+  const T s = square_root(T(x * x + y * y + z * z));
+  const T w = abs_value(s0.w());
+  const T k = s > T(0) ? T(T(2) * arc_tangent2(s, w) / s) : T(T(2) / w);
+  const T ks = s0.w() < T(0) ? T(-k) : k;
+  return Eigen::Matrix<T, 3, 1>(T(ks * x), T(ks * y), T(ks * z));
+}
+
+}  // namespace detail
+
 /// The rotation vector θu of q (θ in [0, π]): the logarithm map, twice the
 /// vector part of log q. Stable down to the zero rotation: θ/|v| = 2·atan2(|v|, w)/|v|
 /// keeps full relative accuracy for tiny |v|, and is 2/w at |v| = 0.
@@ -91,18 +108,39 @@ AxisAngle<T> to_axis_angle(const Quaternion<T>& q) {
 template <typename T>
 Eigen::Matrix<T, 3, 1> to_rotation_vector(const Quaternion<T>& q) {
   // Component by component, in registers: a copy of q read back through its vector part
-  // had stalled on store forwarding (1.9x Eigen's AngleAxis(q)). The rare q whose squares
-  // would over- or underflow is scaled first (any finite scale).
-  const Quaternion<T> s0 = detail::needs_scaling(q) ? detail::scaled_into_safe_range(q) : q;
-  const bool flip = s0.w() < T(0);
-  const T w = flip ? T(-s0.w()) : s0.w();
-  const T x = flip ? T(-s0.x()) : s0.x(), y = flip ? T(-s0.y()) : s0.y(), z = flip ? T(-s0.z()) : s0.z();
-  const T s = detail::square_root(T(x * x + y * y + z * z));
-  // (Tried, issue 12: the divisions v/|v| before atan2, as from_rotation_vector does before
-  // sin, measured no faster here; the branch-free atan2 of detail/fast_trig.hpp ran at 0.6x
-  // Eigen's time but took the error from 1.4 to 1.9 eps, its ulp beside the two roundings.)
-  const T k = s > T(0) ? T(T(2) * detail::arc_tangent2(s, w) / s) : T(T(2) / w);
-  return Eigen::Matrix<T, 3, 1>(T(k * x), T(k * y), T(k * z));
+  // had stalled on store forwarding (1.9x Eigen's AngleAxis(q)). Whether q's squares are
+  // safe is read from |q|² (one product more than the sum |v|² needed anyway, instead of
+  // comparing each coefficient); the rare q whose squares would over- or underflow, and NaN,
+  // take the scaled path. On the hemisphere w < 0 the factor changes sign (q and −q have the
+  // same rotation vector), not the four coefficients.
+  const T x = q.x(), y = q.y(), z = q.z();
+  const T s2 = T(x * x + y * y + z * z);
+  if constexpr (std::is_same_v<T, float> || std::is_same_v<T, double> || std::is_same_v<T, long double>) {
+    constexpr T lo = detail::power_of_two<T>(std::numeric_limits<T>::min_exponent / 4);
+    constexpr T hi = detail::power_of_two<T>(std::numeric_limits<T>::max_exponent / 4);
+    const T n2 = T(q.w() * q.w() + s2);
+    if (!(n2 >= lo && n2 <= hi)) return detail::rotation_vector_of_scaled(q);
+  }
+  const T s = detail::square_root(s2);
+  const T w = detail::abs_value(q.w());
+  // (Tried, issue 12: the branch-free atan2 of detail/fast_trig.hpp ran at 0.6x Eigen's time
+  // but took the error from 1.4 to 1.9 eps, its ulp beside the two roundings.)
+  if constexpr (std::is_floating_point_v<T>) {
+    // θ = 2 atan2(|v|, w) times the axis v/|v|, whose divisions do not wait for atan2 (as
+    // θ/|v| did: 1.02-1.07x Eigen's time, now the same operations as Eigen's). For
+    // |v| ≤ 2^-(p/2+4) w (p the significand's bits) θ/|v| is 2/w to rounding: θ = 2 and the
+    // axis v/w then, which keeps relative accuracy where |v| is denormal (2 atan2 would not).
+    constexpr T tiny = detail::power_of_two<T>(-(std::numeric_limits<T>::digits / 2 + 4));
+    const bool tiny_angle = !(s > T(tiny * w));
+    const T a0 = tiny_angle ? T(2) : T(T(2) * detail::arc_tangent2(s, w));
+    const T a = q.w() < T(0) ? T(-a0) : a0;
+    const T d = tiny_angle ? w : s;
+    return Eigen::Matrix<T, 3, 1>(T(a * T(x / d)), T(a * T(y / d)), T(a * T(z / d)));
+  } else {
+    const T k = s > T(0) ? T(T(2) * detail::arc_tangent2(s, w) / s) : T(T(2) / w);
+    const T ks = q.w() < T(0) ? T(-k) : k;
+    return Eigen::Matrix<T, 3, 1>(T(ks * x), T(ks * y), T(ks * z));
+  }
 }
 
 /// The unit quaternion of the rotation vector θu: (cos(θ/2); sin(θ/2)/θ · θu), the
