@@ -93,6 +93,42 @@ TEST_CASE("sqrt_normal: within 1 ulp of the correctly rounded root on 0 and norm
   CHECK_NAN_PROPAGATES(std::isnan(hamilton::detail::sqrt_normal(std::numeric_limits<double>::quiet_NaN())));
 }
 
+// The accurate kernel (to_rotation_vector's atan2), in ulps of the result, which is what a
+// relative error bound on the rotation vector needs (the plain kernel's absolute bound above
+// is up to 2.4 ulp for results just below a power of two, where u's binade is above theirs).
+TEST_CASE("accurate first-quadrant atan2: <= 0.8 ulp of the result against long double", "[fast_trig]") {
+  std::mt19937_64 g(84);
+  std::uniform_real_distribution<double> u(0, 1);
+  const auto ulps = [](double a, double y, double x) {
+    const long double ref = std::atan2(static_cast<long double>(y), static_cast<long double>(x));
+    if (ref == 0) return a == 0 ? 0.0 : 1e9;
+    const long double ulp = std::ldexp(1.0L, std::ilogb(static_cast<double>(ref)) - 52);
+    return static_cast<double>(std::abs(a - ref) / ulp);
+  };
+  double worst = 0, worst_plain = 0;
+  for (int n = 0; n < 2000000; ++n) {
+    double y = u(g), x = u(g);
+    if (n % 3 == 1) y *= std::pow(10.0, -16 * u(g));
+    if (n % 3 == 2) x *= std::pow(10.0, -16 * u(g));
+    if (n % 7 == 0) y = x * (0.41421356237309503 + 1e-3 * (u(g) - 0.5));  // near the reduction's switch
+    if (n % 13 == 0) y = x * (1 + 1e-6 * (u(g) - 0.5));                    // near π/4 (the swap)
+    worst = std::max(worst, ulps(hamilton::detail::fast_atan2_first_quadrant_accurate(y, x), y, x));
+    worst_plain = std::max(worst_plain, ulps(hamilton::detail::fast_atan2_first_quadrant(y, x), y, x));
+  }
+  INFO("accurate kernel " << worst << " ulp, plain kernel " << worst_plain << " ulp");
+  // Under -ffast-math the recovered rounding errors may be folded away (reassociation): 2.93
+  // ulp measured there, which is why atan2_first_quadrant_accurate takes libm's atan2 under
+  // that flag. 0.78 measured otherwise: the final rounding and the polynomial's error.
+  CHECK(worst <= (hamilton_test::fast_math ? 3.5 : 0.85));
+  CHECK(worst_plain <= 3.0);
+  CHECK(hamilton::detail::fast_atan2_first_quadrant_accurate(0.0, 0.0) == 0.0);
+  CHECK(hamilton::detail::fast_atan2_first_quadrant_accurate(0.0, 1.0) == 0.0);
+  CHECK(hamilton::detail::fast_atan2_first_quadrant_accurate(1.0, 0.0) == 1.5707963267948966);
+  CHECK(hamilton::detail::fast_atan2_first_quadrant_accurate(1.0, 1.0) == 0.7853981633974483);
+  CHECK(hamilton::detail::fast_atan2_first_quadrant_accurate(1e-300, 1.0) == 1e-300);
+  CHECK(hamilton::detail::fast_atan2_first_quadrant_accurate(1.0, 1e-300) == 1.5707963267948966);
+}
+
 // The float kernels of SLERP's float path (fast_sin_cos_float, fast_atan2_first_quadrant_float,
 // sqrt_normal(float)) against long double, absolute error in float eps (2^-23).
 TEST_CASE("float kernels: sin and cos <= 1.5 eps to |x| = 1e4, atan2 <= 1.5 eps, sqrt <= 1 ulp", "[fast_trig]") {

@@ -132,7 +132,7 @@ Eigen::Matrix<T, 3, 1> to_rotation_vector(const Quaternion<T>& q) {
     // axis v/w then, which keeps relative accuracy where |v| is denormal (2 atan2 would not).
     constexpr T tiny = detail::power_of_two<T>(-(std::numeric_limits<T>::digits / 2 + 4));
     const bool tiny_angle = !(s > T(tiny * w));
-    const T a0 = tiny_angle ? T(2) : T(T(2) * detail::arc_tangent2(s, w));
+    const T a0 = tiny_angle ? T(2) : T(T(2) * detail::atan2_first_quadrant_accurate(s, w));
     const T a = q.w() < T(0) ? T(-a0) : a0;
     const T d = tiny_angle ? w : s;
     return Eigen::Matrix<T, 3, 1>(T(a * T(x / d)), T(a * T(y / d)), T(a * T(z / d)));

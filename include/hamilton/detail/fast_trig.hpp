@@ -141,6 +141,67 @@ HAMILTON_ALWAYS_INLINE double fast_atan2_first_quadrant(double y, double x) {
   return off_hi + (off_lo + (swap ? -r : r));
 }
 
+/// fast_atan2_first_quadrant with the roundings that dominate its error carried exactly: the
+/// reduced argument's numerator and denominator (sums whose rounding errors Fast2Sum
+/// recovers, the larger operand known), the quotient's rounding (Dekker's product), and the
+/// offset's sum π/4 ± u; what is left is the polynomial's error and the final rounding
+/// (tests/test_fast_trig.cpp bounds both kernels). Scalar code (to_rotation_vector), where
+/// its ~30 more operations cost less than libm's atan2 call. Under -ffast-math reassociation
+/// may fold the recovered errors to 0: then it is fast_atan2_first_quadrant's result.
+/// Precondition: x, y ≤ 2^995 (the splitting by 2^27 + 1 must not overflow).
+HAMILTON_ALWAYS_INLINE double fast_atan2_first_quadrant_accurate(double y, double x) {
+  constexpr double pio4_hi = 0.7853981633974483, pio4_lo = 3.061616997868383e-17;
+  constexpr double pio2_hi = 1.5707963267948966, pio2_lo = 6.123233995736766e-17;
+  constexpr double tan_pi_8 = 0.41421356237309503;
+  const bool swap = y > x;  // then atan2(y, x) = π/2 − atan(x/y)
+  const double mn = swap ? x : y;
+  const double mx = swap ? y : x;
+  const bool shift = mn > tan_pi_8 * mx;  // then atan r = π/4 + atan((r − 1)/(r + 1))
+  const double a = shift ? mx : std::copysign(0.0, mx);
+  const double b = shift ? mn : std::copysign(0.0, mn);
+  const double num = mn - a;
+  const double num_err = mn - (num + a);  // exact: |a| ≥ |mn| where a ≠ 0
+  const double den = mx + b;
+  const double den_err = b - (den - mx);  // exact: mx ≥ b
+  const double den1 = den + (den > 0.0 ? 0.0 : 1.0);  // den = 0 only when num = 0
+  const double u = num / den1;
+  // The quotient's rounding num − u·den1, exact: u·den1 by Dekker's product (the splitting by
+  // 2^27 + 1; an FMA where the target has one), num − u·den1 by Sterbenz's lemma.
+  const double prod = u * den1;
+#if defined(__FMA__)
+  const double prod_err = std::fma(u, den1, -prod);
+#else
+  constexpr double splitter = 134217729.0;
+  const double uc = splitter * u, dc = splitter * den1;
+  const double uh = uc - (uc - u), dh = dc - (dc - den1);
+  const double ul = u - uh, dl = den1 - dh;
+  const double prod_err = (((uh * dh - prod) + uh * dl) + ul * dh) + ul * dl;
+#endif
+  const double residual = (num - prod) - prod_err;
+  // (num + num_err)/(den + den_err) = u + (residual + num_err − u·den_err)/den to first order.
+  const double u_err = ((residual + num_err) - u * den_err) / den1;
+  const double z = u * u;
+  const double z2 = z * z;
+  const double z4 = z2 * z2;
+  const double z8 = z4 * z4;
+  const double a01 = -0.3333333333333333 + z * 0.1999999999999552;
+  const double a23 = -0.14285714284666542 + z * 0.11111111015256361;
+  const double a45 = -0.09090904578123903 + z * 0.07692183190826087;
+  const double a67 = -0.06664511447381948 + z * 0.0585814891280221;
+  const double a89 = -0.0508544973794026 + z * 0.03923165829558719;
+  const double a10 = -0.01917688711906226;
+  const double p = ((a01 + z2 * a23) + z4 * (a45 + z2 * a67)) + z8 * (a89 + z2 * a10);
+  // atan(u + u_err) = u + u z p + u_err/(1 + z): small parts, summed apart from u.
+  const double small = (u * z) * p + u_err * (1.0 - z);
+  const double off_hi = swap ? (shift ? pio4_hi : pio2_hi) : (shift ? pio4_hi : 0.0);
+  const double off_lo = swap ? (shift ? pio4_lo : pio2_lo) : (shift ? pio4_lo : 0.0);
+  const double su = swap ? -u : u;
+  const double ss = swap ? -small : small;
+  const double h = off_hi + su;
+  const double h_err = su - (h - off_hi);  // exact (Fast2Sum): |off_hi| ≥ |u| where off_hi ≠ 0
+  return h + ((off_lo + h_err) + ss);
+}
+
 /// sin y and cos y for |y| ≤ 0.9, float: Taylor to y^9 and y^10 (first neglected terms
 /// below 2^-26 relative there).
 HAMILTON_ALWAYS_INLINE void sin_cos_kernel(float y, float& s, float& c) {
@@ -271,6 +332,26 @@ HAMILTON_ALWAYS_INLINE float fast_atan2_first_quadrant_float(float y, float x) {
   const float off_hi = swap ? (shift ? pio4_hi : pio2_hi) : (shift ? pio4_hi : 0.0f);
   const float off_lo = swap ? (shift ? pio4_lo : pio2_lo) : (shift ? pio4_lo : 0.0f);
   return off_hi + (off_lo + (swap ? -r : r));
+}
+
+/// atan2(y, x) for y, x ≥ 0: the accurate fast kernel for double (≤ 0.8 ulp), the fast
+/// kernel through double for float (rounded once to float), ADL atan2 otherwise. Under
+/// -ffast-math (__FAST_MATH__) double takes libm's atan2: the kernel's recovered roundings
+/// need the order of operations that the flag gives up (2.9 ulp measured there, 2.5 eps on
+/// to_rotation_vector against its 2-eps bound).
+template <typename T>
+HAMILTON_ALWAYS_INLINE T atan2_first_quadrant_accurate(const T& y, const T& x) {
+  if constexpr (std::is_same_v<T, double>) {
+#if defined(__FAST_MATH__)
+    return arc_tangent2(y, x);
+#else
+    return fast_atan2_first_quadrant_accurate(y, x);
+#endif
+  } else if constexpr (std::is_same_v<T, float>) {
+    return static_cast<float>(fast_atan2_first_quadrant(static_cast<double>(y), static_cast<double>(x)));
+  } else {
+    return arc_tangent2(y, x);
+  }
 }
 
 /// sin and cos through the fast kernels for float and double, ADL math otherwise.
