@@ -31,6 +31,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <type_traits>
@@ -38,6 +39,42 @@
 namespace hamilton {
 
 namespace detail {
+
+/// The Taylor coefficients in x = θ² of So3JacobianCoefficients' series, formed once at
+/// compile time in long double (for float and double: the loop below in the scalar type
+/// itself, at -O2 neither unrolled nor folded, had cost 29 divisions per call).
+struct So3SeriesCoefficients {
+  long double k1[10], k2[10], c1[10], c2[10], k3[9];
+};
+
+constexpr So3SeriesCoefficients make_so3_series_coefficients() {
+  So3SeriesCoefficients t{};
+  long double f2 = 1.0L / 2, f3 = 1.0L / 6, f4 = 1.0L / 24, f5 = 1.0L / 120, sign = 1;
+  for (int n = 0; n < 10; ++n) {
+    t.k1[n] = sign * f2;
+    t.k2[n] = sign * f3;
+    t.c1[n] = sign * 2 * (n + 1) * f4;
+    t.c2[n] = -sign * 2 * (n + 1) * f5;
+    sign = -sign;
+    f2 = f4;
+    f3 = f5;
+    f4 = f4 / ((2 * n + 5) * (2 * n + 6));
+    f5 = f5 / ((2 * n + 6) * (2 * n + 7));
+  }
+  constexpr long double num[9] = {1, 1, 1, 1, 1, 691, 1, 3617, 43867};
+  constexpr long double den[9] = {12.0L, 720.0L, 30240.0L, 1209600.0L, 47900160.0L, 1307674368000.0L,
+                                  74724249600.0L, 10670622842880000.0L, 5109094217170944000.0L};
+  for (int n = 0; n < 9; ++n) t.k3[n] = num[n] / den[n];
+  return t;
+}
+
+/// Σ c[n] x^n by Horner's rule, in W.
+template <typename W, std::size_t N>
+constexpr W horner(const long double (&c)[N], const W& x) {
+  W r = W(c[N - 1]);
+  for (std::size_t n = N - 1; n-- > 0;) r = W(r * x + W(c[n]));
+  return r;
+}
 
 /// The coefficients of the right Jacobian of SO(3), its inverse and its derivative at the
 /// rotation angle θ (see the top of this file).
@@ -47,10 +84,23 @@ struct So3JacobianCoefficients {
   W sinc;      ///< sin θ / θ = 1 − k2 θ² (the diagonal of J)
   W half_cot;  ///< (θ/2) cot(θ/2) = 1 − k3 θ² (the diagonal of J⁻¹)
 
-  explicit So3JacobianCoefficients(const W& theta) {
+  HAMILTON_ALWAYS_INLINE explicit So3JacobianCoefficients(const W& theta) {
     using std::cos;
     using std::sin;
     const W x = theta * theta;
+    if constexpr (std::is_same_v<W, double> || std::is_same_v<W, float>) {
+      if (theta < W(1) / W(2)) {
+        constexpr So3SeriesCoefficients t = make_so3_series_coefficients();
+        k1 = horner(t.k1, x);
+        k2 = horner(t.k2, x);
+        c1 = horner(t.c1, x);
+        c2 = horner(t.c2, x);
+        k3 = horner(t.k3, x);
+        sinc = W(1) - k2 * x;
+        half_cot = W(1) - k3 * x;
+        return;
+      }
+    }
     if (theta < W(1) / W(2)) {
       // Taylor series in x = θ²: k1 = Σ (−x)^n/(2n+2)!, k2 = Σ (−x)^n/(2n+3)!,
       // c1 = Σ 2(n+1)(−x)^n/(2n+4)!, c2 = −Σ 2(n+1)(−x)^n/(2n+5)!, and
@@ -93,8 +143,22 @@ struct So3JacobianCoefficients {
       sinc = W(1) - k2 * x;
       half_cot = W(1) - k3 * x;
     } else {
-      const W s = sin(theta), c = cos(theta);
-      const W sh = sin(theta / W(2)), ch = cos(theta / W(2));
+      W s, c, sh, ch;
+      if constexpr (std::is_same_v<W, double> || std::is_same_v<W, float>) {
+        // The inline kernels (≤ 1 ulp; θ/2 ∈ [0, π/2] for θ ≤ π needs no reduction) rather
+        // than libm's two sincos calls, 41 % of J_r's time at -O2.
+        sin_cos(theta, s, c);
+        if (theta <= W(3.14159265358979323846)) {
+          sin_cos_quarter_turn(W(theta / W(2)), sh, ch);
+        } else {
+          sin_cos(W(theta / W(2)), sh, ch);
+        }
+      } else {
+        s = sin(theta);
+        c = cos(theta);
+        sh = sin(theta / W(2));
+        ch = cos(theta / W(2));
+      }
       const W one_minus_cos = W(2) * sh * sh;
       k1 = one_minus_cos / x;
       k2 = (theta - s) / (x * theta);
