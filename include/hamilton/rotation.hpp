@@ -123,13 +123,12 @@ Eigen::Matrix<T, 3, 1> to_rotation_vector(const Quaternion<T>& q) {
   }
   const T s = detail::square_root(s2);
   const T w = detail::abs_value(q.w());
-  // (Tried, issue 12: the branch-free atan2 of detail/fast_trig.hpp ran at 0.6x Eigen's time
-  // but took the error from 1.4 to 1.9 eps, its ulp beside the two roundings.)
   if constexpr (std::is_floating_point_v<T>) {
-    // θ = 2 atan2(|v|, w) times the axis v/|v|, whose divisions do not wait for atan2 (as
-    // θ/|v| did: 1.02-1.07x Eigen's time, now the same operations as Eigen's). For
-    // |v| ≤ 2^-(p/2+4) w (p the significand's bits) θ/|v| is 2/w to rounding: θ = 2 and the
-    // axis v/w then, which keeps relative accuracy where |v| is denormal (2 atan2 would not).
+    // θ = 2 atan2(|v|, w) times the axis v/|v|, whose divisions do not wait for atan2 (θ/|v|
+    // did: 1.02-1.07x Eigen's time with libm's atan2). atan2 by the accurate inline kernel
+    // (0.78 ulp; the plain kernel of the SLERP loops, 2.4 ulp, took Log from 1.4 to 1.9 eps).
+    // For |v| ≤ 2^-(p/2+4) w (p the significand's bits) θ/|v| is 2/w to rounding: θ = 2 and
+    // the axis v/w then, which keeps relative accuracy where |v| is denormal.
     constexpr T tiny = detail::power_of_two<T>(-(std::numeric_limits<T>::digits / 2 + 4));
     const bool tiny_angle = !(s > T(tiny * w));
     const T a0 = tiny_angle ? T(2) : T(T(2) * detail::atan2_first_quadrant_accurate(s, w));

@@ -22,6 +22,7 @@
 // cot(φ/2)/(2φ), finite up to and at π; J_r⁻¹ is singular at φ = 2π, beyond every Log).
 #pragma once
 
+#include <hamilton/detail/fast_trig.hpp>
 #include <hamilton/detail/scalar.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
