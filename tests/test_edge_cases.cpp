@@ -418,8 +418,8 @@ TEST_CASE("fuzzing (fuzz_estimation_native): from_two_vectors of exactly antipod
 // Beyond 2^1022 (4.5e307 in double) 1/m is denormal: a division by such an m, which
 // -ffast-math compiles as a multiplication by 1/m under flush-to-zero, gave 0 and then NaN or
 // a zero vector in the scaled paths (found in review after issue 13; they scale by ldexp now).
-// Each value here is checked against the same call on the input divided by 1e308, whose
-// squares are safe (or a closed form), in every build, -ffast-math included.
+// Each value here is checked against the same call on the input with the scale taken out,
+// whose squares are safe, or against a closed form, in every build, -ffast-math included.
 TEST_CASE("coefficients near the largest double: the scaled paths hold under -ffast-math too", "[edge]") {
   using Eigen::Vector3d;
   for (const double big : {5e307, 1e308, 1.7e308}) {

@@ -46,17 +46,12 @@ Eigen::Matrix<T, 3, 1> checked_direction(const Eigen::Matrix<T, 3, 1>& v, const 
   if constexpr (std::is_floating_point_v<T>) {
     constexpr T hi = power_of_two<T>(std::numeric_limits<T>::max_exponent / 4);
     if (m <= hi && m >= T(1) / hi) return v / v.norm();  // the squares are safe
-    // Else scaled by the power of two of m, component by component with ldexp (exact; a
-    // multiplication by 2^-e, which -ffast-math makes of a division by m, would be a denormal
-    // factor for m near the largest double, flushed to 0).
-    int e = 0;
-    (void)std::frexp(m, &e);
-    const Eigen::Matrix<T, 3, 1> u(std::ldexp(v.x(), -e), std::ldexp(v.y(), -e), std::ldexp(v.z(), -e));
-    return u / u.norm();
-  } else {
-    const Eigen::Matrix<T, 3, 1> u = v / m;
-    return u / u.norm();
   }
+  // Else scaled by the power of two of m (PowerOfTwoScale: exact, and no denormal factor
+  // under -ffast-math).
+  const PowerOfTwoScale<T> k(m);
+  const Eigen::Matrix<T, 3, 1> u(k.down(v.x()), k.down(v.y()), k.down(v.z()));
+  return u / u.norm();
 }
 
 /// A unit vector perpendicular to unit u, chosen deterministically: u × e for the coordinate

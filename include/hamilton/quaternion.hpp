@@ -384,11 +384,8 @@ Quaternion<T> scaled_into_safe_range(const Quaternion<T>& q) {
     const T hi = std::ldexp(T(1), std::numeric_limits<T>::max_exponent / 8);
     const T lo = std::ldexp(T(1), std::numeric_limits<T>::min_exponent / 8);
     if ((m > hi && m <= std::numeric_limits<T>::max()) || (m < lo && m > T(0))) {
-      int ex = 0;
-      (void)std::frexp(m, &ex);
-      Quaternion<T> s;
-      for (int i = 0; i < 4; ++i) s[i] = std::ldexp(q[i], -ex);
-      return s;
+      const PowerOfTwoScale<T> k(m);
+      return Quaternion<T>(k.down(q[0]), k.down(q[1]), k.down(q[2]), k.down(q[3]));
     }
   }
   return q;

@@ -86,17 +86,37 @@ AxisAngle<T> to_axis_angle(const Quaternion<T>& q) {
 
 namespace detail {
 
-/// to_rotation_vector's body for any finite scale: q scaled first where its squares would
-/// over- or underflow (and NaN or infinite q, which give NaN).
+/// The body of to_rotation_vector for q whose squares neither over- nor underflow (NaN and ∞
+/// give NaN), s2 = |v|².
+template <typename T>
+HAMILTON_ALWAYS_INLINE Eigen::Matrix<T, 3, 1> rotation_vector_of_safe(const Quaternion<T>& q, const T& s2) {
+  const T x = q.x(), y = q.y(), z = q.z();
+  const T s = square_root(s2);
+  const T w = abs_value(q.w());
+  if constexpr (std::is_floating_point_v<T>) {
+    // θ = 2 atan2(|v|, w) times the axis v/|v|, whose divisions do not wait for atan2 (θ/|v|
+    // did: 1.02-1.07x Eigen's time with libm's atan2). atan2 by the accurate inline kernel
+    // (0.78 ulp; the plain kernel of the SLERP loops, 2.4 ulp, took Log from 1.4 to 1.9 eps).
+    // For |v| ≤ 2^-(p/2+4) w (p the significand's bits) θ/|v| is 2/w to rounding: θ = 2 and
+    // the axis v/w then, which keeps relative accuracy where |v| is denormal.
+    constexpr T tiny = power_of_two<T>(-(std::numeric_limits<T>::digits / 2 + 4));
+    const bool tiny_angle = !(s > T(tiny * w));
+    const T a0 = tiny_angle ? T(2) : T(T(2) * atan2_first_quadrant_accurate(s, w));
+    const T a = q.w() < T(0) ? T(-a0) : a0;
+    const T d = tiny_angle ? w : s;
+    return Eigen::Matrix<T, 3, 1>(T(a * T(x / d)), T(a * T(y / d)), T(a * T(z / d)));
+  } else {
+    const T k = s > T(0) ? T(T(2) * arc_tangent2(s, w) / s) : T(T(2) / w);
+    const T ks = q.w() < T(0) ? T(-k) : k;
+    return Eigen::Matrix<T, 3, 1>(T(ks * x), T(ks * y), T(ks * z));
+  }
+}
+
+/// The rare path of to_rotation_vector: q scaled into the safe range first (any finite scale).
 template <typename T>
 Eigen::Matrix<T, 3, 1> rotation_vector_of_scaled(const Quaternion<T>& q) {
   const Quaternion<T> s0 = needs_scaling(q) ? scaled_into_safe_range(q) : q;
-  const T x = s0.x(), y = s0.y(), z = s0.z();
-  const T s = square_root(T(x * x + y * y + z * z));
-  const T w = abs_value(s0.w());
-  const T k = s > T(0) ? T(T(2) * arc_tangent2(s, w) / s) : T(T(2) / w);
-  const T ks = s0.w() < T(0) ? T(-k) : k;
-  return Eigen::Matrix<T, 3, 1>(T(ks * x), T(ks * y), T(ks * z));
+  return rotation_vector_of_safe(s0, T(s0.x() * s0.x() + s0.y() * s0.y() + s0.z() * s0.z()));
 }
 
 }  // namespace detail
@@ -121,25 +141,7 @@ Eigen::Matrix<T, 3, 1> to_rotation_vector(const Quaternion<T>& q) {
     const T n2 = T(q.w() * q.w() + s2);
     if (!(n2 >= lo && n2 <= hi)) return detail::rotation_vector_of_scaled(q);
   }
-  const T s = detail::square_root(s2);
-  const T w = detail::abs_value(q.w());
-  if constexpr (std::is_floating_point_v<T>) {
-    // θ = 2 atan2(|v|, w) times the axis v/|v|, whose divisions do not wait for atan2 (θ/|v|
-    // did: 1.02-1.07x Eigen's time with libm's atan2). atan2 by the accurate inline kernel
-    // (0.78 ulp; the plain kernel of the SLERP loops, 2.4 ulp, took Log from 1.4 to 1.9 eps).
-    // For |v| ≤ 2^-(p/2+4) w (p the significand's bits) θ/|v| is 2/w to rounding: θ = 2 and
-    // the axis v/w then, which keeps relative accuracy where |v| is denormal.
-    constexpr T tiny = detail::power_of_two<T>(-(std::numeric_limits<T>::digits / 2 + 4));
-    const bool tiny_angle = !(s > T(tiny * w));
-    const T a0 = tiny_angle ? T(2) : T(T(2) * detail::atan2_first_quadrant_accurate(s, w));
-    const T a = q.w() < T(0) ? T(-a0) : a0;
-    const T d = tiny_angle ? w : s;
-    return Eigen::Matrix<T, 3, 1>(T(a * T(x / d)), T(a * T(y / d)), T(a * T(z / d)));
-  } else {
-    const T k = s > T(0) ? T(T(2) * detail::arc_tangent2(s, w) / s) : T(T(2) / w);
-    const T ks = q.w() < T(0) ? T(-k) : k;
-    return Eigen::Matrix<T, 3, 1>(T(ks * x), T(ks * y), T(ks * z));
-  }
+  return detail::rotation_vector_of_safe(q, s2);
 }
 
 /// The unit quaternion of the rotation vector θu: (cos(θ/2); sin(θ/2)/θ · θu), the

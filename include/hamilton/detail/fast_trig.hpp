@@ -105,11 +105,34 @@ HAMILTON_ALWAYS_INLINE double reduce_quarter_turns(double x, std::uint32_t& quad
 }
 
 
+/// P(z) of atan u = u + u z P(z) on |u| ≤ tan(π/8), z = u²: the degree-10 polynomial of the
+/// first-quadrant atan2 kernels, by Estrin's scheme (see sin_cos_kernel).
+HAMILTON_ALWAYS_INLINE double atan_polynomial(double z) {
+  const double z2 = z * z;
+  const double z4 = z2 * z2;
+  const double z8 = z4 * z4;
+  const double a01 = -0.3333333333333333 + z * 0.1999999999999552;
+  const double a23 = -0.14285714284666542 + z * 0.11111111015256361;
+  const double a45 = -0.09090904578123903 + z * 0.07692183190826087;
+  const double a67 = -0.06664511447381948 + z * 0.0585814891280221;
+  const double a89 = -0.0508544973794026 + z * 0.03923165829558719;
+  const double a10 = -0.01917688711906226;
+  const double p = ((a01 + z2 * a23) + z4 * (a45 + z2 * a67)) + z8 * (a89 + z2 * a10);
+  return p;
+}
+
+/// The offset (hi + lo) that the first-quadrant atan2 kernels add to ±atan u: 0 (r = y/x ≤
+/// tan(π/8)), π/4 (the shift r → (r − 1)/(r + 1)), π/2 (the swap y > x, without the shift).
+HAMILTON_ALWAYS_INLINE void atan2_offset(bool swap, bool shift, double& hi, double& lo) {
+  constexpr double pio4_hi = 0.7853981633974483, pio4_lo = 3.061616997868383e-17;
+  constexpr double pio2_hi = 1.5707963267948966, pio2_lo = 6.123233995736766e-17;
+  hi = swap ? (shift ? pio4_hi : pio2_hi) : (shift ? pio4_hi : 0.0);
+  lo = swap ? (shift ? pio4_lo : pio2_lo) : (shift ? pio4_lo : 0.0);
+}
+
 /// atan2(y, x) for y ≥ 0, x ≥ 0 (the first quadrant, result in [0, π/2]), double,
 /// branch-free. atan2(0, 0) = 0.
 HAMILTON_ALWAYS_INLINE double fast_atan2_first_quadrant(double y, double x) {
-  constexpr double pio4_hi = 0.7853981633974483, pio4_lo = 3.061616997868383e-17;
-  constexpr double pio2_hi = 1.5707963267948966, pio2_lo = 6.123233995736766e-17;
   constexpr double tan_pi_8 = 0.41421356237309503;
   const bool swap = y > x;  // then atan2(y, x) = π/2 − atan(x/y)
   const double mn = swap ? x : y;
@@ -122,21 +145,11 @@ HAMILTON_ALWAYS_INLINE double fast_atan2_first_quadrant(double y, double x) {
   const double den = mx + (shift ? mn : std::copysign(0.0, mn));
   const double u = num / (den + (den > 0.0 ? 0.0 : 1.0));  // den = 0 only when num = 0
   const double z = u * u;
-  // The degree-10 polynomial by Estrin's scheme (see sin_cos_kernel).
-  const double z2 = z * z;
-  const double z4 = z2 * z2;
-  const double z8 = z4 * z4;
-  const double a01 = -0.3333333333333333 + z * 0.1999999999999552;
-  const double a23 = -0.14285714284666542 + z * 0.11111111015256361;
-  const double a45 = -0.09090904578123903 + z * 0.07692183190826087;
-  const double a67 = -0.06664511447381948 + z * 0.0585814891280221;
-  const double a89 = -0.0508544973794026 + z * 0.03923165829558719;
-  const double a10 = -0.01917688711906226;
-  const double p = ((a01 + z2 * a23) + z4 * (a45 + z2 * a67)) + z8 * (a89 + z2 * a10);
+  const double p = atan_polynomial(z);
   const double tail = (u * z) * p;  // atan u = u + tail
   // The four cases, each an offset (hi + lo) ± (u + tail), summed small parts first.
-  const double off_hi = swap ? (shift ? pio4_hi : pio2_hi) : (shift ? pio4_hi : 0.0);
-  const double off_lo = swap ? (shift ? pio4_lo : pio2_lo) : (shift ? pio4_lo : 0.0);
+  double off_hi, off_lo;
+  atan2_offset(swap, shift, off_hi, off_lo);
   const double r = u + tail;
   return off_hi + (off_lo + (swap ? -r : r));
 }
@@ -150,8 +163,6 @@ HAMILTON_ALWAYS_INLINE double fast_atan2_first_quadrant(double y, double x) {
 /// may fold the recovered errors to 0: then it is fast_atan2_first_quadrant's result.
 /// Precondition: x, y ≤ 2^995 (the splitting by 2^27 + 1 must not overflow).
 HAMILTON_ALWAYS_INLINE double fast_atan2_first_quadrant_accurate(double y, double x) {
-  constexpr double pio4_hi = 0.7853981633974483, pio4_lo = 3.061616997868383e-17;
-  constexpr double pio2_hi = 1.5707963267948966, pio2_lo = 6.123233995736766e-17;
   constexpr double tan_pi_8 = 0.41421356237309503;
   const bool swap = y > x;  // then atan2(y, x) = π/2 − atan(x/y)
   const double mn = swap ? x : y;
@@ -181,20 +192,11 @@ HAMILTON_ALWAYS_INLINE double fast_atan2_first_quadrant_accurate(double y, doubl
   // (num + num_err)/(den + den_err) = u + (residual + num_err − u·den_err)/den to first order.
   const double u_err = ((residual + num_err) - u * den_err) / den1;
   const double z = u * u;
-  const double z2 = z * z;
-  const double z4 = z2 * z2;
-  const double z8 = z4 * z4;
-  const double a01 = -0.3333333333333333 + z * 0.1999999999999552;
-  const double a23 = -0.14285714284666542 + z * 0.11111111015256361;
-  const double a45 = -0.09090904578123903 + z * 0.07692183190826087;
-  const double a67 = -0.06664511447381948 + z * 0.0585814891280221;
-  const double a89 = -0.0508544973794026 + z * 0.03923165829558719;
-  const double a10 = -0.01917688711906226;
-  const double p = ((a01 + z2 * a23) + z4 * (a45 + z2 * a67)) + z8 * (a89 + z2 * a10);
+  const double p = atan_polynomial(z);
   // atan(u + u_err) = u + u z p + u_err/(1 + z): small parts, summed apart from u.
   const double small = (u * z) * p + u_err * (1.0 - z);
-  const double off_hi = swap ? (shift ? pio4_hi : pio2_hi) : (shift ? pio4_hi : 0.0);
-  const double off_lo = swap ? (shift ? pio4_lo : pio2_lo) : (shift ? pio4_lo : 0.0);
+  double off_hi, off_lo;
+  atan2_offset(swap, shift, off_hi, off_lo);
   const double su = swap ? -u : u;
   const double ss = swap ? -small : small;
   const double h = off_hi + su;
