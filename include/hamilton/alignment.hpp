@@ -166,8 +166,8 @@ Quaternion<T> best_rotation_about(const Eigen::Matrix<T, 3, 1>& n, const std::ve
                                   std::size_t skip) {
   T sc = T(0), ss = T(0);
   for (std::size_t i = 0; i < a.size(); ++i) {
-    if (i == skip) continue;
     const T wi = w.empty() ? T(1) : w[i];
+    if (i == skip || !(wi > T(0))) continue;  // (pairs of weight 0 are left out, components unexamined)
     ss += wi * a[i].dot(cross(n, c[i]));
     sc += wi * (a[i].dot(c[i]) - n.dot(a[i]) * n.dot(c[i]));
   }
@@ -312,6 +312,20 @@ VectorAlignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a, c
     for (std::size_t i = 0; i < n; ++i) c[i] = rotate(q0, b[i]);
     const Vector3 axis = detail::checked_direction(a[infinite], who);
     out.rotation = detail::best_rotation_about(axis, a, c, weights, infinite) * q0;
+    // (B was not formed here, so a non-finite component of a weighted pair, or sums that
+    // overflow, first show in the rotation.)
+    if (!detail::is_finite(out.rotation.w() + out.rotation.x() + out.rotation.y() + out.rotation.z())) {
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!(w(i) > T(0))) continue;
+        for (int k = 0; k < 3; ++k) {
+          if (!detail::is_finite(a[i](k)) || !detail::is_finite(b[i](k))) {
+            throw std::invalid_argument(std::string(who) + ": vector pair " + std::to_string(i) +
+                                        " has a non-finite component");
+          }
+        }
+      }
+      throw std::invalid_argument(std::string(who) + ": the weighted sums about the primary vector overflow (scale the vectors or weights down)");
+    }
   } else if (nonzero == 1) {
     out.rotation = from_two_vectors(b[last_nonzero], a[last_nonzero]);
   } else {
