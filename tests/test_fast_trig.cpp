@@ -48,6 +48,62 @@ TEST_CASE("fast sin and cos: absolute error <= 1 eps up to |x| = 1e5, exact at 0
   CHECK_NAN_PROPAGATES(hamilton::detail::is_nan(c));
 }
 
+TEST_CASE("quarter- and half-turn sin and cos: as fast_sin_cos on [0, pi/2] and [0, pi], relative near pi", "[fast_trig]") {
+  // The reduction-free kernels of Exp (θ/2 ≤ π/2) and of the SO(3) Jacobians (θ ≤ π):
+  // quarter turn bit-identical to the general reduction on [0, π/2] (its documented
+  // promise; not under -ffast-math, which may fold the Cody–Waite steps differently in the
+  // two); half turn within 1 eps absolute, and near π (π − x down to 1e-17, where the
+  // general reduction's absolute bound says nothing of the sine's relative error) within
+  // 2 ulp relative: the reflection π − x loses nothing there. Under -ffast-math the steps
+  // may fold into double(π) − x, which is off by π's rounding (0.55 eps): then only the
+  // absolute bound holds, widened by that (measured 1.004 eps with Clang).
+  std::mt19937_64 g(85);
+  std::uniform_real_distribution<double> u(0, 1);
+  constexpr double pi = 3.14159265358979323846;
+  long double worst_abs = 0, worst_rel_near_pi = 0;
+  int differ = 0;
+  for (int n = 0; n < 1000000; ++n) {
+    double x = n % 5 == 0 ? pi - std::ldexp(u(g), -(n % 56)) : pi * u(g);
+    if (n == 1) x = pi;
+    if (n == 2) x = pi / 2;
+    if (n == 3) x = std::nextafter(pi / 2, 0.0);
+    if (n == 4) x = 0;
+    double s, c;
+    hamilton::detail::sin_cos_half_turn(x, s, c);
+    const long double sl = std::sin(static_cast<long double>(x)), cl = std::cos(static_cast<long double>(x));
+    worst_abs = std::max(worst_abs, std::max(std::abs(s - sl), std::abs(c - cl)));
+    if (x > 3.0) worst_rel_near_pi = std::max(worst_rel_near_pi, std::abs(s - sl) / (sl * eps));
+    if (x <= pi / 2) {
+      double sq, cq, sg, cg;
+      hamilton::detail::sin_cos_quarter_turn(x, sq, cq);
+      hamilton::detail::fast_sin_cos(x, sg, cg);
+      differ += (sq != sg || cq != cg) ? 1 : 0;
+    }
+  }
+  INFO("half turn: worst absolute " << static_cast<double>(worst_abs / eps) << " eps, sine near pi "
+                                    << static_cast<double>(worst_rel_near_pi) << " eps relative; quarter turn differs from fast_sin_cos "
+                                    << differ << " times");
+  CHECK(worst_abs <= (hamilton_test::fast_math ? 1.5 : 1.0) * eps);
+  if (!hamilton_test::fast_math) CHECK(worst_rel_near_pi <= 2);
+  if (!hamilton_test::fast_math) CHECK(differ == 0);
+
+  constexpr long double feps = std::numeric_limits<float>::epsilon();
+  std::uniform_real_distribution<float> uf(0, 1);
+  long double worst_f = 0, worst_f_rel = 0;
+  for (int n = 0; n < 200000; ++n) {
+    const float x = n % 5 == 0 ? 3.14159265f - std::ldexp(uf(g), -(n % 20)) : 3.14159265f * uf(g);
+    float s, c;
+    hamilton::detail::sin_cos_half_turn(x, s, c);
+    const long double sl = std::sin(static_cast<long double>(x)), cl = std::cos(static_cast<long double>(x));
+    worst_f = std::max(worst_f, std::max(std::abs(s - sl), std::abs(c - cl)));
+    if (x > 3.0f) worst_f_rel = std::max(worst_f_rel, std::abs(s - sl) / (sl * feps));
+  }
+  INFO("float half turn: worst absolute " << static_cast<double>(worst_f / feps) << " eps, sine near pi "
+                                          << static_cast<double>(worst_f_rel) << " eps relative");
+  CHECK(worst_f <= 1.5 * feps);
+  if (!hamilton_test::fast_math) CHECK(worst_f_rel <= 2);
+}
+
 TEST_CASE("fast first-quadrant atan2: absolute error <= 1.1 eps (1.25 under -ffast-math)", "[fast_trig]") {
   std::mt19937_64 g(82);
   std::uniform_real_distribution<double> u(0, 1);

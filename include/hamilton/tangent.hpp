@@ -146,12 +146,15 @@ struct So3JacobianCoefficients {
     } else {
       W s, c, sh, ch;
       if constexpr (std::is_same_v<W, double> || std::is_same_v<W, float>) {
-        // The inline kernels (≤ 1 ulp; θ/2 ∈ [0, π/2] for θ ≤ π needs no reduction) rather
-        // than libm's two sincos calls, 41 % of J_r's time at -O2.
-        sin_cos(theta, s, c);
+        // The inline kernels (≤ 1 ulp) rather than libm's two sincos calls (41 % of J_r's
+        // time at -O2), and for θ ≤ π the ones without a general reduction: θ ∈ [0, π] by
+        // the half-turn reflection, θ/2 ∈ [0, π/2] by the quarter turn (the general
+        // reduction's float-to-int conversions had taken J_r from 25 to 35 ns at -O3).
         if (theta <= W(3.14159265358979323846)) {
+          sin_cos_half_turn(theta, s, c);
           sin_cos_quarter_turn(W(theta / W(2)), sh, ch);
         } else {
+          sin_cos(theta, s, c);
           sin_cos(W(theta / W(2)), sh, ch);
         }
       } else {

@@ -290,6 +290,32 @@ HAMILTON_ALWAYS_INLINE void sin_cos_quarter_turn(float x, float& s, float& c) {
   c = fold ? sy : cy;
 }
 
+/// sin x and cos x for x ∈ [0, π] (angles of rotations, |θ| ≤ π), without the general
+/// reduction either: above π/2, sin x = sin(π − x) and cos x = −cos(π − x), with π − x by
+/// Cody–Waite steps (π in the three parts of sin_cos_quarter_turn's π/2, doubled: the first
+/// difference is exact by Sterbenz's lemma for x ∈ [π/2, π]), so that near π the sine keeps
+/// its relative accuracy. Absolute error ≤ 1 eps as fast_sin_cos (tests/test_fast_trig.cpp).
+HAMILTON_ALWAYS_INLINE void sin_cos_half_turn(double x, double& s, double& c) {
+  constexpr double two_over_pi = 0.6366197723675814;
+  constexpr double pi_1 = 2 * 1.5707963267341256, pi_2 = 2 * 6.077100506303966e-11, pi_3 = 2 * 2.0222662487959506e-21;
+  const bool upper = x * two_over_pi >= 1.0;
+  const double reflected = ((pi_1 - x) + pi_2) + pi_3;
+  double c0;
+  sin_cos_quarter_turn(upper ? reflected : x, s, c0);
+  c = upper ? -c0 : c0;
+}
+
+/// sin_cos_half_turn for float.
+HAMILTON_ALWAYS_INLINE void sin_cos_half_turn(float x, float& s, float& c) {
+  constexpr float two_over_pi = 0.636619747f;
+  constexpr float pi_1 = 2 * 1.5703125f, pi_2 = 2 * 4.83751297e-4f, pi_3 = 2 * 7.54979013e-8f;
+  const bool upper = x * two_over_pi >= 1.0f;
+  const float reflected = ((pi_1 - x) + pi_2) + pi_3;
+  float c0;
+  sin_cos_quarter_turn(upper ? reflected : x, s, c0);
+  c = upper ? -c0 : c0;
+}
+
 /// sin x and cos x for every double x, branch-free. x = k·π/2 + y with π/2 in three parts
 /// (Cody–Waite), k the integer nearest to x·2/π, then the quadrant k mod 4 selects signs
 /// and roles. Accuracy:
