@@ -70,7 +70,27 @@ void georeference(benchmark::State& state, hamilton::AttitudeInterpolation attit
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(s.t.size()));
 }
 
+// The same call on 512 points that stay in L1 (one scan line's first 512, the same 512
+// outputs): the arithmetic's own time per point, without the memory traffic, i.e. the floor
+// that to_mapping_frame's computation sets whatever the bandwidth.
+void georeference_in_cache(benchmark::State& state, hamilton::AttitudeInterpolation attitude) {
+  const Survey& s = survey();
+  hamilton::PoseOptions<double> o;
+  o.attitude = attitude;
+  if (attitude == hamilton::AttitudeInterpolation::slerp) o.position = hamilton::PositionInterpolation::linear;
+  const hamilton::PoseTrajectory<double> traj(s.key_t, s.key_q, s.key_p, s.key_v, o);
+  constexpr std::size_t m = 512;
+  auto out = bench::output<Eigen::Vector3d>(m);
+  for (auto _ : state) {
+    hamilton::to_mapping_frame(traj, s.g, s.t.data(), s.points.data(), m, out.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(m));
+}
+
 void georeference_spline(benchmark::State& state) { georeference(state, hamilton::AttitudeInterpolation::spline); }
+void georeference_spline_in_cache(benchmark::State& state) { georeference_in_cache(state, hamilton::AttitudeInterpolation::spline); }
 void georeference_slerp(benchmark::State& state) { georeference(state, hamilton::AttitudeInterpolation::slerp); }
 
 // The plain loop: binary search, Eigen's slerp, linear position, the matrices.
@@ -118,6 +138,7 @@ void memory_floor(benchmark::State& state) {
 BENCHMARK(georeference_spline)->Name("georeference/double/hamilton_spline")->Unit(benchmark::kMillisecond);
 BENCHMARK(georeference_slerp)->Name("georeference/double/hamilton_slerp")->Unit(benchmark::kMillisecond);
 BENCHMARK(georeference_eigen)->Name("georeference/double/Eigen")->Unit(benchmark::kMillisecond);
+BENCHMARK(georeference_spline_in_cache)->Name("georeference/double/hamilton_spline_512_in_cache");
 BENCHMARK(memory_floor)->Name("georeference/double/memory_floor")->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -126,13 +126,15 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
     Time* HAMILTON_RESTRICT shifted = t.data();
     const Time* HAMILTON_RESTRICT sensor_times = times + base;
     const Time offset = g.time_offset;
-    dispatched([&, m, offset]() HAMILTON_LAMBDA_INLINE {
+    // The points' components as one flat array of 3m (a fixed-size Eigen vector is its three
+    // scalars, no padding): a contiguous loop, where one over the vectors' x, y and z at
+    // stride 3 had vectorised by gathers (a quarter of to_mapping_frame's time).
+    static_assert(sizeof(Eigen::Matrix<S, 3, 1>) == 3 * sizeof(S), "Eigen::Matrix<S, 3, 1> is three scalars");
+    const S* HAMILTON_RESTRICT flat = pts->data();
+    dispatched([&, m, offset, flat]() HAMILTON_LAMBDA_INLINE {
+      for (std::size_t j = 0; j < m; ++j) shifted[j] = Time(sensor_times[j] + offset);
       Flag f = 0;
-      for (std::size_t j = 0; j < m; ++j) {
-        shifted[j] = Time(sensor_times[j] + offset);
-        f |= static_cast<Flag>(!is_finite(pts[j].x())) | static_cast<Flag>(!is_finite(pts[j].y())) |
-             static_cast<Flag>(!is_finite(pts[j].z()));
-      }
+      for (std::size_t k = 0; k < 3 * m; ++k) f |= static_cast<Flag>(!is_finite(flat[k]));
       not_finite = f;
     });
     std::size_t bad_point = m;
