@@ -52,6 +52,19 @@ else()
   message(STATUS "hamilton: Ceres not found, test_jet (Jet autodiff against the Jacobians) not built")
 endif()
 
+# <hamilton/fmt.hpp>, the optional {fmt} formatters: built where {fmt} is installed (Debian's
+# libfmt-dev; CI installs it).
+find_package(fmt 9 QUIET)
+if(fmt_FOUND)
+  add_executable(test_fmt test_fmt.cpp)
+  target_include_directories(test_fmt PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_fmt PRIVATE hamilton::hamilton Catch2::Catch2WithMain fmt::fmt)
+  hamilton_set_warnings(test_fmt)
+  catch_discover_tests(test_fmt TEST_PREFIX "test_fmt: ")
+else()
+  message(STATUS "hamilton: {fmt} not found, test_fmt (<hamilton/fmt.hpp>) not built")
+endif()
+
 # The whole suite again built with -ffast-math (compiled and linked with it, so the start-up
 # code sets flush-to-zero as in a user's fast-math program). The tests hold under it with
 # the tolerances tests/support/build_flags.hpp names (docs/input_policy.md, "-ffast-math").
@@ -128,6 +141,9 @@ endif()
 # Every public header compiles on its own, under the project's warnings.
 file(GLOB HAMILTON_PUBLIC_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include
   CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/hamilton/*.hpp)
+if(NOT fmt_FOUND)
+  list(REMOVE_ITEM HAMILTON_PUBLIC_HEADERS hamilton/fmt.hpp)  # (needs {fmt})
+endif()
 set(header_check_sources "")
 foreach(header IN LISTS HAMILTON_PUBLIC_HEADERS)
   string(REPLACE "/" "_" stem ${header})
@@ -138,6 +154,9 @@ foreach(header IN LISTS HAMILTON_PUBLIC_HEADERS)
 endforeach()
 add_library(hamilton_header_check OBJECT ${header_check_sources})
 target_link_libraries(hamilton_header_check PRIVATE hamilton::hamilton)
+if(fmt_FOUND)
+  target_link_libraries(hamilton_header_check PRIVATE fmt::fmt)
+endif()
 hamilton_set_warnings(hamilton_header_check)
 
 add_subdirectory(packaging)
