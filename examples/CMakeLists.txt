@@ -10,7 +10,7 @@ foreach(name IN LISTS HAMILTON_EXAMPLES)
   target_link_libraries(example_${name} PRIVATE hamilton::hamilton)
   hamilton_set_warnings(example_${name})
   # Lets GCC and Clang vectorise hamilton's loops with square roots and divisions
-  # (README, "Speed"); changes no result.
+  # (benchmarks/README.md); changes no result.
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     target_compile_options(example_${name} PRIVATE -fno-math-errno -fno-trapping-math)
   endif()

@@ -124,7 +124,7 @@ if(HAMILTON_CAN_RUN_AVX2)
   catch_discover_tests(test_rotation_matrix_avx2 TEST_PREFIX "test_rotation_matrix_avx2: ")
 endif()
 
-# Not a test: prints hamilton's and Eigen's worst errors on the tests' inputs (README table).
+# Not a test: prints hamilton's and Eigen's worst errors on the tests' inputs (docs/accuracy.md's table).
 add_executable(accuracy_report accuracy_report.cpp)
 target_include_directories(accuracy_report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(accuracy_report PRIVATE hamilton::hamilton)

@@ -1,5 +1,5 @@
 // Prints the worst errors of hamilton and of Eigen's Geometry module on the same
-// inputs as the tests (10^5 random + ~10^5 adversarial rotations), as the README's
+// inputs as the tests (10^5 random + ~10^5 adversarial rotations), as docs/accuracy.md's
 // Markdown table. Errors in units of the type's epsilon.
 #include <hamilton/hamilton.hpp>
 

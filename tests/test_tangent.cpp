@@ -33,7 +33,7 @@ using MMP = Eigen::Matrix<MP100, 3, 3>;
 
 constexpr double eps = std::numeric_limits<double>::epsilon();
 
-// 10⁵ random inputs (the figures in the README) where the build optimises; unoptimised builds
+// 10⁵ random inputs (the figures in docs/tangent.md) where the build optimises; unoptimised builds
 // (CI's sanitizer run, where multiprecision arithmetic is some 30× slower) check the same
 // bounds on 5·10³, plus every adversarial input.
 #ifdef __OPTIMIZE__

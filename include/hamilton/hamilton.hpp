@@ -1,6 +1,6 @@
 // hamilton/hamilton.hpp — the umbrella header: everything hamilton offers.
 //
-// Conventions (README, ../CONVENTIONS.md): Hamilton's i² = j² = k² = ijk = −1,
+// Conventions (README, docs/conventions.md): Hamilton's i² = j² = k² = ijk = −1,
 // scalar first (w, x, y, z), active rotations v' = q v q*, R(q1 q2) = R(q1) R(q2).
 #pragma once
 
