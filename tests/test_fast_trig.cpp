@@ -100,7 +100,8 @@ TEST_CASE("quarter- and half-turn sin and cos: as fast_sin_cos on [0, pi/2] and 
   }
   INFO("float half turn: worst absolute " << static_cast<double>(worst_f / feps) << " eps, sine near pi "
                                           << static_cast<double>(worst_f_rel) << " eps relative");
-  CHECK(worst_f <= 1.5 * feps);
+  // (Under -ffast-math float(π) − x: π's rounding in float is 0.73 eps; GCC measured 1.82.)
+  CHECK(worst_f <= (hamilton_test::fast_math ? 2.0 : 1.5) * feps);
   if (!hamilton_test::fast_math) CHECK(worst_f_rel <= 2);
 }
 
