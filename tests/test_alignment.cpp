@@ -375,8 +375,10 @@ TEST_CASE("align_vectors and align_points refuse bad input with a message", "[al
   CHECK_THROWS_WITH(hamilton::align_vectors<double>({a[0], Vector3d(0, inf, 0)}, b), Catch::Contains("pair 1"));
   CHECK_THROWS_WITH(hamilton::align_vectors<double>({Vector3d::Zero(), a[1]}, b, {inf, 1.0}), Catch::Contains("zero vector"));
   // With an infinite weight no covariance is summed: a non-finite component of another weighted
-  // pair (fuzz_estimation's finding, with a denormal weight), or finite sums that overflow.
-  const double nan = std::nan(""), tiny = std::numeric_limits<double>::denorm_min();
+  // pair (fuzz_estimation's finding, with a denormal weight: a tiny normal one where the build
+  // flushes denormals to zero, which would make it a weight 0), or finite sums that overflow.
+  const double nan = std::nan("");
+  const double tiny = hamilton_test::denormals_work() ? std::numeric_limits<double>::denorm_min() : 1e-300;
   CHECK_THROWS_WITH(hamilton::align_vectors<double>({Vector3d(nan, nan, nan), a[1]}, b, {tiny, inf}), Catch::Contains("pair 0 has a non-finite"));
   CHECK_THROWS_WITH(hamilton::align_vectors<double>({a[0], a[1]}, {Vector3d(0, inf, 1), b[1]}, {1.0, inf}), Catch::Contains("pair 0 has a non-finite"));
   CHECK_NOTHROW(hamilton::align_vectors<double>({Vector3d(nan, 0, 0), a[1], a[0]}, {b[0], b[1], b[0]}, {0.0, inf, 1.0}));  // weight 0: not examined
