@@ -55,12 +55,17 @@ const Survey& survey() {
   return s;
 }
 
-void georeference(benchmark::State& state, hamilton::AttitudeInterpolation attitude) {
-  const Survey& s = survey();
+// The survey's trajectory: the spline with Hermite positions, or SLERP with linear ones.
+hamilton::PoseTrajectory<double> trajectory(const Survey& s, hamilton::AttitudeInterpolation attitude) {
   hamilton::PoseOptions<double> o;
   o.attitude = attitude;
   if (attitude == hamilton::AttitudeInterpolation::slerp) o.position = hamilton::PositionInterpolation::linear;
-  const hamilton::PoseTrajectory<double> traj(s.key_t, s.key_q, s.key_p, s.key_v, o);
+  return hamilton::PoseTrajectory<double>(s.key_t, s.key_q, s.key_p, s.key_v, o);
+}
+
+void georeference(benchmark::State& state, hamilton::AttitudeInterpolation attitude) {
+  const Survey& s = survey();
+  const hamilton::PoseTrajectory<double> traj = trajectory(s, attitude);
   auto out = bench::output<Eigen::Vector3d>(s.t.size());
   for (auto _ : state) {
     hamilton::to_mapping_frame(traj, s.g, s.t.data(), s.points.data(), s.t.size(), out.data());
@@ -75,10 +80,7 @@ void georeference(benchmark::State& state, hamilton::AttitudeInterpolation attit
 // that to_mapping_frame's computation sets whatever the bandwidth.
 void georeference_in_cache(benchmark::State& state, hamilton::AttitudeInterpolation attitude) {
   const Survey& s = survey();
-  hamilton::PoseOptions<double> o;
-  o.attitude = attitude;
-  if (attitude == hamilton::AttitudeInterpolation::slerp) o.position = hamilton::PositionInterpolation::linear;
-  const hamilton::PoseTrajectory<double> traj(s.key_t, s.key_q, s.key_p, s.key_v, o);
+  const hamilton::PoseTrajectory<double> traj = trajectory(s, attitude);
   constexpr std::size_t m = 512;
   auto out = bench::output<Eigen::Vector3d>(m);
   for (auto _ : state) {

@@ -128,9 +128,12 @@ struct VectorAlignment {
 
 namespace detail {
 
+/// Throws std::invalid_argument, with a message naming what and where, for sizes that differ,
+/// no pairs, a non-finite component (of pairs of weight 0 too unless examine_unweighted is
+/// false: align_vectors leaves them out), or a NaN or negative weight.
 template <typename T>
 void check_alignment_input(const std::vector<Eigen::Matrix<T, 3, 1>>& a, const std::vector<Eigen::Matrix<T, 3, 1>>& b,
-                           const std::vector<T>& weights, const char* who) {
+                           const std::vector<T>& weights, const char* who, bool examine_unweighted = true) {
   if (a.size() != b.size()) {
     std::ostringstream m;
     m << who << ": a has " << a.size() << " vectors and b " << b.size();
@@ -143,7 +146,8 @@ void check_alignment_input(const std::vector<Eigen::Matrix<T, 3, 1>>& a, const s
     throw std::invalid_argument(m.str());
   }
   for (std::size_t i = 0; i < a.size(); ++i) {
-    for (int k = 0; k < 3; ++k) {
+    const bool examined = examine_unweighted || weights.empty() || weights[i] > T(0);
+    for (int k = 0; k < 3 && examined; ++k) {
       if (!is_finite(a[i](k)) || !is_finite(b[i](k))) {
         std::ostringstream m;
         m << who << ": vector pair " << i << " has a non-finite component";
@@ -295,10 +299,10 @@ VectorAlignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a, c
         total += wi;
       }
     }
-    if (bad) detail::check_alignment_input(a, b, weights, who);
+    if (bad) detail::check_alignment_input(a, b, weights, who, false);
     if (infinities > 1) throw std::invalid_argument(std::string(who) + ": more than one infinite weight");
     if (infinite == n) {
-      detail::check_alignment_input(a, b, weights, who);  // a non-finite component throws
+      detail::check_alignment_input(a, b, weights, who, false);  // a non-finite component throws
       throw std::invalid_argument(std::string(who) + ": the products w a bᵀ overflow (scale the vectors down)");
     }
     B.setZero();  // (not used with an infinite weight: no covariance)
@@ -315,15 +319,7 @@ VectorAlignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a, c
     // (B was not formed here, so a non-finite component of a weighted pair, or sums that
     // overflow, first show in the rotation.)
     if (!detail::is_finite(out.rotation.w() + out.rotation.x() + out.rotation.y() + out.rotation.z())) {
-      for (std::size_t i = 0; i < n; ++i) {
-        if (!(w(i) > T(0))) continue;
-        for (int k = 0; k < 3; ++k) {
-          if (!detail::is_finite(a[i](k)) || !detail::is_finite(b[i](k))) {
-            throw std::invalid_argument(std::string(who) + ": vector pair " + std::to_string(i) +
-                                        " has a non-finite component");
-          }
-        }
-      }
+      detail::check_alignment_input(a, b, weights, who, false);
       throw std::invalid_argument(std::string(who) + ": the weighted sums about the primary vector overflow (scale the vectors or weights down)");
     }
   } else if (nonzero == 1) {
@@ -343,7 +339,7 @@ VectorAlignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a, c
   for (std::size_t i = 0; i < n; ++i) {
     if (i != infinite && w(i) > T(0)) sum += w(i) * (a[i] - R * b[i]).squaredNorm();
   }
-  if (!detail::is_finite(sum)) detail::check_alignment_input(a, b, weights, who);
+  if (!detail::is_finite(sum)) detail::check_alignment_input(a, b, weights, who, false);
   const Matrix3 M = B * R.transpose();  // Σ wᵢ aᵢ (R bᵢ)ᵀ
   using std::sqrt;
   out.rssd = sqrt(sum);
