@@ -52,6 +52,10 @@ if(HAMILTON_INSTALL)
   include(cmake/HamiltonInstall.cmake)
 endif()
 
+if(PROJECT_IS_TOP_LEVEL)
+  include(cmake/HamiltonDocs.cmake)
+endif()
+
 if(HAMILTON_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

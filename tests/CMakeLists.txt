@@ -162,6 +162,27 @@ hamilton_set_warnings(hamilton_header_check)
 add_subdirectory(packaging)
 add_subdirectory(fuzz)
 
+# The guides' code (issue 16): every C++ block of docs/*.md is built and run.
+include(docs/DocSnippets.cmake)
+
+# The API reference (issue 16): no Doxygen warning on the headers, and the check can fail (a
+# copy of the headers with one doc comment removed must be reported).
+if(HAMILTON_DOXYGEN)
+  set(doc_dir ${CMAKE_CURRENT_BINARY_DIR}/doxygen)
+  hamilton_configure_doxyfile(${doc_dir}/Doxyfile ${PROJECT_SOURCE_DIR}/include ${doc_dir}/out ${doc_dir}/warnings.txt)
+  add_test(NAME "docs: reference builds without a Doxygen warning"
+           COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${HAMILTON_DOXYGEN} -DDOXYFILE=${doc_dir}/Doxyfile
+                   -DLOG=${doc_dir}/warnings.txt -P ${PROJECT_SOURCE_DIR}/cmake/run_doxygen.cmake)
+  set(mutant_dir ${CMAKE_CURRENT_BINARY_DIR}/doxygen_mutant)
+  hamilton_configure_doxyfile(${mutant_dir}/Doxyfile ${mutant_dir}/include ${mutant_dir}/out ${mutant_dir}/warnings.txt)
+  add_test(NAME "docs: an undocumented public function is caught"
+           COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${HAMILTON_DOXYGEN} -DDOXYFILE=${mutant_dir}/Doxyfile
+                   -DLOG=${mutant_dir}/warnings.txt -DSOURCE=${PROJECT_SOURCE_DIR}/include
+                   -DCOPY=${mutant_dir}/include -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_undocumented_caught.cmake)
+else()
+  message(STATUS "hamilton: doxygen not found, the API reference and its tests are skipped")
+endif()
+
 # A silent build: a user's translation unit using all of <hamilton/hamilton.hpp>, compiled by
 # GCC and Clang (whichever are installed, the build's own compiler first) at -Wall -Wextra
 # -Wpedantic -Wshadow -Wconversion and the flag sets users build with, must print nothing:

@@ -362,7 +362,7 @@ VectorAlignment<T> align_vectors(const std::vector<Eigen::Matrix<T, 3, 1>>& a, c
 template <typename T>
 struct PointAlignment {
   Quaternion<T> rotation;             ///< w ≥ 0
-  Eigen::Matrix<T, 3, 1> translation;
+  Eigen::Matrix<T, 3, 1> translation;  ///< in a's frame
   T scale;                            ///< 1 unless asked for
   T rms;                              ///< √(Σ wᵢ |aᵢ − (s R bᵢ + t)|² / Σ wᵢ)
 };

@@ -65,7 +65,7 @@ enum class SplineEnds {
 /// Options of an AttitudeSpline: a trajectory's, and the end condition.
 template <typename T>
 struct SplineOptions : TrajectoryOptions<T> {
-  SplineEnds ends = SplineEnds::chord_rate;
+  SplineEnds ends = SplineEnds::chord_rate;  ///< The end condition (see SplineEnds).
 };
 
 /// One segment of an AttitudeSpline: on [t_i, t_{i+1}], with s = (t − t_i)·inverse_duration,
@@ -73,8 +73,10 @@ struct SplineOptions : TrajectoryOptions<T> {
 /// GPU shader say.)
 template <typename T, typename Time>
 struct SplineSegment {
-  Time inverse_duration;
-  Eigen::Matrix<T, 3, 1> a, b, c;
+  Time inverse_duration;  ///< 1 / (t_{i+1} − t_i)
+  Eigen::Matrix<T, 3, 1> a;  ///< the cubic's s³ coefficient (a rotation vector, rad)
+  Eigen::Matrix<T, 3, 1> b;  ///< its s² coefficient
+  Eigen::Matrix<T, 3, 1> c;  ///< its s coefficient (rate × duration)
 };
 
 namespace detail {
@@ -225,9 +227,9 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> exp_rotation_vector(const T& x, const T& y,
 template <typename T, typename Time = default_time_t<T>>
 class AttitudeSpline {
  public:
-  using Scalar = T;
-  using TimeType = Time;
-  using Vector3 = Eigen::Matrix<T, 3, 1>;
+  using Scalar = T;                         ///< The attitudes' scalar.
+  using TimeType = Time;                    ///< The times' type (double for float and double T).
+  using Vector3 = Eigen::Matrix<T, 3, 1>;  ///< Angular velocities and accelerations.
 
   /// Validates (throws std::invalid_argument as AttitudeTrajectory does; also if the rate
   /// equations do not converge in 200 iterations — keys nearly a half turn apart at very
@@ -248,11 +250,17 @@ class AttitudeSpline {
   AttitudeSpline(std::vector<Time> times, std::vector<Quaternion<T>> attitudes, Extrapolation extrapolation)
       : AttitudeSpline(std::move(times), std::move(attitudes), options_with(extrapolation)) {}
 
+  /// The number of keys.
   std::size_t size() const { return times_.size(); }
+  /// The first key's time.
   const Time& start_time() const { return times_.front(); }
+  /// The last key's time.
   const Time& end_time() const { return times_.back(); }
+  /// The keys' times, strictly increasing, as given.
   const std::vector<Time>& times() const { return times_; }
+  /// The key attitudes as stored: normalised, consecutive ones on the same hemisphere.
   const std::vector<Quaternion<T>>& attitudes() const { return attitudes_; }
+  /// The policy outside [start_time(), end_time()].
   Extrapolation extrapolation() const { return options_.extrapolation; }
   /// The body-frame angular velocity at each key (rad per unit of Time), as solved.
   const std::vector<Vector3>& key_angular_velocities() const { return key_rates_; }

@@ -79,8 +79,11 @@ struct EulerAngles {
   /// compare with your own threshold (scipy warns below about 1e-7).
   T lock_distance = T(0);
 
+  /// angles[i]: the angle about the sequence's i-th axis (0, 1, 2), radians.
+  ///@{
   const T& operator[](std::size_t i) const { return angles[i]; }
   T& operator[](std::size_t i) { return angles[i]; }
+  ///@}
 };
 
 namespace detail {

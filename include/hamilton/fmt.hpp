@@ -16,9 +16,11 @@
 
 #include <fmt/format.h>
 
+namespace fmt {
+
 /// Formats a hamilton::Quaternion<T> as "(w; x, y, z)", each coefficient with T's format spec.
 template <typename T>
-struct fmt::formatter<hamilton::Quaternion<T>> : fmt::formatter<T> {
+struct formatter<hamilton::Quaternion<T>> : formatter<T> {
   /// Writes q through the coefficient formatter parsed from the spec.
   template <typename FormatContext>
   auto format(const hamilton::Quaternion<T>& q, FormatContext& ctx) const -> decltype(ctx.out()) {
@@ -38,7 +40,7 @@ struct fmt::formatter<hamilton::Quaternion<T>> : fmt::formatter<T> {
 /// Formats hamilton::EulerAngles<T> as "(a, b, c)" (sequence order, radians), each angle with
 /// T's format spec, followed by " gimbal lock" where the angles were split at a lock.
 template <typename T>
-struct fmt::formatter<hamilton::EulerAngles<T>> : fmt::formatter<T> {
+struct formatter<hamilton::EulerAngles<T>> : formatter<T> {
   /// Writes the angles through the formatter parsed from the spec.
   template <typename FormatContext>
   auto format(const hamilton::EulerAngles<T>& e, FormatContext& ctx) const -> decltype(ctx.out()) {
@@ -54,3 +56,5 @@ struct fmt::formatter<hamilton::EulerAngles<T>> : fmt::formatter<T> {
     return out;
   }
 };
+
+}  // namespace fmt

@@ -41,8 +41,8 @@ namespace hamilton {
 /// equation). Defaults: the identity everywhere.
 template <typename T, typename Time = default_time_t<T>>
 struct GeoreferenceParameters {
-  using Position = typename PoseTrajectory<T, Time>::Position;
-  using P = typename PoseTrajectory<T, Time>::PositionScalar;
+  using Position = typename PoseTrajectory<T, Time>::Position;  ///< A 3-vector of P.
+  using P = typename PoseTrajectory<T, Time>::PositionScalar;    ///< double for float and double T.
   Quaternion<P> boresight = Quaternion<P>::identity();  ///< R_s^b: sensor → body (unit to 10⁻³)
   Position lever_arm = Position::Zero();                 ///< a_b: the sensor origin in the body frame
   Time time_offset = Time(0);                            ///< δt: INS time = sensor time + δt

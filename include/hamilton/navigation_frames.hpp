@@ -33,7 +33,9 @@ namespace hamilton {
 /// An INS attitude: R_b^n = R_z(heading) R_y(pitch) R_x(roll), radians (see the header).
 template <typename T>
 struct RollPitchHeading {
-  T roll = T(0), pitch = T(0), heading = T(0);
+  T roll = T(0);     ///< lowers the right wing; radians, (−π, π]
+  T pitch = T(0);    ///< raises the nose; radians, [−π/2, π/2]
+  T heading = T(0);  ///< turns the nose east of true north; radians, (−π, π]
   /// pitch at ±90° to within rounding: roll was set to 0 (EulerAngles::gimbal_lock).
   bool gimbal_lock = false;
 };

@@ -48,9 +48,9 @@ enum class PositionInterpolation {
 /// `position` says, unless it says linear.
 template <typename T>
 struct PoseOptions {
-  AttitudeInterpolation attitude = AttitudeInterpolation::spline;
+  AttitudeInterpolation attitude = AttitudeInterpolation::spline;  ///< spline (C²) or slerp
   SplineEnds spline_ends = SplineEnds::chord_rate;  ///< the spline's end condition
-  PositionInterpolation position = PositionInterpolation::natural_cubic;
+  PositionInterpolation position = PositionInterpolation::natural_cubic;  ///< see PositionInterpolation
   /// Outside the span, for attitude and position alike: none throws, clamp holds the end
   /// pose (velocity 0), constant_velocity continues at the end rates.
   Extrapolation extrapolation = Extrapolation::none;
@@ -70,10 +70,10 @@ struct Pose {
 template <typename T, typename Time = default_time_t<T>>
 class PoseTrajectory {
  public:
-  using Scalar = T;
-  using TimeType = Time;
-  using PositionScalar = default_time_t<T>;
-  using Position = Eigen::Matrix<PositionScalar, 3, 1>;
+  using Scalar = T;                                      ///< The attitudes' scalar.
+  using TimeType = Time;                                 ///< The times' type.
+  using PositionScalar = default_time_t<T>;              ///< Positions' scalar: double for float T.
+  using Position = Eigen::Matrix<PositionScalar, 3, 1>;  ///< A world-frame position or velocity.
 
   /// Validates (std::invalid_argument naming the sample: AttitudeTrajectory's checks on
   /// times and attitudes, and a position count other than the times' or a non-finite
@@ -92,14 +92,21 @@ class PoseTrajectory {
       : PoseTrajectory(std::move(times), std::move(attitudes), std::move(positions), std::move(velocities), options,
                        true) {}
 
+  /// The number of poses.
   std::size_t size() const { return times_.size(); }
+  /// The first pose's time.
   const Time& start_time() const { return times_.front(); }
+  /// The last pose's time.
   const Time& end_time() const { return times_.back(); }
+  /// The poses' times, strictly increasing, as given.
   const std::vector<Time>& times() const { return times_; }
+  /// The positions as given (world frame).
   const std::vector<Position>& positions() const { return positions_; }
+  /// How position is interpolated (cubic Hermite when velocities were given, unless linear).
   PositionInterpolation position_interpolation() const { return position_mode_; }
   /// The policy outside [start_time(), end_time()], for attitude and position.
   Extrapolation extrapolation() const { return extrapolation_; }
+  /// How attitude is interpolated: the C² spline or SLERP.
   AttitudeInterpolation attitude_interpolation() const {
     return std::holds_alternative<Spline>(attitude_) ? AttitudeInterpolation::spline : AttitudeInterpolation::slerp;
   }

@@ -51,12 +51,6 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> product_sse2(const Quaternion<T>& a, const 
 #endif
 }  // namespace detail
 
-/// A quaternion q = w + x i + y j + z k with scalar type T, stored as (w, x, y, z).
-///
-/// T may be float, double, long double or any type whose math functions are
-/// found by argument-dependent lookup (Boost.Multiprecision, autodiff).
-/// Everything that needs no square root is constexpr.
-/// A default-constructed quaternion is the identity 1 + 0i + 0j + 0k.
 namespace detail {
 /// float and double quaternions are aligned to their size (16 and 32 bytes), so that one
 /// never straddles a cache line and vector loads of arrays of them are aligned; other
@@ -67,12 +61,19 @@ constexpr std::size_t quaternion_alignment() {
 }
 }  // namespace detail
 
+/// A quaternion q = w + x i + y j + z k with scalar type T, stored as (w, x, y, z).
+///
+/// T may be float, double, long double or any type whose math functions are
+/// found by argument-dependent lookup (Boost.Multiprecision, autodiff).
+/// Everything that needs no square root is constexpr.
+/// A default-constructed quaternion is the identity 1 + 0i + 0j + 0k.
+/// float and double quaternions are aligned to 16 and 32 bytes.
 template <typename T>
 class alignas(detail::quaternion_alignment<T>()) Quaternion {
  public:
-  using Scalar = T;
-  using Vector3 = Eigen::Matrix<T, 3, 1>;
-  using Vector4 = Eigen::Matrix<T, 4, 1>;
+  using Scalar = T;                          ///< The coefficient type.
+  using Vector3 = Eigen::Matrix<T, 3, 1>;  ///< The vector part's type, and of vectors rotated.
+  using Vector4 = Eigen::Matrix<T, 4, 1>;  ///< The four coefficients (w, x, y, z) as a column.
 
   /// The identity, 1 + 0i + 0j + 0k.
   constexpr Quaternion() : c_{T(1), T(0), T(0), T(0)} {}
@@ -92,6 +93,8 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
   /// The pure quaternion (0; v): how the seed embeds a vector v.
   static Quaternion pure(const Vector3& v) { return Quaternion(T(0), v(0), v(1), v(2)); }
 
+  /// The coefficients: w (scalar part), x, y, z (the i, j, k parts).
+  ///@{
   constexpr const T& w() const { return c_[0]; }
   constexpr const T& x() const { return c_[1]; }
   constexpr const T& y() const { return c_[2]; }
@@ -100,26 +103,37 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
   constexpr T& x() { return c_[1]; }
   constexpr T& y() { return c_[2]; }
   constexpr T& z() { return c_[3]; }
+  ///@}
 
   /// The real (scalar) part w.
+  ///@{
   constexpr const T& scalar() const { return c_[0]; }
   constexpr T& scalar() { return c_[0]; }
+  ///@}
 
   /// The imaginary (vector) part (x, y, z), as a view that can be written through.
+  ///@{
   Eigen::Map<const Vector3> vec() const { return Eigen::Map<const Vector3>(c_ + 1); }
   Eigen::Map<Vector3> vec() { return Eigen::Map<Vector3>(c_ + 1); }
+  ///@}
 
   /// The four coefficients (w, x, y, z), scalar first, as a view that can be written through.
+  ///@{
   Eigen::Map<const Vector4> coeffs() const { return Eigen::Map<const Vector4>(c_); }
   Eigen::Map<Vector4> coeffs() { return Eigen::Map<Vector4>(c_); }
+  ///@}
 
   /// Pointer to the four contiguous coefficients w, x, y, z.
+  ///@{
   constexpr const T* data() const { return c_; }
   constexpr T* data() { return c_; }
+  ///@}
 
   /// Coefficient i in storage order (0 = w, 1 = x, 2 = y, 3 = z).
+  ///@{
   constexpr const T& operator[](int i) const { return c_[i]; }
   constexpr T& operator[](int i) { return c_[i]; }
+  ///@}
 
   /// True for a pure quaternion (w = 0 exactly).
   constexpr bool is_pure() const { return c_[0] == T(0); }
@@ -194,6 +208,7 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
 
   // Component by component, written out rather than as loops over four: GCC's -O2 does not
   // unroll such loops, and a loop over elements that contains them does not vectorise.
+  /// Coefficient-wise sum, in place.
   HAMILTON_ALWAYS_INLINE constexpr Quaternion& operator+=(const Quaternion& b) {
     c_[0] += b.c_[0];
     c_[1] += b.c_[1];
@@ -201,6 +216,7 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
     c_[3] += b.c_[3];
     return *this;
   }
+  /// Coefficient-wise difference, in place.
   HAMILTON_ALWAYS_INLINE constexpr Quaternion& operator-=(const Quaternion& b) {
     c_[0] -= b.c_[0];
     c_[1] -= b.c_[1];
@@ -208,7 +224,9 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
     c_[3] -= b.c_[3];
     return *this;
   }
+  /// *this = *this * b, the Hamilton product with b on the right.
   HAMILTON_ALWAYS_INLINE constexpr Quaternion& operator*=(const Quaternion& b) { return *this = *this * b; }
+  /// Every coefficient times s, in place.
   HAMILTON_ALWAYS_INLINE constexpr Quaternion& operator*=(const T& s) {
     c_[0] *= s;
     c_[1] *= s;
@@ -216,6 +234,7 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
     c_[3] *= s;
     return *this;
   }
+  /// Every coefficient divided by s, in place (no check of s: s = 0 gives ±∞ or NaN).
   HAMILTON_ALWAYS_INLINE constexpr Quaternion& operator/=(const T& s) {
     c_[0] /= s;
     c_[1] /= s;
@@ -236,15 +255,22 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
 #endif
     return detail::product_by_components(a, b);
   }
+  /// Coefficient-wise sum a + b.
   HAMILTON_ALWAYS_INLINE friend constexpr Quaternion operator+(const Quaternion& a, const Quaternion& b) { Quaternion r = a; return r += b; }
+  /// Coefficient-wise difference a − b.
   HAMILTON_ALWAYS_INLINE friend constexpr Quaternion operator-(const Quaternion& a, const Quaternion& b) { Quaternion r = a; return r -= b; }
+  /// −a: every coefficient negated (the same rotation as a, for unit a).
   HAMILTON_ALWAYS_INLINE friend constexpr Quaternion operator-(const Quaternion& a) {
     return Quaternion(-a.c_[0], -a.c_[1], -a.c_[2], -a.c_[3]);
   }
   // Operands by const reference: a 32-byte-aligned double quaternion passed by value makes
   // GCC print an ABI note in every translation unit that uses these operators.
+  /// Every coefficient times the real s (which commutes with every quaternion).
+  ///@{
   HAMILTON_ALWAYS_INLINE friend constexpr Quaternion operator*(const Quaternion& a, const T& s) { Quaternion r = a; return r *= s; }
   HAMILTON_ALWAYS_INLINE friend constexpr Quaternion operator*(const T& s, const Quaternion& a) { Quaternion r = a; return r *= s; }
+  ///@}
+  /// Every coefficient divided by the real s.
   HAMILTON_ALWAYS_INLINE friend constexpr Quaternion operator/(const Quaternion& a, const T& s) { Quaternion r = a; return r /= s; }
 
   /// Exact, coefficient-wise equality. q and −q compare unequal here although
@@ -252,6 +278,7 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
   friend constexpr bool operator==(const Quaternion& a, const Quaternion& b) {
     return a.c_[0] == b.c_[0] && a.c_[1] == b.c_[1] && a.c_[2] == b.c_[2] && a.c_[3] == b.c_[3];
   }
+  /// !(a == b).
   friend constexpr bool operator!=(const Quaternion& a, const Quaternion& b) { return !(a == b); }
 
   /// Prints (w; x, y, z), the seed's (q0; q) notation.
@@ -276,9 +303,9 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
   T c_[4];
 };
 
-using Quaternionf = Quaternion<float>;
-using Quaterniond = Quaternion<double>;
-using Quaternionld = Quaternion<long double>;
+using Quaternionf = Quaternion<float>;         ///< Single precision.
+using Quaterniond = Quaternion<double>;        ///< Double precision.
+using Quaternionld = Quaternion<long double>;  ///< Extended precision (x87's 64-bit significand on x86-64).
 
 namespace detail {
 /// 2^e as a constant expression (|e| within T's exponent range).

@@ -21,8 +21,8 @@ namespace hamilton {
 /// A rotation by `angle` radians about the unit vector `axis` (right-hand rule).
 template <typename T>
 struct AxisAngle {
-  Eigen::Matrix<T, 3, 1> axis;
-  T angle;
+  Eigen::Matrix<T, 3, 1> axis;  ///< unit rotation axis
+  T angle;                      ///< radians, counter-clockwise about axis
 };
 
 /// q = cos(θ/2) + sin(θ/2) u, the rotation by θ = `angle` about the direction of `axis`.

@@ -45,7 +45,7 @@ using default_time_t = std::conditional_t<std::is_floating_point_v<T> && sizeof(
 /// Options of an AttitudeTrajectory.
 template <typename T>
 struct TrajectoryOptions {
-  Extrapolation extrapolation = Extrapolation::none;
+  Extrapolation extrapolation = Extrapolation::none;  ///< The policy outside the samples' span.
   /// Attitudes with |‖q‖ − 1| up to this are normalised; farther from unit they are
   /// rejected as not attitudes. 1e-3 admits quaternions printed with a few digits.
   T norm_tolerance = T(1) / T(1000);
@@ -138,9 +138,9 @@ void validate_and_normalise_samples(const char* who, const std::vector<Time>& ti
 template <typename T, typename Time = default_time_t<T>>
 class AttitudeTrajectory {
  public:
-  using Scalar = T;
-  using TimeType = Time;
-  using Vector3 = Eigen::Matrix<T, 3, 1>;
+  using Scalar = T;                         ///< The attitudes' scalar.
+  using TimeType = Time;                    ///< The times' type (double for float and double T).
+  using Vector3 = Eigen::Matrix<T, 3, 1>;  ///< Angular velocities.
 
   /// Validates and precomputes. Throws std::invalid_argument, naming the sample, for:
   /// fewer than 2 samples, different numbers of times and attitudes, a non-finite time,
@@ -169,17 +169,23 @@ class AttitudeTrajectory {
   AttitudeTrajectory(const std::vector<U>& times, std::vector<Quaternion<T>> attitudes,
                      TrajectoryOptions<T> options = TrajectoryOptions<T>())
       : AttitudeTrajectory(std::vector<Time>(times.begin(), times.end()), std::move(attitudes), options) {}
+  /// The same, with the extrapolation policy alone.
   template <typename U, std::enable_if_t<std::is_same_v<U, T> && !std::is_same_v<U, Time>, int> = 0>
   AttitudeTrajectory(const std::vector<U>& times, std::vector<Quaternion<T>> attitudes, Extrapolation extrapolation)
       : AttitudeTrajectory(std::vector<Time>(times.begin(), times.end()), std::move(attitudes),
                            options_with(extrapolation)) {}
 
+  /// The number of samples.
   std::size_t size() const { return times_.size(); }
+  /// The first sample's time.
   const Time& start_time() const { return times_.front(); }
+  /// The last sample's time.
   const Time& end_time() const { return times_.back(); }
+  /// The samples' times, strictly increasing, as given.
   const std::vector<Time>& times() const { return times_; }
   /// The attitudes as stored: normalised, consecutive ones on the same hemisphere.
   const std::vector<Quaternion<T>>& attitudes() const { return attitudes_; }
+  /// The policy outside [start_time(), end_time()].
   Extrapolation extrapolation() const { return options_.extrapolation; }
 
   /// The attitude at time t: SLERP between the samples that bracket t.
@@ -247,6 +253,7 @@ class AttitudeTrajectory {
     const std::vector<Time> converted(query_times, query_times + n);
     sample(converted.data(), n, out);
   }
+  /// The vector form of the same.
   template <typename U, std::enable_if_t<std::is_same_v<U, T> && !std::is_same_v<U, Time>, int> = 0>
   std::vector<Quaternion<T>> sample(const std::vector<U>& query_times) const {
     return sample(std::vector<Time>(query_times.begin(), query_times.end()));

@@ -1,0 +1,16 @@
+# cmake -DDOXYGEN=... -DDOXYFILE=... -DLOG=... -P run_doxygen.cmake
+# Runs Doxygen and fails, printing them, on any warning in its log (WARN_LOGFILE).
+file(REMOVE ${LOG})
+execute_process(COMMAND ${DOXYGEN} ${DOXYFILE} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "doxygen failed (${rc}):\n${out}${err}")
+endif()
+set(warnings "")
+if(EXISTS ${LOG})
+  file(READ ${LOG} warnings)
+endif()
+string(STRIP "${warnings}" warnings)
+if(NOT warnings STREQUAL "")
+  message(FATAL_ERROR "Doxygen warnings:\n${warnings}")
+endif()
+message(STATUS "Doxygen: no warning")

@@ -1,0 +1,23 @@
+# cmake -DDOXYGEN=... -DDOXYFILE=... -DLOG=... -DSOURCE=<include dir> -DCOPY=<dir> -P ...
+# The reference check must be able to fail: a copy of the headers with slerp()'s doc comment
+# removed must make Doxygen warn that slerp is not documented.
+file(REMOVE_RECURSE ${COPY})
+file(COPY ${SOURCE}/hamilton DESTINATION ${COPY})
+set(header ${COPY}/hamilton/slerp.hpp)
+file(READ ${header} text)
+set(declaration "template <typename T>\nHAMILTON_ALWAYS_INLINE Quaternion<T> slerp\\(")
+string(REGEX REPLACE "\n(///[^\n]*\n)+(${declaration})" "\n\\2" stripped "${text}")
+if(stripped STREQUAL text)
+  message(FATAL_ERROR "slerp()'s doc comment was not found in ${header}: update this test")
+endif()
+file(WRITE ${header} "${stripped}")
+file(REMOVE ${LOG})
+execute_process(COMMAND ${DOXYGEN} ${DOXYFILE} RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+set(warnings "")
+if(EXISTS ${LOG})
+  file(READ ${LOG} warnings)
+endif()
+if(NOT warnings MATCHES "slerp[^\n]*is not documented")
+  message(FATAL_ERROR "Doxygen did not report the undocumented slerp(); its log:\n${warnings}")
+endif()
+message(STATUS "Doxygen reported the undocumented slerp()")
