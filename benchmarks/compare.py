@@ -3,6 +3,7 @@
 
     python3 benchmarks/compare.py [BUILD_DIR] [--min-time SECONDS] [--repetitions N]
                                   [--variants release,native,native_fast,o2] [--filter REGEX]
+                                  [--csv FILE]
 
 The benchmarks are built once per flag set (benchmarks/CMakeLists.txt): release (-O3,
 baseline x86-64: what CMake's Release gives users), o2 (-O2), native (-O3 -march=native) and
@@ -17,6 +18,8 @@ Per element time = 1 / items_per_second. A ratio below 1 means faster than Eigen
 Batch rows (batch_*) compare the batch call with Eigen's per-element loop of the same job;
 the dispatch table compares each batch row's time at release with its time at native_fast
 (how much of the -march=native speed a baseline build gets from run-time dispatch).
+--csv FILE also writes the ratios of the 1024-element rows and trajectory_sample, one column
+per flag set (what docs/plots.py draws as speed_ratios.png).
 Only the Python standard library is used.
 """
 import json
@@ -89,11 +92,39 @@ def measure(build, variant, min_time, repetitions, bench_filter):
     return results, context
 
 
+def write_csv(path, measured, variants):
+    """Ratios hamilton / Eigen (batch rows: the batch call / Eigen's loop) at 1024 elements, and
+    trajectory_sample, per flag set."""
+    first = measured[variants[0]]
+    rows = []
+    for (op, typ, lib, size) in sorted(first):
+        if size not in ("1024", "-") or op in ("copy", "product_offset"):
+            continue
+        if op.startswith("batch_") and lib == "hamilton":
+            label, base = op.replace("batch_", "batch::"), op[len("batch_"):]
+        elif lib == "hamilton" and not op.startswith("batch_"):
+            label, base = op, op
+        else:
+            continue
+        cells = []
+        for v in variants:
+            h, e = measured[v].get((op, typ, lib, size)), measured[v].get((base, typ, "Eigen", size))
+            cells.append(f"{h['ns'] / e['ns']:.3f}" if (h and e) else "")
+        if any(cells):
+            rows.append([label, typ] + cells)
+    with open(path, "w") as f:
+        f.write("row,type," + ",".join(VARIANTS[v][1] for v in variants) + "\n")
+        for r in rows:
+            f.write(",".join(r) + "\n")
+    print(f"ratios written to {path}")
+
+
 def main():
     args = [a for a in sys.argv[1:]]
     min_time = option(args, "--min-time", "0.1")
     repetitions = option(args, "--repetitions", "5")
     bench_filter = option(args, "--filter", "")
+    csv_path = option(args, "--csv", "")
     build = args[0] if args else "build"
     wanted = option(args, "--variants", "release,native,native_fast,o2").split(",")
     variants = [v for v in wanted if os.path.exists(os.path.join(build, "benchmarks", "bench_core" + VARIANTS[v][0]))]
@@ -158,6 +189,8 @@ def main():
         memory = size != "-" and int(size) >= 1 << 20
         frac = f"{r0['bytes'] / bandwidth:.0%}" if (memory and r0["bytes"] and bandwidth) else "—"
         print(f"| {op} | {typ} | {size} | " + " | ".join(cells) + f" | {frac} |")
+    if csv_path:
+        write_csv(csv_path, measured, variants)
     if "release" in measured and "native_fast" in measured:
         print()
         print("| dispatch: batch operation | scalar | elements | time at release / time at native_fast |")

@@ -12,13 +12,15 @@
 //   2. what a 1 ms time offset, a 0.05° boresight error and a 10 cm lever-arm error do to
 //      the ground coordinates;
 //   3. the throughput of hamilton::to_mapping_frame;
-// and it writes every 1000th point with its errors to georeference_points.csv.
+// and, given a directory (example_georeference DIR), writes every 997th point (a prime:
+// every scan angle and phase between INS samples comes up) with its errors to DIR/georeference_points.csv (docs/plots.py draws them).
 #include <hamilton/hamilton.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 namespace {
@@ -89,7 +91,8 @@ struct Stats {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  const char* csv_dir = argc > 1 ? argv[1] : nullptr;  // where to write the CSV, if anywhere
   const Flight f;
   // The scanner's mounting: boresight (scanner → body) a few hundredths of a degree,
   // lever arm from the INS to the scanner's origin.
@@ -128,7 +131,7 @@ int main() {
 
   Stats e_spline, e_slerp, e_late, e_tilted, e_shifted;
   double seconds_spline = 0, seconds_slerp = 0;
-  std::FILE* csv = std::fopen("georeference_points.csv", "w");
+  std::FILE* csv = csv_dir ? std::fopen((std::string(csv_dir) + "/georeference_points.csv").c_str(), "w") : nullptr;
   if (csv) std::fprintf(csv, "t,E,N,U,dE_spline,dN_spline,dU_spline,dE_slerp,dN_slerp,dU_slerp\n");
 
   // One second of scanning at a time: truth, then the georeferencing runs.
@@ -158,7 +161,7 @@ int main() {
     for (std::size_t i = 0; i < block; ++i) {
       e_spline.add(out[i] - truth[i]);
       e_slerp.add(out_slerp[i] - truth[i]);
-      if (csv && i % 1000 == 0) {
+      if (csv && i % 997 == 0) {
         const Vector3d a = out[i] - truth[i], b = out_slerp[i] - truth[i];
         std::fprintf(csv, "%.6f,%.4f,%.4f,%.4f,%.3e,%.3e,%.3e,%.3e,%.3e,%.3e\n", t[i], truth[i].x() + g.origin.x(),
                      truth[i].y() + g.origin.y(), truth[i].z(), a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
@@ -185,7 +188,7 @@ int main() {
   std::printf("| spline, lever arm 10 cm wrong | %.1f mm | %.1f mm |\n", e_shifted.rms() * 1e3, e_shifted.worst * 1e3);
   std::printf("\nthroughput of to_mapping_frame (this build): spline %.1f M points/s, SLERP %.1f M points/s\n",
               n / seconds_spline * 1e-6, n / seconds_slerp * 1e-6);
-  std::printf("every 1000th point and its errors: georeference_points.csv\n");
+  if (csv_dir) std::printf("every 997th point and its errors: %s/georeference_points.csv\n", csv_dir);
   // The bar: interpolation error of the spline below a millimetre.
   return e_spline.rms() <= 1e-3 ? 0 : 1;
 }

@@ -1,10 +1,13 @@
 // Gimbal lock in omega-phi-kappa (R = R_X(ω) R_Y(φ) R_Z(κ)), as on the seed's last
 // slides: at φ = 90° the ω and κ rotations turn about the same axis in space, one degree
 // of freedom is lost, and interpolating the angles through that region wobbles.
+// Given a directory (example_gimbal_lock DIR) it writes the angles extracted along the
+// rotation of section 4 to DIR/gimbal_lock_angles.csv (docs/plots.py draws them).
 #include <hamilton/hamilton.hpp>
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 using hamilton::degrees;
 using hamilton::Quaterniond;
@@ -21,7 +24,8 @@ void print_matrix(const char* label, const Eigen::Matrix3d& R) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  const char* csv_dir = argc > 1 ? argv[1] : nullptr;  // where to write the CSV, if anywhere
   std::printf("1. Two different triples, one rotation (the seed's example)\n");
   const Quaterniond a = hamilton::from_omega_phi_kappa(degrees(90.0), degrees(90.0), degrees(90.0));
   const Quaterniond b = hamilton::from_omega_phi_kappa(degrees(180.0), degrees(90.0), degrees(0.0));
@@ -84,5 +88,33 @@ int main() {
   }
   std::printf("  path length: SLERP %.2f deg (the 30 deg turn), angle lerp %.2f deg; worst gap %.2f deg\n",
               to_degrees(path_slerp), to_degrees(path_euler), to_degrees(worst));
+
+  if (csv_dir) {
+    // For the figure: a 40° pitch-up from (ω, φ, κ) = (20°, 70°, 0°) about an axis 1° off
+    // the camera's y axis, which passes the lock about a third of a degree away, in fine
+    // steps: the angles to_omega_phi_kappa extracts along it, and how far each attitude is
+    // from the previous one (the rotation itself moves steadily).
+    const std::string path = std::string(csv_dir) + "/gimbal_lock_angles.csv";
+    std::FILE* csv = std::fopen(path.c_str(), "w");
+    if (!csv) {
+      std::fprintf(stderr, "cannot write %s\n", path.c_str());
+      return 1;
+    }
+    const Quaterniond from = hamilton::from_omega_phi_kappa(degrees(20.0), degrees(70.0), degrees(0.0));
+    const Eigen::Vector3d axis = Eigen::Vector3d(std::sin(degrees(1.0)), std::cos(degrees(1.0)), 0);
+    std::fprintf(csv, "t,turned_deg,omega_deg,phi_deg,kappa_deg,gimbal_lock,step_deg\n");
+    Quaterniond prev = from;
+    for (int k = 0; k <= 800; ++k) {
+      const double t = k / 800.0;
+      const Quaterniond q = from * hamilton::from_axis_angle(axis, degrees(40.0) * t);
+      const hamilton::EulerAngles<double> angles = hamilton::to_omega_phi_kappa(q);
+      std::fprintf(csv, "%.6f,%.6f,%.6f,%.6f,%.6f,%d,%.6e\n", t, to_degrees(hamilton::angular_distance(from, q)),
+                   to_degrees(angles[0]), to_degrees(angles[1]), to_degrees(angles[2]), angles.gimbal_lock ? 1 : 0,
+                   to_degrees(hamilton::angular_distance(prev, q)));
+      prev = q;
+    }
+    std::fclose(csv);
+    std::printf("\n  the angles along a turn past the lock: %s\n", path.c_str());
+  }
   return 0;
 }

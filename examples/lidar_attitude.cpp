@@ -15,13 +15,18 @@
 // Three motions: a car (gentle pitch and roll), a handheld scanner tilted through
 // "looking straight down", where heading-pitch-roll pass gimbal lock, and a spinning UAV
 // gimbal (yaw 180°/s, a 3 Hz nod of ±0.5 rad: up to 10^4 °/s²).
+// Given a directory (example_lidar_attitude DIR) it writes, for every 100th point of each
+// motion, the errors of the four methods and the rate errors to DIR/lidar_attitude_<motion>.csv
+// (docs/plots.py draws them).
 #include <hamilton/hamilton.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 namespace {
@@ -88,7 +93,7 @@ void unwrap(std::vector<double>& a) {
   }
 }
 
-void run(const Motion& m) {
+void run(const Motion& m, const char* csv_dir, const char* tag) {
   // INS: 200 Hz for 5 s.
   const double rate = 200, duration = 5;
   std::vector<double> key_t, heading, pitch, roll;
@@ -120,6 +125,9 @@ void run(const Motion& m) {
   const double seconds = std::chrono::duration<double>(t1 - t0).count();
 
   double err_slerp = 0, err_nlerp = 0, err_euler = 0, worst_lerp_norm = 0;
+  // Every 100th point for the CSV: t, the errors of SLERP, nlerp, angle lerp and the spline
+  // (arcsec), the rate errors of SLERP and the spline (deg/s).
+  std::vector<std::array<double, 7>> rows;
   for (std::size_t n = 0; n < points.size(); ++n) {
     const double t = points[n];
     const Quaterniond exact = truth(m, t);
@@ -135,6 +143,10 @@ void run(const Motion& m) {
     err_slerp = std::max(err_slerp, hamilton::angular_distance(slerped[n], exact));
     err_nlerp = std::max(err_nlerp, hamilton::angular_distance(lin.normalized(), exact));
     err_euler = std::max(err_euler, hamilton::angular_distance(euler, exact));
+    if (n % 100 == 0) {
+      rows.push_back({t, hamilton::angular_distance(slerped[n], exact), hamilton::angular_distance(lin.normalized(), exact),
+                      hamilton::angular_distance(euler, exact), 0, 0, 0});
+    }
   }
   const double to_arcsec = 180 / pi * 3600;
   std::printf("%s: %zu INS samples at %.0f Hz, %zu LiDAR points\n", m.name, key_t.size(), rate, points.size());
@@ -179,6 +191,7 @@ void run(const Motion& m) {
     const double rs = (trajectory.angular_velocity_body(trajectory.segment_index(t)) - w).norm();
     const double rp = (spline.angular_velocity_body(t) - w).norm();
     rate_spline_p = std::max(rate_spline_p, (spline_p.angular_velocity_body(t) - w).norm());
+    if (n % 100 == 0) rows[n / 100] = {rows[n / 100][0], rows[n / 100][1], rows[n / 100][2], rows[n / 100][3], e, rs, rp};
     rate_slerp = std::max(rate_slerp, rs);
     rate_spline = std::max(rate_spline, rp);
     if (inner) {
@@ -217,17 +230,34 @@ void run(const Motion& m) {
     e_spline = std::max(e_spline, (by_spline.position(points[n]) - p).norm());
     e_hermite = std::max(e_hermite, (by_hermite.position(points[n]) - p).norm());
   }
-  std::printf("  max position error: linear %.2e m, natural cubic %.2e m, Hermite with velocities %.2e m\n\n", e_line,
+  std::printf("  max position error: linear %.2e m, natural cubic %.2e m, Hermite with velocities %.2e m\n", e_line,
               e_spline, e_hermite);
+  if (csv_dir) {
+    const std::string path = std::string(csv_dir) + "/lidar_attitude_" + tag + ".csv";
+    std::FILE* csv = std::fopen(path.c_str(), "w");
+    if (csv) {
+      std::fprintf(csv, "t,slerp_arcsec,nlerp_arcsec,angle_lerp_arcsec,spline_arcsec,rate_slerp_deg_s,rate_spline_deg_s\n");
+      for (const auto& r : rows) {
+        std::fprintf(csv, "%.7f,%.4e,%.4e,%.4e,%.4e,%.4e,%.4e\n", r[0], r[1] * to_arcsec, r[2] * to_arcsec, r[3] * to_arcsec,
+                     r[4] * to_arcsec, r[5] * to_deg, r[6] * to_deg);
+      }
+      std::fclose(csv);
+      std::printf("  every 100th point's errors: %s\n", path.c_str());
+    } else {
+      std::fprintf(stderr, "cannot write %s\n", path.c_str());
+    }
+  }
+  std::printf("\n");
 }
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  const char* csv_dir = argc > 1 ? argv[1] : nullptr;  // where to write the CSVs, if anywhere
   std::printf("Attitude for every LiDAR point, from a 200 Hz GNSS/INS stream\n\n");
-  run({"car", car, car_position, car_velocity});
-  run({"handheld scanner, tilted through pitch 90 deg", scanner, walk_position, walk_velocity});
-  run({"spinning UAV gimbal, yaw 180 deg/s, 3 Hz nod", gimbal, uav_position, uav_velocity});
+  run({"car", car, car_position, car_velocity}, csv_dir, "car");
+  run({"handheld scanner, tilted through pitch 90 deg", scanner, walk_position, walk_velocity}, csv_dir, "scanner");
+  run({"spinning UAV gimbal, yaw 180 deg/s, 3 Hz nod", gimbal, uav_position, uav_velocity}, csv_dir, "gimbal");
   std::printf(
       "Between 200 Hz samples every method is second order, so on gentle motion they agree\n"
       "to within rounding of the motion model. Through pitch 90 deg heading and roll turn\n"
