@@ -22,7 +22,7 @@ namespace hamilton {
 template <typename T>
 struct AxisAngle {
   Eigen::Matrix<T, 3, 1> axis;  ///< unit rotation axis
-  T angle;                      ///< radians, counter-clockwise about axis
+  T angle;                      ///< radians, right-handed about axis
 };
 
 /// q = cos(θ/2) + sin(θ/2) u, the rotation by θ = `angle` about the direction of `axis`.
