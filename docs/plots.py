@@ -42,8 +42,8 @@ def read(path):
     return {k: [float(r[k]) for r in rows] for k in rows[0]}
 
 
-def save(fig, name):
-    fig.tight_layout()
+def save(fig, name, rect=(0, 0, 1, 1)):
+    fig.tight_layout(rect=rect)
     path = os.path.join(IMG, name)
     fig.savefig(path, dpi=100)
     plt.close(fig)
@@ -186,11 +186,7 @@ def speed_ratios(path):
     fig.suptitle("Time, hamilton / Eigen, GCC 12: 1024 elements in L1 (trajectory_sample: 10⁶ times;\n"
                  "batch:: rows against Eigen's per-element loop)", fontsize=9)
     fig.legend(handles, names, loc="lower center", ncol=len(names), fontsize=8)
-    fig.tight_layout(rect=(0, 0.06, 1, 0.95))
-    path = os.path.join(IMG, "speed_ratios.png")
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    print("wrote", os.path.relpath(path, os.path.dirname(HERE)))
+    save(fig, "speed_ratios.png", rect=(0, 0.06, 1, 0.95))
 
 
 def main():

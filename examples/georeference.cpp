@@ -13,7 +13,8 @@
 //      the ground coordinates;
 //   3. the throughput of hamilton::to_mapping_frame;
 // and, given a directory (example_georeference DIR), writes every 997th point (a prime:
-// every scan angle and phase between INS samples comes up) with its errors to DIR/georeference_points.csv (docs/plots.py draws them).
+// every scan angle and phase between INS samples comes up) with its errors to
+// DIR/georeference_points.csv (docs/plots.py draws them).
 #include <hamilton/hamilton.hpp>
 
 #include <algorithm>

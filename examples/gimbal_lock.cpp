@@ -1,8 +1,8 @@
 // Gimbal lock in omega-phi-kappa (R = R_X(ω) R_Y(φ) R_Z(κ)), as on the seed's last
 // slides: at φ = 90° the ω and κ rotations turn about the same axis in space, one degree
 // of freedom is lost, and interpolating the angles through that region wobbles.
-// Given a directory (example_gimbal_lock DIR) it writes the angles extracted along the
-// rotation of section 4 to DIR/gimbal_lock_angles.csv (docs/plots.py draws them).
+// Given a directory (example_gimbal_lock DIR) it writes the angles extracted along a steady
+// turn that passes close to the lock to DIR/gimbal_lock_angles.csv (docs/plots.py draws them).
 #include <hamilton/hamilton.hpp>
 
 #include <cmath>

@@ -191,7 +191,11 @@ void run(const Motion& m, const char* csv_dir, const char* tag) {
     const double rs = (trajectory.angular_velocity_body(trajectory.segment_index(t)) - w).norm();
     const double rp = (spline.angular_velocity_body(t) - w).norm();
     rate_spline_p = std::max(rate_spline_p, (spline_p.angular_velocity_body(t) - w).norm());
-    if (n % 100 == 0) rows[n / 100] = {rows[n / 100][0], rows[n / 100][1], rows[n / 100][2], rows[n / 100][3], e, rs, rp};
+    if (n % 100 == 0) {
+      rows[n / 100][4] = e;
+      rows[n / 100][5] = rs;
+      rows[n / 100][6] = rp;
+    }
     rate_slerp = std::max(rate_slerp, rs);
     rate_spline = std::max(rate_spline, rp);
     if (inner) {
