@@ -146,3 +146,63 @@ TEST_CASE("slerp in float: t·θ beyond 2^23·π/2 (no angle in float) gives q1,
     CHECK(std::abs(hamilton::slerp(a, b, t).norm() - 1) <= 2 * std::numeric_limits<float>::epsilon());
   }
 }
+
+namespace {
+
+// slerp() beside the general form (GreatCircle, the only form off baseline x86-64) on the
+// inputs where the baseline SSE2 form (detail/slerp_sse2.hpp) is taken or just refused:
+// rotations on both sides of its 90° limit, angles from 10^-300 up, t at and next to 0 and 1.
+template <typename T>
+void check_baseline_form() {
+  std::mt19937_64 g(46);
+  std::uniform_real_distribution<double> U(0, 1);
+  const LD pi = pi_ld();
+  LD worst = 0, worst_general = 0, worst_norm = 0, worst_boundary = 0;
+  const T tiny_t = std::numeric_limits<T>::epsilon() / 4;  // 1 − t rounds to 1
+  const T ts[] = {T(0), tiny_t, std::numeric_limits<T>::epsilon(), T(0.5), T(1) - std::numeric_limits<T>::epsilon() / 2,
+                  T(1)};
+  for (int n = 0; n < 20000; ++n) {
+    const QuatL a = haar_quaternion(g);
+    const Vec3L u = random_unit_vector(g);
+    // Rotation angles: a tenth of the pairs within 10^-4 rad of 90°, the rest log-uniform
+    // from 10^-300 rad (double; 10^-40 float) to π.
+    const bool boundary = n % 10 == 0;
+    const double lo = std::is_same_v<T, double> ? -300 : -40;
+    const LD angle = boundary ? pi / 2 + static_cast<LD>((U(g) - 0.5) * 2e-4)
+                              : std::pow(10.0L, static_cast<LD>(lo + (std::log10(3.14159) - lo) * U(g)));
+    QuatL b = a * QuatL(std::cos(angle / 2), std::sin(angle / 2) * u(0), std::sin(angle / 2) * u(1),
+                        std::sin(angle / 2) * u(2));
+    if (n % 2) b = -b;
+    const hamilton::Quaternion<T> qa = to<T>(a), qb = to<T>(b);
+    const T t = n % 7 < 6 ? ts[n % 7] : static_cast<T>(U(g));
+    const hamilton::Quaternion<T> r = hamilton::slerp(qa, qb, t);
+    const hamilton::Quaternion<T> r_general = hamilton::detail::slerp_on(hamilton::detail::GreatCircle<T>(qa, qb), t);
+    const LD e = quaternion_error(r, reference_slerp(qa.template cast<LD>(), qb.template cast<LD>(), t, r.template cast<LD>()));
+    worst = std::max(worst, e);
+    if (boundary) worst_boundary = std::max(worst_boundary, e);
+    worst_general = std::max(worst_general, quaternion_error(r_general, reference_slerp(qa.template cast<LD>(), qb.template cast<LD>(), t,
+                                                                                       r_general.template cast<LD>())));
+    worst_norm = std::max(worst_norm, norm_error(r));
+    if (t == T(0)) REQUIRE(r == qa);
+    if (t == T(1)) REQUIRE((r == qb || r == -qb));
+    REQUIRE(hamilton::dot(qa, r) >= T(0));  // on q1's side: the shorter arc
+  }
+  INFO("baseline SSE2 form compiled: " << HAMILTON_SSE_SLERP << "; slerp() " << in_eps<T>(worst) << " eps (near 90°: "
+                                       << in_eps<T>(worst_boundary) << "), norm " << in_eps<T>(worst_norm)
+                                       << " eps; general form " << in_eps<T>(worst_general) << " eps");
+  CHECK(in_eps<T>(worst) <= (fast_math && std::is_same_v<T, float> ? 2.5 : 2));
+  CHECK(in_eps<T>(worst_norm) <= 2);
+  CHECK(in_eps<T>(worst_general) <= (fast_math && std::is_same_v<T, float> ? 2.5 : 2));
+}
+
+}  // namespace
+
+TEST_CASE("slerp's baseline form and the general form, both within 2 eps: tiny angles, 90° turns, t next to 0 and 1 (double)",
+          "[slerp]") {
+  check_baseline_form<double>();
+}
+
+TEST_CASE("slerp's baseline form and the general form, both within 2 eps: tiny angles, 90° turns, t next to 0 and 1 (float)",
+          "[slerp]") {
+  check_baseline_form<float>();
+}

@@ -9,6 +9,7 @@
 
 #include <hamilton/detail/fast_trig.hpp>
 #include <hamilton/detail/scalar.hpp>
+#include <hamilton/detail/slerp_sse2.hpp>
 #include <hamilton/quaternion.hpp>
 
 #include <cmath>
@@ -204,9 +205,17 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_vectorisable(const Quaternion<T>& q1,
 ///   coefficient sin(tθ)/sin θ never divides by a vanishing sin θ computed from cos θ.
 /// - For t outside [0, 1] the result continues along the same great circle at the same
 ///   angular rate (extrapolation).
+/// - Baseline x86-64 builds (SSE2 without AVX) take a shorter form for t ∈ [0, 1] and
+///   attitudes within 90° of each other (detail/slerp_sse2.hpp), within the same bounds.
 /// Precondition: q1 and q2 are unit (the result is then unit to rounding).
 template <typename T>
 HAMILTON_ALWAYS_INLINE Quaternion<T> slerp(const Quaternion<T>& q1, const Quaternion<T>& q2, const detail::type_identity_t<T>& t) {
+#if HAMILTON_SSE_SLERP
+  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, float>) {
+    Quaternion<T> r;
+    if (detail::slerp_sse2(q1, q2, t, r)) return r;
+  }
+#endif
   return detail::slerp_on(detail::GreatCircle<T>(q1, q2), t);
 }
 

@@ -1,0 +1,162 @@
+// hamilton/detail/slerp_sse2.hpp — slerp() for baseline x86-64 builds (SSE2, no AVX: what
+// distributions and CMake's Release build target), where a loop of slerp() calls does not
+// vectorise across elements and the time is the length of one element's dependency chain.
+//
+// The classic form q(t) = sin((1 − t)θ)/sin θ · q1 + sin(tθ)/sin θ · q2, written so that no
+// square root, no inverse trigonometric call and at most one division lies on that chain:
+// with A = |q1 − q2|² and B = |q1 + q2|² (q2 on q1's hemisphere: A ≤ B), unit ends give
+// A = 4 sin²(θ/2), B = 4 cos²(θ/2), so θ and θ/sin θ are smooth functions of A alone, and
+//     sin(wθ)/sin θ = w · S(w²θ²) · θ/sin θ,   S(x²) = sin x / x,   w ∈ {1 − t, t}.
+// A itself is a sum of squares of differences, exact for nearly equal ends (no 1 − cos θ
+// cancellation), and both coefficients tend to (1 − t, t) as A → 0 whatever rounding does to
+// A, so ends closer than √A underflows need no scaling.
+//
+// Taken for t ∈ [0, 1] and ends at most a quarter turn apart in 4D (θ ≤ π/4: attitudes within
+// 90°, A ≤ 2 − √2), which covers interpolation between samples of any real trajectory; other
+// t, larger turns and non-finite input return false and slerp() takes the general form
+// (slerp.hpp). The polynomials are Chebyshev fits on exactly those ranges, computed for
+// hamilton by tools/fit_slerp_polynomials.py (mpmath), each below 0.1 eps before rounding.
+//
+// Accuracy (tests/test_slerp.cpp, against long double by a different formula): ≤ 2 eps in
+// double and float, unit to 2 eps, the same bounds as the general form; exactly q1 at t = 0
+// and for equal ends, exactly ±q2 at t = 1.
+#pragma once
+
+#include <hamilton/detail/fast_trig.hpp>
+#include <hamilton/quaternion.hpp>
+
+#if HAMILTON_SSE_PRODUCT
+#define HAMILTON_SSE_SLERP 1
+#else
+#define HAMILTON_SSE_SLERP 0
+#endif
+
+#if HAMILTON_SSE_SLERP
+
+namespace hamilton {
+namespace detail {
+
+/// The largest A = |q1 − q2|² that the SSE2 kernels take: 2 − √2, ends θ = π/4 apart (90°).
+template <typename T>
+inline constexpr T slerp_sse2_max_chord2 = T(0.58578643762690495119831127579030192143);
+
+HAMILTON_ALWAYS_INLINE __m128d select_pd(__m128d mask, __m128d yes, __m128d no) {
+  return _mm_or_pd(_mm_and_pd(mask, yes), _mm_andnot_pd(mask, no));
+}
+
+HAMILTON_ALWAYS_INLINE __m128 select_ps(__m128 mask, __m128 yes, __m128 no) {
+  return _mm_or_ps(_mm_and_ps(mask, yes), _mm_andnot_ps(mask, no));
+}
+
+/// P(x²) of sin x / x = 1 + x² P(x²) for both lanes, x ∈ [0, π/4]: degree 5 (Estrin).
+HAMILTON_ALWAYS_INLINE __m128d sinc_tail(__m128d x2) {
+  const auto c = [](double v) { return _mm_set1_pd(v); };
+  const __m128d x4 = _mm_mul_pd(x2, x2);
+  const __m128d x8 = _mm_mul_pd(x4, x4);
+  const __m128d p01 = _mm_add_pd(c(-0.16666666666666666), _mm_mul_pd(x2, c(0.008333333333330948)));
+  const __m128d p23 = _mm_add_pd(c(-0.00019841269836758574), _mm_mul_pd(x2, c(2.755731610255244e-06)));
+  const __m128d p45 = _mm_add_pd(c(-2.5051131845003624e-08), _mm_mul_pd(x2, c(1.5918129294866608e-10)));
+  return _mm_add_pd(_mm_add_pd(p01, _mm_mul_pd(x4, p23)), _mm_mul_pd(x8, p45));
+}
+
+/// P(x²) of sin x / x = 1 + x² P(x²) for the lanes of x² ∈ [0, (π/4)²], float: degree 3.
+HAMILTON_ALWAYS_INLINE __m128 sinc_tail(__m128 x2) {
+  const auto c = [](float v) { return _mm_set1_ps(v); };
+  const __m128 x4 = _mm_mul_ps(x2, x2);
+  const __m128 p01 = _mm_add_ps(c(-0.1666666716337204f), _mm_mul_ps(x2, c(0.008333331905305386f)));
+  const __m128 p23 = _mm_add_ps(c(-0.00019840087043121457f), _mm_mul_ps(x2, c(2.7249925551586784e-06f)));
+  return _mm_add_ps(p01, _mm_mul_ps(x4, p23));
+}
+
+/// slerp(q1, q2, t) into r for t ∈ [0, 1] and ends within a quarter turn (see the top of this
+/// file), returning true; false (r untouched) otherwise. Double: A and B in parallel, z = A/B =
+/// tan²(θ/2), θ/2 = √z g(z) with g from the atan polynomial of fast_trig.hpp (so θ² = 4z g²),
+/// and θ/sin θ = g (1 + z) since sin θ = 2√z/(1 + z).
+/// Precondition: q1 and q2 unit.
+HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<double>& q1, const Quaternion<double>& q2, double t,
+                                       Quaternion<double>& r) {
+  if (!(t >= 0.0 && t <= 1.0)) return false;
+  const __m128d a01 = _mm_load_pd(q1.data()), a23 = _mm_load_pd(q1.data() + 2);
+  const __m128d b01 = _mm_load_pd(q2.data()), b23 = _mm_load_pd(q2.data() + 2);
+  // |q1 ∓ q2|² side by side rather than the sign of q1·q2 first: one step shorter.
+  const __m128d m01 = _mm_sub_pd(a01, b01), m23 = _mm_sub_pd(a23, b23);
+  const __m128d s01 = _mm_add_pd(a01, b01), s23 = _mm_add_pd(a23, b23);
+  const __m128d mm = _mm_add_pd(_mm_mul_pd(m01, m01), _mm_mul_pd(m23, m23));
+  const __m128d ss = _mm_add_pd(_mm_mul_pd(s01, s01), _mm_mul_pd(s23, s23));
+  const __m128d minus_plus = _mm_add_pd(_mm_unpacklo_pd(mm, ss), _mm_unpackhi_pd(mm, ss));
+  const __m128d plus_minus = _mm_shuffle_pd(minus_plus, minus_plus, 1);
+  const __m128d chord2 = _mm_min_sd(minus_plus, plus_minus);  // A (lane 0)
+  const double A = _mm_cvtsd_f64(chord2);
+  if (!(A <= slerp_sse2_max_chord2<double>)) return false;  // NaN as well
+  const double z = _mm_cvtsd_f64(_mm_div_sd(chord2, _mm_max_sd(minus_plus, plus_minus)));
+  // q2 negated where |q1 − q2| > |q1 + q2| (q1·q2 < 0): the shorter arc.
+  const __m128d flip = _mm_cmpgt_pd(_mm_unpacklo_pd(minus_plus, minus_plus), _mm_unpackhi_pd(minus_plus, minus_plus));
+  const __m128d sign = _mm_and_pd(flip, _mm_set1_pd(-0.0));
+  const __m128d e01 = _mm_xor_pd(b01, sign), e23 = _mm_xor_pd(b23, sign);
+  const double P = atan_polynomial(z);  // atan u = u (1 + zP), u = tan(θ/2)
+  const double g = 1.0 + z * P;
+  // x² = w²θ² = (4w²z) g² and w θ/sin θ = w g (1 + z) = w + (wz)(1 + P (1 + z)), their factors
+  // formed while P is evaluated; so are the exact ends: where w = 1 (t = 0, or 1 − t rounding
+  // to 1; t = 1) w² and wz become 0, so that the coefficient is exactly 1 (the other is 0:
+  // its w is 0); equal ends (A = 0, z = 0), where the formula would give q1 only to rounding,
+  // get w = (1, 0).
+  const __m128d one = _mm_set1_pd(1.0);
+  const __m128d t_lanes = _mm_set_pd(t, 1.0 - t);  // lanes 1 − t, t
+  const __m128d at_end = _mm_cmpeq_pd(t_lanes, one);
+  const __m128d w = select_pd(_mm_cmpeq_pd(_mm_set1_pd(A), _mm_setzero_pd()), _mm_set_sd(1.0), t_lanes);
+  const __m128d wz = _mm_andnot_pd(at_end, _mm_mul_pd(w, _mm_set1_pd(z)));
+  const __m128d x2 = _mm_mul_pd(_mm_mul_pd(_mm_set1_pd(4.0), _mm_mul_pd(w, wz)), _mm_set1_pd(g * g));
+  const __m128d wk = _mm_add_pd(w, _mm_mul_pd(wz, _mm_set1_pd(1.0 + P * (1.0 + z))));
+  // sin(wθ)/sin θ = w (θ/sin θ) S(w²θ²) = wk + (wk x²) P(x²)
+  const __m128d c = _mm_add_pd(wk, _mm_mul_pd(_mm_mul_pd(wk, x2), sinc_tail(x2)));
+  const __m128d c0 = _mm_unpacklo_pd(c, c), c1 = _mm_unpackhi_pd(c, c);
+  _mm_store_pd(r.data(), _mm_add_pd(_mm_mul_pd(c0, a01), _mm_mul_pd(c1, e01)));
+  _mm_store_pd(r.data() + 2, _mm_add_pd(_mm_mul_pd(c0, a23), _mm_mul_pd(c1, e23)));
+  return true;
+}
+
+/// The float kernel: no division at all. θ² = A (1 + A Q(A)) and θ/sin θ = 1 + A K(A)
+/// (θ = 2 asin(√A/2)), Q and K of degree 4 evaluated together in the lanes of one register.
+/// Precondition: q1 and q2 unit.
+HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<float>& q1, const Quaternion<float>& q2, float t,
+                                       Quaternion<float>& r) {
+  if (!(t >= 0.0f && t <= 1.0f)) return false;
+  const __m128 a = _mm_load_ps(q1.data());
+  const __m128 b = _mm_load_ps(q2.data());
+  const __m128 m = _mm_sub_ps(a, b), s = _mm_add_ps(a, b);
+  const __m128 mm = _mm_mul_ps(m, m), ss = _mm_mul_ps(s, s);
+  const __m128 h = _mm_add_ps(_mm_unpacklo_ps(mm, ss), _mm_unpackhi_ps(mm, ss));
+  const __m128 minus_plus = _mm_add_ps(h, _mm_movehl_ps(h, h));  // lanes |q1 − q2|², |q1 + q2|²
+  const __m128 plus_minus = float_lanes<_MM_SHUFFLE(3, 2, 0, 1)>(minus_plus);
+  const float A = _mm_cvtss_f32(_mm_min_ss(minus_plus, plus_minus));
+  if (!(A <= slerp_sse2_max_chord2<float>)) return false;  // NaN as well
+  const __m128 flip = _mm_cmpgt_ps(float_lanes<0x00>(minus_plus), float_lanes<0x55>(minus_plus));
+  const __m128 e = _mm_xor_ps(b, _mm_and_ps(flip, _mm_set1_ps(-0.0f)));
+  const __m128 Av = _mm_set1_ps(A);
+  const __m128 A2 = _mm_mul_ps(Av, Av);
+  const auto qk = [](float q, float k) { return _mm_setr_ps(q, k, 0.0f, 0.0f); };
+  const __m128 p01 = _mm_add_ps(qk(0.0833333358168602f, 0.1666666865348816f),
+                                _mm_mul_ps(Av, qk(0.011110924184322357f, 0.033331964164972305f)));
+  const __m128 p23 = _mm_add_ps(qk(0.0017882351530715823f, 0.007161302492022514f),
+                                _mm_mul_ps(Av, qk(0.00030574563425034285f, 0.0015019187703728676f)));
+  const __m128 QK = _mm_add_ps(p01, _mm_mul_ps(A2, _mm_add_ps(p23, _mm_mul_ps(A2, qk(8.158377750078216e-05f, 0.0005157759296707809f)))));
+  // x² = w²θ² = w²A + w²A² Q and w θ/sin θ = w + wA K, their first terms and factors formed
+  // while the polynomials are evaluated; so are the exact ends, as for double: where w = 1,
+  // w²A and wA are 0 (x² = 0, w θ/sin θ = 1); for equal ends w = (1, 0) and A = 0.
+  const __m128 one = _mm_set1_ps(1.0f);
+  const __m128 t_lanes = _mm_setr_ps(1.0f - t, t, 0.0f, 0.0f);
+  const __m128 at_end = _mm_cmpeq_ps(t_lanes, one);
+  const __m128 w = select_ps(_mm_cmpeq_ps(Av, _mm_setzero_ps()), _mm_set_ss(1.0f), t_lanes);
+  const __m128 wA = _mm_andnot_ps(at_end, _mm_mul_ps(w, Av));
+  const __m128 w2A = _mm_mul_ps(w, wA);
+  const __m128 x2 = _mm_add_ps(w2A, _mm_mul_ps(_mm_mul_ps(w2A, Av), float_lanes<0x00>(QK)));
+  const __m128 wk = _mm_add_ps(w, _mm_mul_ps(wA, float_lanes<0x55>(QK)));
+  const __m128 c = _mm_add_ps(wk, _mm_mul_ps(_mm_mul_ps(wk, x2), sinc_tail(x2)));
+  _mm_store_ps(r.data(), _mm_add_ps(_mm_mul_ps(float_lanes<0x00>(c), a), _mm_mul_ps(float_lanes<0x55>(c), e)));
+  return true;
+}
+
+}  // namespace detail
+}  // namespace hamilton
+
+#endif  // HAMILTON_SSE_SLERP
