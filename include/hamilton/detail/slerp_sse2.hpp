@@ -7,11 +7,11 @@
 // with A = |q1 − q2|² and B = |q1 + q2|² (q2 on q1's hemisphere: A ≤ B), unit ends give
 // A = 4 sin²(θ/2), B = 4 cos²(θ/2), so θ and θ/sin θ are smooth functions of A alone, and
 //     sin(wθ)/sin θ = w · S(w²θ²) · θ/sin θ,   S(x²) = sin x / x,   w ∈ {1 − t, t}.
-// A itself is a sum of squares of differences, exact for nearly equal ends (no 1 − cos θ
-// cancellation), and both coefficients tend to (1 − t, t) as A → 0 whatever rounding does to
-// A, so ends closer than √A underflows need no scaling.
+// A is a sum of squares of differences, which are exact for nearly equal ends (Sterbenz: no
+// 1 − cos θ cancellation), and both coefficients tend to (1 − t, t) as A → 0 whatever
+// rounding does to A, so ends so close that A underflows need no scaling.
 //
-// Taken for t ∈ [0, 1] and ends at most a quarter turn apart in 4D (θ ≤ π/4: attitudes within
+// Taken for t ∈ [0, 1] and ends at most π/4 apart on the unit sphere (θ ≤ π/4: attitudes within
 // 90°, A ≤ 2 − √2), which covers interpolation between samples of any real trajectory; other
 // t, larger turns and non-finite input return false and slerp() takes the general form
 // (slerp.hpp). The polynomials are Chebyshev fits on exactly those ranges, computed for
