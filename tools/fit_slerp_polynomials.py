@@ -6,7 +6,7 @@ For each polynomial it prints the C++ literals (lowest degree first) and the lar
 error, in units of the type's epsilon, that the rounded coefficients leave in the function
 they feed, evaluated exactly on 4001 points (the kernels' own rounding comes on top).
 
-    python3 tools/fit_slerp_polynomials.py      (needs python3-mpmath)
+    /usr/bin/python3 tools/fit_slerp_polynomials.py      (Debian's python3-mpmath)
 """
 import struct
 
