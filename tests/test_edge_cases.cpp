@@ -387,6 +387,31 @@ TEST_CASE("issue 15.10: batch::slerp with one pair gives the scalar slerp's resu
   }
 }
 
+TEST_CASE("fuzzing (fuzz_slerp): ends differing by a denormal, t = 1 gives q2 exactly", "[edge][slerp]") {
+  // Reproducer (corpus/slerp/finding_t1_denormal_difference): q2 = q1 but for one zero
+  // component replaced by the smallest denormal. |q1 − q2|² underflows to 0, which the
+  // baseline SSE2 form (detail/slerp_sse2.hpp) took for equal ends and answered q1 at t = 1
+  // too; t = 1 now wins over that rule. (Under -ffast-math denormals are flushed: skipped.)
+  if (!denormals_work()) return;
+  auto check = [](auto one) {
+    using T = decltype(one);
+    using Q = hamilton::Quaternion<T>;
+    const T tiny = std::numeric_limits<T>::denorm_min();
+    const Q a = Q(T(0.6), T(0), T(-0.8), T(0));
+    for (const Q& b : {Q(a.w(), tiny, a.y(), a.z()), Q(T(-a.w()), -tiny, T(-a.y()), T(0))}) {
+      INFO("b = " << b);
+      CHECK(hamilton::slerp(a, b, T(1)) == (hamilton::dot(a, b) >= T(0) ? b : Q(-b)));
+      CHECK(hamilton::slerp(a, b, T(0)) == a);
+      const Q mid = hamilton::slerp(a, b, T(0.5));
+      CHECK(hamilton::is_approx(mid, a, std::numeric_limits<T>::epsilon()));
+    }
+    CHECK(hamilton::slerp(a, a, T(1)) == a);
+    CHECK(hamilton::slerp(a, a, T(0.3)) == a);
+  };
+  check(0.0);
+  check(0.0f);
+}
+
 TEST_CASE("fuzzing (fuzz_estimation): from_two_vectors with an axis whose squares are denormal", "[edge][alignment]") {
   // Reproducer (corpus/estimation/finding_from_two_vectors_denormal_axis): nearly antipodal
   // directions, one of them of norm 1.4e161 and the other with denormal components, gave an

@@ -99,11 +99,14 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<double>& q1, const Quate
   // formed while P is evaluated; so are the exact ends: where w = 1 (t = 0, or 1 − t rounding
   // to 1; t = 1) w² and wz become 0, so that the coefficient is exactly 1 (the other is 0:
   // its w is 0); equal ends (A = 0, z = 0), where the formula would give q1 only to rounding,
-  // get w = (1, 0).
+  // get w = (1, 0) — except at t = 1, which must give ±q2 exactly also where A underflows to
+  // 0 for ends that differ (by a denormal: found by fuzz_slerp).
   const __m128d one = _mm_set1_pd(1.0);
   const __m128d t_lanes = _mm_set_pd(t, 1.0 - t);  // lanes 1 − t, t
   const __m128d at_end = _mm_cmpeq_pd(t_lanes, one);
-  const __m128d w = select_pd(_mm_cmpeq_pd(_mm_set1_pd(A), _mm_setzero_pd()), _mm_set_sd(1.0), t_lanes);
+  const __m128d equal_ends =
+      _mm_andnot_pd(_mm_cmpeq_pd(_mm_set1_pd(t), one), _mm_cmpeq_pd(_mm_set1_pd(A), _mm_setzero_pd()));
+  const __m128d w = select_pd(equal_ends, _mm_set_sd(1.0), t_lanes);
   const __m128d wz = _mm_andnot_pd(at_end, _mm_mul_pd(w, _mm_set1_pd(z)));
   const __m128d x2 = _mm_mul_pd(_mm_mul_pd(_mm_set1_pd(4.0), _mm_mul_pd(w, wz)), _mm_set1_pd(g * g));
   const __m128d wk = _mm_add_pd(w, _mm_mul_pd(wz, _mm_set1_pd(1.0 + P * (1.0 + z))));
@@ -142,11 +145,13 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<float>& q1, const Quater
   const __m128 QK = _mm_add_ps(p01, _mm_mul_ps(A2, _mm_add_ps(p23, _mm_mul_ps(A2, qk(8.158377750078216e-05f, 0.0005157759296707809f)))));
   // x² = w²θ² = w²A + w²A² Q and w θ/sin θ = w + wA K, their first terms and factors formed
   // while the polynomials are evaluated; so are the exact ends, as for double: where w = 1,
-  // w²A and wA are 0 (x² = 0, w θ/sin θ = 1); for equal ends w = (1, 0) and A = 0.
+  // w²A and wA are 0 (x² = 0, w θ/sin θ = 1); for equal ends w = (1, 0) and A = 0 (not at
+  // t = 1).
   const __m128 one = _mm_set1_ps(1.0f);
   const __m128 t_lanes = _mm_setr_ps(1.0f - t, t, 0.0f, 0.0f);
   const __m128 at_end = _mm_cmpeq_ps(t_lanes, one);
-  const __m128 w = select_ps(_mm_cmpeq_ps(Av, _mm_setzero_ps()), _mm_set_ss(1.0f), t_lanes);
+  const __m128 equal_ends = _mm_andnot_ps(_mm_cmpeq_ps(_mm_set1_ps(t), one), _mm_cmpeq_ps(Av, _mm_setzero_ps()));
+  const __m128 w = select_ps(equal_ends, _mm_set_ss(1.0f), t_lanes);
   const __m128 wA = _mm_andnot_ps(at_end, _mm_mul_ps(w, Av));
   const __m128 w2A = _mm_mul_ps(w, wA);
   const __m128 x2 = _mm_add_ps(w2A, _mm_mul_ps(_mm_mul_ps(w2A, Av), float_lanes<0x00>(QK)));
