@@ -68,7 +68,7 @@ HAMILTON_ALWAYS_INLINE __m128 sinc_tail(__m128 x2) {
   return _mm_add_ps(p01, _mm_mul_ps(x4, p23));
 }
 
-/// slerp(q1, q2, t) into r for t ∈ [0, 1] and ends within a quarter turn (see the top of this
+/// slerp(q1, q2, t) into r for t ∈ [0, 1] and attitudes within 90° (see the top of this
 /// file), returning true; false (r untouched) otherwise. Double: A and B in parallel, z = A/B =
 /// tan²(θ/2), θ/2 = √z g(z) with g from the atan polynomial of fast_trig.hpp (so θ² = 4z g²),
 /// and θ/sin θ = g (1 + z) since sin θ = 2√z/(1 + z).
