@@ -108,7 +108,7 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<double>& q1, const Quate
       _mm_andnot_pd(_mm_cmpeq_pd(_mm_set1_pd(t), one), _mm_cmpeq_pd(_mm_set1_pd(A), _mm_setzero_pd()));
   const __m128d w = select_pd(equal_ends, _mm_set_sd(1.0), t_lanes);
   const __m128d wz = _mm_andnot_pd(at_end, _mm_mul_pd(w, _mm_set1_pd(z)));
-  const __m128d x2 = _mm_mul_pd(_mm_mul_pd(_mm_set1_pd(4.0), _mm_mul_pd(w, wz)), _mm_set1_pd(g * g));
+  const __m128d x2 = _mm_mul_pd(_mm_mul_pd(w, wz), _mm_set1_pd(4.0 * (g * g)));  // (×4 exact)
   const __m128d wk = _mm_add_pd(w, _mm_mul_pd(wz, _mm_set1_pd(1.0 + P * (1.0 + z))));
   // sin(wθ)/sin θ = w (θ/sin θ) S(w²θ²) = wk + (wk x²) P(x²)
   const __m128d c = _mm_add_pd(wk, _mm_mul_pd(_mm_mul_pd(wk, x2), sinc_tail(x2)));
