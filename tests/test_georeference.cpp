@@ -261,6 +261,17 @@ TEST_CASE("georeference: float points and outputs keep millimetres with a local 
   for (std::size_t i = 0; i < pf.size(); ++i) worst = std::max(worst, (out_f[i].cast<double>() - out_d[i]).norm());
   INFO("float attitudes, points and outputs against double: " << worst * 1e3 << " mm");
   CHECK(worst <= 1e-3);  // float attitudes (6e-8 rad at 400 m) and points (30 µm at 400 m)
+  // Double attitudes (the fused loop), float points and outputs: the points' and the
+  // outputs' rounding only (30 µm at 400 m, 0.5 mm at 5 km from the origin).
+  std::vector<Vector3f> out_df(s.point.size());
+  hamilton::to_mapping_frame(traj_d, gd, s.t.data(), pf.data(), pf.size(), out_df.data());
+  double worst_df = 0;
+  for (std::size_t i = 0; i < pf.size(); ++i) {
+    const double ulp = std::ldexp(1.0, std::ilogb(static_cast<double>(out_d[i].cwiseAbs().maxCoeff())) - 23);
+    worst_df = std::max(worst_df, (out_df[i].cast<double>() - out_d[i]).norm() - ulp);
+  }
+  INFO("double attitudes, float points and outputs against double, less an output ulp: " << worst_df * 1e3 << " mm");
+  CHECK(worst_df <= 1e-4);
 }
 
 TEST_CASE("georeference: unsorted times, extrapolation, refusals naming the point, nothing past n", "[georeference]") {
@@ -353,4 +364,116 @@ TEST_CASE("georeference: unsorted times, extrapolation, refusals naming the poin
   // The inverse refuses in the same words.
   CHECK_THROWS_WITH(hamilton::to_sensor_frame(traj, g, 2.0, Vector3d(0, 0, 0)),
                     Catch::StartsWith("hamilton::to_sensor_frame: point 0 (time 2)"));
+}
+
+TEST_CASE("georeference: the fused loop of sorted double batches, on segments of every series class, against long double",
+          "[georeference]") {
+  // Keys at 100 Hz turning at 0.3, 10 and 50 rad/s: 0.003 rad per segment (the loop's short
+  // series), 0.1 rad (the longer series), 0.5 rad (beyond it: the general form), about an
+  // axis that wanders; spline and SLERP; with and without a local origin.
+  const Mount mount;
+  for (const double rate : {0.3, 10.0, 50.0}) {
+    for (const auto attitude : {hamilton::AttitudeInterpolation::spline, hamilton::AttitudeInterpolation::slerp}) {
+      for (const bool origin : {false, true}) {
+        std::vector<double> kt;
+        std::vector<Quaterniond> kq;
+        std::vector<Vector3d> kp;
+        for (int i = 0; i <= 100; ++i) {
+          const double ti = 0.01 * i;
+          kt.push_back(ti);
+          const Vector3d axis = Vector3d(std::cos(3 * ti), std::sin(3 * ti), 0.5).normalized();
+          kq.push_back(hamilton::from_rotation_vector(Vector3d(rate * ti * axis)));
+          kp.push_back(Vector3d(512345.25 + 60 * ti, 5412345.5 + 3 * std::sin(ti), 300 + ti * ti));
+        }
+        hamilton::PoseOptions<double> o;
+        o.attitude = attitude;
+        const PoseTrajectory<double> traj(kt, kq, kp, o);
+        GeoreferenceParameters<double> g;
+        g.boresight = quaternion_of(mount.boresight);
+        g.lever_arm = mount.lever.cast<double>();
+        g.navigation_to_mapping = hamilton::ned_to_grid_enu(0.02);
+        g.time_offset = -0.0004;
+        if (origin) g.origin = Vector3d(512000, 5412000, 0);
+        std::mt19937_64 rng(17);
+        std::uniform_real_distribution<double> ut(0.001, 0.999), ur(-400, 400);
+        const std::size_t n = 3000;
+        std::vector<double> t(n);
+        std::vector<Vector3d> pts(n), out(n), general(n);
+        for (std::size_t i = 0; i < n; ++i) {
+          t[i] = ut(rng);
+          pts[i] = Vector3d(ur(rng), ur(rng), ur(rng));
+        }
+        std::sort(t.begin(), t.end());
+        t[n - 1] = 1.0004;  // INS time 1: the end key
+        hamilton::to_mapping_frame(traj, g, t.data(), pts.data(), n, out.data());
+        // The general form: the same points in reverse order (unsorted times).
+        std::vector<double> tr(t.rbegin(), t.rend());
+        std::vector<Vector3d> pr(pts.rbegin(), pts.rend()), outr(n);
+        hamilton::to_mapping_frame(traj, g, tr.data(), pr.data(), n, outr.data());
+        const Mat3L B = hamilton_test::reference_matrix(g.boresight);
+        const Mat3L N = hamilton_test::reference_matrix(g.navigation_to_mapping);
+        double worst = 0, worst_general = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+          const double ti = t[i] + g.time_offset;
+          const Mat3L R = hamilton_test::reference_matrix(traj.attitude(ti));
+          const Vec3L arm = B * pts[i].cast<LD>() + g.lever_arm.cast<LD>();
+          // The position cubic of the segment evaluated in long double (a double position of
+          // 5·10⁶ m would carry its own rounding, 10⁻⁹ m, into a result 500 m from the origin).
+          const std::size_t k = std::min<std::size_t>(
+              static_cast<std::size_t>(std::upper_bound(kt.begin(), kt.end(), ti) - kt.begin()) - 1, kt.size() - 2);
+          const hamilton::PoseSegment<double, double> seg = traj.segment(k);
+          const LD sl = (LD(ti) - LD(kt[k])) / (LD(kt[k + 1]) - LD(kt[k]));
+          const Vec3L dp = ((seg.c3.cast<LD>() * sl + seg.c2.cast<LD>()) * sl + seg.c1.cast<LD>()) * sl;
+          const Vec3L offset = (seg.position.cast<LD>() - g.origin.cast<LD>()) + dp;
+          const Vec3L expect = offset + N * R * arm;
+          // The scale of the terms summed: the rotated vector and the position less the origin.
+          const double scale = static_cast<double>(arm.norm() + offset.norm());
+          // The general form adds the position before subtracting the origin: its rounding
+          // at |r_ins| too.
+          const double general_scale = scale + traj.position(ti).norm();
+          const double error = static_cast<double>((out[i].cast<LD>() - expect).norm());
+          worst = std::max(worst, error / (rate < 50 ? scale : general_scale));
+          worst_general = std::max(worst_general, (out[i] - outr[n - 1 - i]).norm() / general_scale);
+        }
+        const double eps = std::numeric_limits<double>::epsilon();
+        INFO("rate " << rate << " rad/s, " << (attitude == hamilton::AttitudeInterpolation::spline ? "spline" : "slerp")
+                     << ", origin " << origin << ": against long double " << worst / eps
+                     << " eps, against the general form " << worst_general / eps << " eps");
+        // The reference's attitude is at()'s (≤ 2 eps of the quaternion, up to 4 eps of the
+        // rotated vector, measured ≤ 1.3 eps of the sum); 0.5 rad per segment takes the
+        // general form, whose position is rounded at |r_ins| (0.5 nm at 5·10⁶ m).
+        CHECK(worst <= 4 * eps);
+        CHECK(worst_general <= 4 * eps);
+      }
+    }
+  }
+}
+
+TEST_CASE("georeference: the fused loop refuses the first non-finite point, after the times pass", "[georeference]") {
+  const Flight f;
+  const Mount m;
+  const PoseTrajectory<double> traj = sbet(f, 0, 1, hamilton::PoseOptions<double>(), true);
+  const GeoreferenceParameters<double> g = parameters(f, m, true);
+  const std::size_t n = 1500;
+  std::vector<double> t(n);
+  std::vector<Vector3d> pts(n, Vector3d(0, 5, 300));
+  for (std::size_t i = 0; i < n; ++i) t[i] = 0.0006 * static_cast<double>(i);
+  const Vector3d sentinel(-7, -7, -7);
+  for (const std::size_t at : {std::size_t(0), std::size_t(700), std::size_t(1499)}) {
+    for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+      std::vector<Vector3d> p = pts, out(n + 2, sentinel);
+      p[at].z() = bad;
+      if (at == 700) p[1200].x() = bad;  // a later one too: the first is named
+      std::string what = "no throw";
+      try {
+        hamilton::to_mapping_frame(traj, g, t.data(), p.data(), n, out.data());
+      } catch (const std::invalid_argument& e) {
+        what = e.what();
+      }
+      CHECK_THAT(what, Catch::StartsWith("hamilton::to_mapping_frame: point " + std::to_string(at) + " (") &&
+                           Catch::Contains("not finite"));
+      CHECK(out[n] == sentinel);
+      CHECK(out[n + 1] == sentinel);
+    }
+  }
 }

@@ -66,9 +66,99 @@ HAMILTON_ALWAYS_INLINE void rotate_by(P w, P x, P y, P z, P vx, P vy, P vz, P& o
   oz = vz + k * dz;
 }
 
+// The forward equation fused with the sampling of one segment of the trajectory, for
+// double attitudes and times: on segment k, R_b^n(t) = R_k E(r(s)) with E(r) the rotation
+// of the rotation vector r = ((a s + b) s + c) s (PoseSegment), and R E(r) = E(R r) R, so
+//     r_m = (p_k − o) + Δp(s) + E(r_m(s)) u,   u = M r_s + l,
+// with M = R_n^m R_k R_s^b, l = R_n^m R_k a_b and r_m(s) = R_n^m R_k r(s) (its cubic's
+// coefficients rotated once per segment): per point one matrix-vector product, E by
+// Rodrigues, u + (sin θ/θ) r_m × u + ((1 − cos θ)/θ²) r_m × (r_m × u), both coefficients
+// Taylor series in θ² (no square root, division or branch), and the two cubics. Degree 2
+// for θ ≤ 1/100 (tiny = true: 100 Hz keys turning 1 rad/s), 6 and 5 for θ ≤ 0.3: the first
+// neglected term times θ or θ², as the terms it scales, is below 2^-55 of |u| (0.3) and
+// 2^-58 (1/100). Any θ ≤ 0.3 of segment k bounded by |a| + |b| + |c|.
+struct FusedSegment {
+  double t0, inv;
+  double m[9], l[3];            // M (row-major) and l
+  double ra[3], rb[3], rc[3];   // r_m's cubic: s³, s², s coefficients
+  double pa[3], pb[3], pc[3];   // Δp's cubic
+  double base[3];               // p_k − o
+};
+
+// The fused loop over m points of segment k (times t, sensor points as 3m scalars, outputs
+// as 3m scalars); whether some point had a non-finite component.
+template <bool tiny, typename S, typename Q>
+bool fused_forward_run(const FusedSegment& k, const double* HAMILTON_RESTRICT t, const S* HAMILTON_RESTRICT pts,
+                       Q* HAMILTON_RESTRICT out, std::size_t m) {
+  using Flag = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
+  Flag bad = 0;
+  dispatched([&, k]() HAMILTON_LAMBDA_INLINE {
+    const double t0 = k.t0, inv = k.inv;
+    const double m00 = k.m[0], m01 = k.m[1], m02 = k.m[2], m10 = k.m[3], m11 = k.m[4], m12 = k.m[5], m20 = k.m[6],
+                 m21 = k.m[7], m22 = k.m[8], lx = k.l[0], ly = k.l[1], lz = k.l[2];
+    const double rax = k.ra[0], ray = k.ra[1], raz = k.ra[2], rbx = k.rb[0], rby = k.rb[1], rbz = k.rb[2];
+    const double rcx = k.rc[0], rcy = k.rc[1], rcz = k.rc[2];
+    const double pax = k.pa[0], pay = k.pa[1], paz = k.pa[2], pbx = k.pb[0], pby = k.pb[1], pbz = k.pb[2];
+    const double pcx = k.pc[0], pcy = k.pc[1], pcz = k.pc[2];
+    const double bx = k.base[0], by = k.base[1], bz = k.base[2];
+    Flag f = 0;
+    for (std::size_t j = 0; j < m; ++j) {
+      const double s = (t[j] - t0) * inv;
+      const S px = pts[3 * j], py = pts[3 * j + 1], pz = pts[3 * j + 2];
+      f |= static_cast<Flag>(!is_finite(px)) | static_cast<Flag>(!is_finite(py)) | static_cast<Flag>(!is_finite(pz));
+      const double sx = double(px), sy = double(py), sz = double(pz);
+      const double ux = m00 * sx + m01 * sy + m02 * sz + lx;
+      const double uy = m10 * sx + m11 * sy + m12 * sz + ly;
+      const double uz = m20 * sx + m21 * sy + m22 * sz + lz;
+      const double rx = ((rax * s + rbx) * s + rcx) * s;
+      const double ry = ((ray * s + rby) * s + rcy) * s;
+      const double rz = ((raz * s + rbz) * s + rcz) * s;
+      const double z = rx * rx + ry * ry + rz * rz;  // θ²
+      double sa, sb;  // sin θ/θ, (1 − cos θ)/θ²
+      if constexpr (tiny) {
+        sa = (z * (1.0 / 120.0) - 1.0 / 6.0) * z + 1.0;
+        sb = (z * (1.0 / 720.0) - 1.0 / 24.0) * z + 0.5;
+      } else {
+        sa = 1.0 / 6227020800.0;
+        sa = sa * z - 1.0 / 39916800.0;
+        sa = sa * z + 1.0 / 362880.0;
+        sa = sa * z - 1.0 / 5040.0;
+        sa = sa * z + 1.0 / 120.0;
+        sa = sa * z - 1.0 / 6.0;
+        sa = sa * z + 1.0;
+        sb = 1.0 / 479001600.0;
+        sb = sb * z - 1.0 / 3628800.0;
+        sb = sb * z + 1.0 / 40320.0;
+        sb = sb * z - 1.0 / 720.0;
+        sb = sb * z + 1.0 / 24.0;
+        sb = -(sb * z) + 0.5;
+      }
+      const double cx = ry * uz - rz * uy, cy = rz * ux - rx * uz, cz = rx * uy - ry * ux;  // r × u
+      const double dx = ry * cz - rz * cy, dy = rz * cx - rx * cz, dz = rx * cy - ry * cx;  // r × (r × u)
+      const double ex = sa * cx + (sb * dx + ((pax * s + pbx) * s + pcx) * s);
+      const double ey = sa * cy + (sb * dy + ((pay * s + pby) * s + pcy) * s);
+      const double ez = sa * cz + (sb * dz + ((paz * s + pbz) * s + pcz) * s);
+      const double x = bx + (ux + ex), y = by + (uy + ey), w = bz + (uz + ez);
+      if constexpr (std::is_same_v<Q, double>) {
+        out[3 * j] = x;
+        out[3 * j + 1] = y;
+        out[3 * j + 2] = w;
+      } else {
+        out[3 * j] = narrow_to<Q>(x);
+        out[3 * j + 1] = narrow_to<Q>(y);
+        out[3 * j + 2] = narrow_to<Q>(w);
+      }
+    }
+    bad = f;
+  });
+  return bad != 0;
+}
+
 // The batch of georeference.hpp, forward or inverse, on points of scalar S into outputs
-// of scalar Q. Chunks of `chunk` points: times shifted and checked, points checked, the
-// trajectory sampled (one pass for sorted runs), then the equation in a vectorised loop.
+// of scalar Q. Chunks of `chunk` points: times shifted and checked; then for sorted times
+// inside the span with double attitudes (forward) the fused loop per segment run, which
+// checks the points as it reads them; otherwise points checked, the trajectory sampled (one
+// pass for sorted runs), then the equation in a vectorised loop.
 template <bool inverse, typename T, typename Time, typename S, typename Q>
 void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajectory,
                         const GeoreferenceParameters<T, Time>& g, const Time* times,
@@ -115,69 +205,17 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
     if (range) throw std::out_of_range(os.str());
     throw std::invalid_argument(os.str());
   };
-  for (std::size_t base = 0; base < n; base += chunk) {
-    const std::size_t m = std::min(chunk, n - base);
-    const Eigen::Matrix<S, 3, 1>* HAMILTON_RESTRICT pts = points + base;
-    // The points: finite, or the first that is not, by its index.
-    // The INS times, and a flag per non-finite point (no branch; flags as wide as the
-    // points' scalar, so that the loop vectorises).
-    using Flag = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
-    Flag not_finite = 0;
-    Time* HAMILTON_RESTRICT shifted = t.data();
-    const Time* HAMILTON_RESTRICT sensor_times = times + base;
-    const Time offset = g.time_offset;
-    // The points' components as one flat array of 3m (a fixed-size Eigen vector is its three
-    // scalars, no padding): a contiguous loop, where one over the vectors' x, y and z at
-    // stride 3 had vectorised by gathers (a quarter of to_mapping_frame's time).
-    static_assert(sizeof(Eigen::Matrix<S, 3, 1>) == 3 * sizeof(S), "Eigen::Matrix<S, 3, 1> is three scalars");
-    const S* HAMILTON_RESTRICT flat = pts->data();
-    dispatched([&, m, offset, flat]() HAMILTON_LAMBDA_INLINE {
-      for (std::size_t j = 0; j < m; ++j) shifted[j] = Time(sensor_times[j] + offset);
-      Flag f = 0;
-      for (std::size_t k = 0; k < 3 * m; ++k) f |= static_cast<Flag>(!is_finite(flat[k]));
-      not_finite = f;
-    });
-    std::size_t bad_point = m;
-    if (not_finite != 0) {
-      for (bad_point = 0; bad_point < m; ++bad_point) {
-        if (!(is_finite(pts[bad_point].x()) && is_finite(pts[bad_point].y()) && is_finite(pts[bad_point].z()))) break;
-      }
-    }
-    // The times: inside the span, or what the trajectory's extrapolation says of them.
-    const QueryScan scan = scan_queries(t.data(), m, trajectory.start_time(), trajectory.end_time());
-    if (!scan.inside) {
-      for (std::size_t j = 0; j < std::min(m, bad_point); ++j) {
-        if (is_nan(times[base + j])) fail(base + j, "the time is NaN", false);
-        if (is_nan(t[j])) fail(base + j, "the time plus the offset is NaN", false);
-        if (t[j] >= trajectory.start_time() && t[j] <= trajectory.end_time()) continue;
-        std::ostringstream os;
-        os.precision(17);
-        os << "INS time " << t[j] << " is outside the trajectory's span [" << trajectory.start_time() << ", "
-           << trajectory.end_time() << "]";
-        if (trajectory.extrapolation() == Extrapolation::none) fail(base + j, os.str() + " and it does not extrapolate", true);
-        try {
-          (void)trajectory.position(t[j]);  // constant_velocity refuses a time too far out
-        } catch (const std::out_of_range& e) {
-          fail(base + j, e.what(), true);
-        }
-      }
-    }
-    if (bad_point < m) {
-      std::ostringstream os;
-      os.precision(17);
-      os << "the point is not finite (" << pts[bad_point].x() << ", " << pts[bad_point].y() << ", " << pts[bad_point].z()
-         << ")";
-      fail(base + bad_point, os.str(), false);
-    }
-    // (Checked above, so the trajectory does not scan the times again.)
-    trajectory.sample_checked(t.data(), m, q.data(), r.data(), scan);
+  // The equation on outputs [first, first + count) of the chunk from the attitudes and
+  // positions sampled into q and r: the general form (any order of times, any scalars, the
+  // inverse, segments beyond the fused loop's series).
+  const auto equation = [&](const Eigen::Matrix<S, 3, 1>* HAMILTON_RESTRICT pts, Eigen::Matrix<Q, 3, 1>* HAMILTON_RESTRICT o,
+                            std::size_t first, std::size_t count) {
     const Quaternion<T>* HAMILTON_RESTRICT qs = q.data();
     const Position* HAMILTON_RESTRICT rs = r.data();
-    Eigen::Matrix<Q, 3, 1>* HAMILTON_RESTRICT o = out + base;
-    dispatched([&, m, b00, b01, b02, b10, b11, b12, b20, b21, b22, n00, n01, n02, n10, n11, n12, n20, n21, n22, ax, ay,
-                az, ox, oy, oz]() HAMILTON_LAMBDA_INLINE {
+    dispatched([&, first, count, b00, b01, b02, b10, b11, b12, b20, b21, b22, n00, n01, n02, n10, n11, n12, n20, n21,
+                n22, ax, ay, az, ox, oy, oz]() HAMILTON_LAMBDA_INLINE {
       constexpr bool unit = !std::is_same_v<T, float>;
-      for (std::size_t j = 0; j < m; ++j) {
+      for (std::size_t j = first; j < first + count; ++j) {
         const P qw = P(qs[j].w()), qx = P(qs[j].x()), qy = P(qs[j].y()), qz = P(qs[j].z());
         const P sx = P(pts[j].x()), sy = P(pts[j].y()), sz = P(pts[j].z());
         P x, y, z;
@@ -213,6 +251,135 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
         }
       }
     });
+  };
+  // The forward equation fused with the sampling (fused_forward_run): double attitudes and
+  // times, sorted times inside the span.
+  constexpr bool fusable = !inverse && std::is_same_v<T, double> && std::is_same_v<Time, double> &&
+                           std::is_same_v<P, double>;
+  const auto point_finite = [](const Eigen::Matrix<S, 3, 1>& v) {
+    return is_finite(v.x()) && is_finite(v.y()) && is_finite(v.z());
+  };
+  const auto refuse_point = [&](const Eigen::Matrix<S, 3, 1>* pts, std::size_t base, std::size_t j) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "the point is not finite (" << pts[j].x() << ", " << pts[j].y() << ", " << pts[j].z() << ")";
+    fail(base + j, os.str(), false);
+  };
+  for (std::size_t base = 0; base < n; base += chunk) {
+    const std::size_t m = std::min(chunk, n - base);
+    const Eigen::Matrix<S, 3, 1>* HAMILTON_RESTRICT pts = points + base;
+    Eigen::Matrix<Q, 3, 1>* HAMILTON_RESTRICT o = out + base;
+    // The INS times.
+    Time* HAMILTON_RESTRICT shifted = t.data();
+    const Time* HAMILTON_RESTRICT sensor_times = times + base;
+    const Time offset = g.time_offset;
+    dispatched([&, m, offset]() HAMILTON_LAMBDA_INLINE {
+      for (std::size_t j = 0; j < m; ++j) shifted[j] = Time(sensor_times[j] + offset);
+    });
+    const QueryScan scan = scan_queries(t.data(), m, trajectory.start_time(), trajectory.end_time());
+#if defined(__GNUC__)
+    // The next chunk's times, requested now: read in a burst at its start, after a loop that
+    // streams points and outputs, they would arrive one miss at a time.
+    if (base + chunk < n) {
+      const char* next = reinterpret_cast<const char*>(times + base + chunk);
+      const std::size_t bytes = std::min(chunk, n - base - chunk) * sizeof(Time);
+      for (std::size_t b = 0; b < bytes; b += 64) __builtin_prefetch(next + b);
+    }
+#endif
+    // The points as one flat array of 3m scalars (a fixed-size Eigen vector is its three
+    // scalars, no padding): contiguous loops, where ones over the vectors' x, y and z at
+    // stride 3 had vectorised by gathers.
+    static_assert(sizeof(Eigen::Matrix<S, 3, 1>) == 3 * sizeof(S), "Eigen::Matrix<S, 3, 1> is three scalars");
+    static_assert(sizeof(Eigen::Matrix<Q, 3, 1>) == 3 * sizeof(Q), "Eigen::Matrix<Q, 3, 1> is three scalars");
+    const S* HAMILTON_RESTRICT flat = pts->data();
+    if constexpr (fusable) {
+      if (scan.inside && scan.sorted) {
+        // Points are checked in the loop that reads them (the times have passed): the first
+        // non-finite one is refused after the chunk, whose outputs are then partly written.
+        bool bad = false;
+        Q* HAMILTON_RESTRICT flat_out = o->data();
+        const auto general = [&](std::size_t first, std::size_t count) {
+          trajectory.sample_checked(t.data() + first, count, q.data() + first, r.data() + first, QueryScan{true, true});
+          equation(pts, o, first, count);
+          for (std::size_t j = first; j < first + count; ++j) bad = bad || !point_finite(pts[j]);
+        };
+        const std::size_t rest = for_each_segment_run(
+            trajectory.times(), t.data(), 0, m, [&](std::size_t k, std::size_t first, std::size_t count) {
+              if (count == 0) return;
+              const PoseSegment<double, double> seg = trajectory.segment(k);
+              const P bound = scaled_norm(seg.a) + scaled_norm(seg.b) + scaled_norm(seg.c);
+              if (!(bound <= P(0.3))) {
+                general(first, count);
+                return;
+              }
+              const Eigen::Matrix<P, 3, 3> NR = N * to_rotation_matrix(seg.attitude);
+              const Eigen::Matrix<P, 3, 3> M = NR * B;
+              const Position l = NR * g.lever_arm, ra = NR * seg.a, rb = NR * seg.b, rc = NR * seg.c;
+              FusedSegment f;
+              f.t0 = seg.start;
+              f.inv = seg.inverse_duration;
+              for (int i = 0; i < 3; ++i) {
+                for (int j = 0; j < 3; ++j) f.m[3 * i + j] = M(i, j);
+                f.l[i] = l(i);
+                f.ra[i] = ra(i);
+                f.rb[i] = rb(i);
+                f.rc[i] = rc(i);
+                f.pa[i] = seg.c3(i);
+                f.pb[i] = seg.c2(i);
+                f.pc[i] = seg.c1(i);
+                f.base[i] = seg.position(i) - g.origin(i);
+              }
+              const bool b = bound <= P(0.01)
+                                 ? fused_forward_run<true>(f, t.data() + first, flat + 3 * first, flat_out + 3 * first, count)
+                                 : fused_forward_run<false>(f, t.data() + first, flat + 3 * first, flat_out + 3 * first, count);
+              bad = bad || b;
+            });
+        if (rest < m) general(rest, m - rest);  // the end time
+        if (bad) {
+          for (std::size_t j = 0; j < m; ++j) {
+            if (!point_finite(pts[j])) refuse_point(pts, base, j);
+          }
+        }
+        continue;
+      }
+    }
+    // The points: finite, or the first that is not, by its index (a flag per non-finite
+    // component, as wide as the points' scalar, so that the loop vectorises).
+    using Flag = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
+    Flag not_finite = 0;
+    dispatched([&, m, flat]() HAMILTON_LAMBDA_INLINE {
+      Flag f = 0;
+      for (std::size_t k = 0; k < 3 * m; ++k) f |= static_cast<Flag>(!is_finite(flat[k]));
+      not_finite = f;
+    });
+    std::size_t bad_point = m;
+    if (not_finite != 0) {
+      for (bad_point = 0; bad_point < m; ++bad_point) {
+        if (!point_finite(pts[bad_point])) break;
+      }
+    }
+    // The times: inside the span, or what the trajectory's extrapolation says of them.
+    if (!scan.inside) {
+      for (std::size_t j = 0; j < std::min(m, bad_point); ++j) {
+        if (is_nan(times[base + j])) fail(base + j, "the time is NaN", false);
+        if (is_nan(t[j])) fail(base + j, "the time plus the offset is NaN", false);
+        if (t[j] >= trajectory.start_time() && t[j] <= trajectory.end_time()) continue;
+        std::ostringstream os;
+        os.precision(17);
+        os << "INS time " << t[j] << " is outside the trajectory's span [" << trajectory.start_time() << ", "
+           << trajectory.end_time() << "]";
+        if (trajectory.extrapolation() == Extrapolation::none) fail(base + j, os.str() + " and it does not extrapolate", true);
+        try {
+          (void)trajectory.position(t[j]);  // constant_velocity refuses a time too far out
+        } catch (const std::out_of_range& e) {
+          fail(base + j, e.what(), true);
+        }
+      }
+    }
+    if (bad_point < m) refuse_point(pts, base, bad_point);
+    // (Checked above, so the trajectory does not scan the times again.)
+    trajectory.sample_checked(t.data(), m, q.data(), r.data(), scan);
+    equation(pts, o, 0, m);
   }
 }
 
@@ -227,10 +394,14 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
 /// not unit to within 10⁻³ (those within are normalised). Throws, naming the point's index
 /// and time: std::invalid_argument for a NaN time or a
 /// non-finite point, std::out_of_range for a time outside the trajectory's span when its
-/// extrapolation is none (or too far out for constant_velocity). Outputs of points before
-/// the refused one (in its chunk of 512 or earlier) may have been written; nothing at or
-/// past n ever is. The trajectory's attitudes are body → navigation frame, its positions
-/// already in the mapping frame.
+/// extrapolation is none (or too far out for constant_velocity); the first offender by
+/// index is named. Outputs in the refused point's chunk of 512 and before it may have been
+/// written; nothing past n ever is. The trajectory's attitudes are body → navigation frame,
+/// its positions already in the mapping frame.
+/// Sorted runs of times with double attitudes and times take one loop per segment that
+/// samples and applies the equation together (≤ 1.3 eps of |R r + a| + |r_ins − o| measured,
+/// tests/test_georeference.cpp); other batches sample first, then apply it, rounding the
+/// position at |r_ins| before the origin is subtracted (0.5 nm at 5·10⁶ m).
 template <typename T, typename Time, typename S, typename Q>
 void to_mapping_frame(const PoseTrajectory<T, Time>& trajectory, const GeoreferenceParameters<T, Time>& g,
                       const Time* times, const Eigen::Matrix<S, 3, 1>* points, std::size_t n,

@@ -15,6 +15,7 @@
 #include <hamilton/detail/sorted_queries.hpp>
 #include <hamilton/dispatch.hpp>
 #include <hamilton/quaternion.hpp>
+#include <hamilton/rotation.hpp>
 #include <hamilton/trajectory.hpp>
 
 #include <Eigen/Core>
@@ -62,6 +63,25 @@ template <typename T>
 struct Pose {
   Quaternion<T> attitude;                                 ///< body → world
   Eigen::Matrix<default_time_t<T>, 3, 1> position;        ///< of the body origin, world frame
+};
+
+/// One segment of a PoseTrajectory as polynomials in s = (t − t_i)·inverse_duration ∈ [0, 1]:
+/// attitude q_i ⊗ exp(((a s + b) s + c) s) (a rotation vector in the body frame at t_i; for
+/// SLERP a = b = 0 and c = log(q_i* q_{i+1})), position p_i + ((c3 s + c2) s + c1) s. For
+/// evaluators that fuse sampling with what follows (georeference.hpp), or run elsewhere.
+template <typename T, typename Time>
+struct PoseSegment {
+  using Position = Eigen::Matrix<default_time_t<T>, 3, 1>;  ///< as PoseTrajectory::Position
+  Time start;                ///< t_i
+  Time inverse_duration;     ///< 1 / (t_{i+1} − t_i)
+  Quaternion<T> attitude;    ///< q_i, unit
+  Eigen::Matrix<T, 3, 1> a;  ///< the rotation vector's s³ coefficient (rad)
+  Eigen::Matrix<T, 3, 1> b;  ///< its s² coefficient
+  Eigen::Matrix<T, 3, 1> c;  ///< its s coefficient
+  Position position;         ///< p_i
+  Position c1;               ///< the position increment's s coefficient
+  Position c2;               ///< its s² coefficient
+  Position c3;               ///< its s³ coefficient
 };
 
 /// Poses at strictly increasing times: attitude q_i (body → world) and position p_i (world
@@ -125,6 +145,41 @@ class PoseTrajectory {
 
   /// Attitude and position at t.
   Pose<T> pose(const Time& t) const { return Pose<T>{attitude(t), position(t)}; }
+
+  /// Segment i (0 ≤ i < size() − 1) as polynomials (see PoseSegment); std::out_of_range
+  /// for another i. Evaluating them gives attitude() and position() to within a few eps
+  /// (but on spline segments that may turn through more than 3.1 rad, where attitude()
+  /// avoids the series of exp; and the position's s formed by a multiplication here, by a
+  /// division there).
+  PoseSegment<T, Time> segment(std::size_t i) const {
+    if (i + 1 >= times_.size()) {
+      std::ostringstream os;
+      os << "hamilton::PoseTrajectory: segment " << i << " does not exist (" << times_.size() - 1 << " segments)";
+      throw std::out_of_range(os.str());
+    }
+    PoseSegment<T, Time> g;
+    g.start = times_[i];
+    if (const Spline* spline = std::get_if<Spline>(&attitude_)) {
+      const SplineSegment<T, Time>& k = spline->segment(i);
+      g.inverse_duration = k.inverse_duration;
+      g.attitude = spline->attitudes()[i];
+      g.a = k.a;
+      g.b = k.b;
+      g.c = k.c;
+    } else {
+      const Slerp& slerp = std::get<Slerp>(attitude_);
+      g.inverse_duration = Time(Time(1) / Time(times_[i + 1] - times_[i]));
+      g.attitude = slerp.attitudes()[i];
+      g.a = g.b = Eigen::Matrix<T, 3, 1>::Zero();
+      g.c = to_rotation_vector(Quaternion<T>(g.attitude.conjugate() * slerp.attitudes()[i + 1]));
+    }
+    const PositionCubic& k = cubics_[i];
+    g.position = positions_[i];
+    g.c1 = k.c1;
+    g.c2 = k.c2;
+    g.c3 = k.c3;
+    return g;
+  }
 
   /// Poses at n times: attitudes by the interpolator's batch sampling (one pass if
   /// sorted), positions alongside. Throws as pose() does before writing anything.
