@@ -372,6 +372,12 @@ TEST_CASE("georeference: the fused loop of sorted double batches, on segments of
   // series), 0.1 rad (the longer series), 0.5 rad (beyond it: the general form), about an
   // axis that wanders; spline and SLERP; with and without a local origin.
   const Mount mount;
+  // Each dispatch level (FMA in the AVX2 and AVX-512 clones, not in a baseline build's own).
+  struct RestoreLimit {
+    ~RestoreLimit() { hamilton::set_simd_limit(hamilton::SimdLevel::avx512); }
+  } restore;
+  for (const auto level : {hamilton::SimdLevel::baseline, hamilton::SimdLevel::avx2, hamilton::SimdLevel::avx512}) {
+  hamilton::set_simd_limit(level);
   for (const double rate : {0.3, 10.0, 50.0}) {
     for (const auto attitude : {hamilton::AttitudeInterpolation::spline, hamilton::AttitudeInterpolation::slerp}) {
       for (const bool origin : {false, true}) {
@@ -436,7 +442,7 @@ TEST_CASE("georeference: the fused loop of sorted double batches, on segments of
           worst_general = std::max(worst_general, (out[i] - outr[n - 1 - i]).norm() / general_scale);
         }
         const double eps = std::numeric_limits<double>::epsilon();
-        INFO("rate " << rate << " rad/s, " << (attitude == hamilton::AttitudeInterpolation::spline ? "spline" : "slerp")
+        INFO("level " << static_cast<int>(hamilton::simd_level()) << ", rate " << rate << " rad/s, " << (attitude == hamilton::AttitudeInterpolation::spline ? "spline" : "slerp")
                      << ", origin " << origin << ": against long double " << worst / eps
                      << " eps, against the general form " << worst_general / eps << " eps");
         // The reference's attitude is at()'s (≤ 2 eps of the quaternion, up to 4 eps of the
@@ -446,6 +452,7 @@ TEST_CASE("georeference: the fused loop of sorted double batches, on segments of
         CHECK(worst_general <= 4 * eps);
       }
     }
+  }
   }
 }
 
