@@ -372,7 +372,7 @@ TEST_CASE("georeference: the fused loop of sorted double batches, on segments of
   // series), 0.1 rad (the longer series), 0.5 rad (beyond it: the general form), about an
   // axis that wanders; spline and SLERP; with and without a local origin.
   const Mount mount;
-  // Each dispatch level (FMA in the AVX2 and AVX-512 clones, not in a baseline build's own).
+  // Each dispatch level forced in turn (the loop is compiled once per clone).
   struct RestoreLimit {
     ~RestoreLimit() { hamilton::set_simd_limit(hamilton::SimdLevel::avx512); }
   } restore;

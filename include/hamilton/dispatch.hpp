@@ -22,7 +22,6 @@
 #include <hamilton/detail/scalar.hpp>
 
 #include <atomic>
-#include <type_traits>
 
 #if !defined(HAMILTON_DISABLE_DISPATCH) && (defined(__x86_64__) || defined(__i386__)) && \
     (defined(__GNUC__) || defined(__clang__))
@@ -147,49 +146,6 @@ HAMILTON_ALWAYS_INLINE void dispatched(Body&& body) {
   }
 #endif
   body();
-}
-
-/// Whether the build's own target has fused multiply-add instructions.
-#if defined(__FMA__) || defined(__AVX512F__)
-inline constexpr bool build_has_fma = true;
-#else
-inline constexpr bool build_has_fma = false;
-#endif
-
-/// dispatched() for a body that takes a tag, std::true_type where the instructions it runs
-/// on have FMA (the clones; the build's own target if it has it), std::false_type where
-/// not, so that it can write multiply-adds as FMA (fused_multiply_add) only where they are
-/// one instruction and not a call to libm's fma.
-template <typename Body>
-HAMILTON_ALWAYS_INLINE void dispatched_fma(Body&& body) {
-#if HAMILTON_DISPATCH_AVX512 || HAMILTON_DISPATCH_AVX2
-  const auto with_fma = [&]() HAMILTON_LAMBDA_INLINE { body(std::true_type{}); };
-  switch (simd_level()) {
-#if HAMILTON_DISPATCH_AVX512
-    case SimdLevel::avx512:
-      run_avx512(with_fma);
-      return;
-#endif
-#if HAMILTON_DISPATCH_AVX2
-    case SimdLevel::avx2:
-      run_avx2(with_fma);
-      return;
-#endif
-    default:
-      break;
-  }
-#endif
-  body(std::bool_constant<build_has_fma>{});
-}
-
-/// a·b + c, rounded once (FMA) if fma is true, else twice.
-template <bool fma, typename T>
-HAMILTON_ALWAYS_INLINE T fused_multiply_add(T a, T b, T c) {
-#if defined(__GNUC__) || defined(__clang__)
-  if constexpr (fma && std::is_same_v<T, double>) return __builtin_fma(a, b, c);
-  if constexpr (fma && std::is_same_v<T, float>) return __builtin_fmaf(a, b, c);
-#endif
-  return a * b + c;
 }
 
 }  // namespace detail

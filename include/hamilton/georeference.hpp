@@ -86,18 +86,13 @@ struct FusedSegment {
 };
 
 // The fused loop over m points of segment k (times t, sensor points as 3m scalars, outputs
-// as 3m scalars); false if every point is finite, true if one may not be (the sum of all
-// components is not finite: a non-finite one, or an overflow that the caller's scan of
-// the points then clears).
+// as 3m scalars); whether some point had a non-finite component.
 template <bool tiny, typename S, typename Q>
 bool fused_forward_run(const FusedSegment& k, const double* HAMILTON_RESTRICT t, const S* HAMILTON_RESTRICT pts,
                        Q* HAMILTON_RESTRICT out, std::size_t m) {
-  bool maybe_bad = false;
-  dispatched_fma([&, k](auto has_fma) HAMILTON_LAMBDA_INLINE {
-    constexpr bool F = decltype(has_fma)::value;
-    const auto madd = [](double a, double b, double c) HAMILTON_LAMBDA_INLINE {
-      return fused_multiply_add<F>(a, b, c);
-    };
+  using Flag = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
+  Flag bad = 0;
+  dispatched([&, k]() HAMILTON_LAMBDA_INLINE {
     const double t0 = k.t0, inv = k.inv;
     const double m00 = k.m[0], m01 = k.m[1], m02 = k.m[2], m10 = k.m[3], m11 = k.m[4], m12 = k.m[5], m20 = k.m[6],
                  m21 = k.m[7], m22 = k.m[8], lx = k.l[0], ly = k.l[1], lz = k.l[2];
@@ -106,45 +101,43 @@ bool fused_forward_run(const FusedSegment& k, const double* HAMILTON_RESTRICT t,
     const double pax = k.pa[0], pay = k.pa[1], paz = k.pa[2], pbx = k.pb[0], pby = k.pb[1], pbz = k.pb[2];
     const double pcx = k.pc[0], pcy = k.pc[1], pcz = k.pc[2];
     const double bx = k.base[0], by = k.base[1], bz = k.base[2];
-    using Flag = std::uint64_t;
     Flag f = 0;
     for (std::size_t j = 0; j < m; ++j) {
       const double s = (t[j] - t0) * inv;
-      const double sx = double(pts[3 * j]), sy = double(pts[3 * j + 1]), sz = double(pts[3 * j + 2]);
-      // Not finite if a component is not (or, rarely, if the sum overflows: the caller's
-      // scan of the points clears that).
-      f |= static_cast<Flag>(!is_finite(double((sx + sy) + sz)));
-      const double ux = madd(m00, sx, madd(m01, sy, madd(m02, sz, lx)));
-      const double uy = madd(m10, sx, madd(m11, sy, madd(m12, sz, ly)));
-      const double uz = madd(m20, sx, madd(m21, sy, madd(m22, sz, lz)));
-      const double rx = madd(madd(rax, s, rbx), s, rcx) * s;
-      const double ry = madd(madd(ray, s, rby), s, rcy) * s;
-      const double rz = madd(madd(raz, s, rbz), s, rcz) * s;
-      const double z = madd(rx, rx, madd(ry, ry, rz * rz));  // θ²
+      const S px = pts[3 * j], py = pts[3 * j + 1], pz = pts[3 * j + 2];
+      f |= static_cast<Flag>(!is_finite(px)) | static_cast<Flag>(!is_finite(py)) | static_cast<Flag>(!is_finite(pz));
+      const double sx = double(px), sy = double(py), sz = double(pz);
+      const double ux = m00 * sx + m01 * sy + m02 * sz + lx;
+      const double uy = m10 * sx + m11 * sy + m12 * sz + ly;
+      const double uz = m20 * sx + m21 * sy + m22 * sz + lz;
+      const double rx = ((rax * s + rbx) * s + rcx) * s;
+      const double ry = ((ray * s + rby) * s + rcy) * s;
+      const double rz = ((raz * s + rbz) * s + rcz) * s;
+      const double z = rx * rx + ry * ry + rz * rz;  // θ²
       double sa, sb;  // sin θ/θ, (1 − cos θ)/θ²
       if constexpr (tiny) {
-        sa = madd(madd(z, 1.0 / 120.0, -1.0 / 6.0), z, 1.0);
-        sb = madd(madd(z, 1.0 / 720.0, -1.0 / 24.0), z, 0.5);
+        sa = (z * (1.0 / 120.0) - 1.0 / 6.0) * z + 1.0;
+        sb = (z * (1.0 / 720.0) - 1.0 / 24.0) * z + 0.5;
       } else {
         sa = 1.0 / 6227020800.0;
-        sa = madd(sa, z, -1.0 / 39916800.0);
-        sa = madd(sa, z, 1.0 / 362880.0);
-        sa = madd(sa, z, -1.0 / 5040.0);
-        sa = madd(sa, z, 1.0 / 120.0);
-        sa = madd(sa, z, -1.0 / 6.0);
-        sa = madd(sa, z, 1.0);
+        sa = sa * z - 1.0 / 39916800.0;
+        sa = sa * z + 1.0 / 362880.0;
+        sa = sa * z - 1.0 / 5040.0;
+        sa = sa * z + 1.0 / 120.0;
+        sa = sa * z - 1.0 / 6.0;
+        sa = sa * z + 1.0;
         sb = 1.0 / 479001600.0;
-        sb = madd(sb, z, -1.0 / 3628800.0);
-        sb = madd(sb, z, 1.0 / 40320.0);
-        sb = madd(sb, z, -1.0 / 720.0);
-        sb = madd(sb, z, 1.0 / 24.0);
-        sb = madd(-sb, z, 0.5);
+        sb = sb * z - 1.0 / 3628800.0;
+        sb = sb * z + 1.0 / 40320.0;
+        sb = sb * z - 1.0 / 720.0;
+        sb = sb * z + 1.0 / 24.0;
+        sb = -(sb * z) + 0.5;
       }
-      const double cx = madd(ry, uz, -(rz * uy)), cy = madd(rz, ux, -(rx * uz)), cz = madd(rx, uy, -(ry * ux));  // r × u
-      const double dx = madd(ry, cz, -(rz * cy)), dy = madd(rz, cx, -(rx * cz)), dz = madd(rx, cy, -(ry * cx));  // r × (r × u)
-      const double ex = madd(sa, cx, madd(sb, dx, madd(madd(pax, s, pbx), s, pcx) * s));
-      const double ey = madd(sa, cy, madd(sb, dy, madd(madd(pay, s, pby), s, pcy) * s));
-      const double ez = madd(sa, cz, madd(sb, dz, madd(madd(paz, s, pbz), s, pcz) * s));
+      const double cx = ry * uz - rz * uy, cy = rz * ux - rx * uz, cz = rx * uy - ry * ux;  // r × u
+      const double dx = ry * cz - rz * cy, dy = rz * cx - rx * cz, dz = rx * cy - ry * cx;  // r × (r × u)
+      const double ex = sa * cx + (sb * dx + ((pax * s + pbx) * s + pcx) * s);
+      const double ey = sa * cy + (sb * dy + ((pay * s + pby) * s + pcy) * s);
+      const double ez = sa * cz + (sb * dz + ((paz * s + pbz) * s + pcz) * s);
       const double x = bx + (ux + ex), y = by + (uy + ey), w = bz + (uz + ez);
       if constexpr (std::is_same_v<Q, double>) {
         out[3 * j] = x;
@@ -156,9 +149,9 @@ bool fused_forward_run(const FusedSegment& k, const double* HAMILTON_RESTRICT t,
         out[3 * j + 2] = narrow_to<Q>(w);
       }
     }
-    maybe_bad = f != 0;
+    bad = f;
   });
-  return maybe_bad;
+  return bad != 0;
 }
 
 // The batch of georeference.hpp, forward or inverse, on points of scalar S into outputs
