@@ -168,8 +168,14 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
   constexpr std::size_t chunk = 512;
   const std::size_t c = std::min(n, chunk);
   std::vector<Time> t(c);
-  std::vector<Quaternion<T>> q(c);
-  std::vector<Position> r(c);
+  std::vector<Quaternion<T>> q;  // the sampled poses, for the general form (allocated on first use)
+  std::vector<Position> r;
+  const auto poses = [&] {
+    if (q.empty()) {
+      q.resize(c);
+      r.resize(c);
+    }
+  };
   // The parameters: finite, rotations unit to within 10⁻³ (then normalised), else refused.
   const auto refuse = [&](const std::string& what) {
     throw std::invalid_argument(std::string("hamilton::") + who + ": " + what);
@@ -299,6 +305,7 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
         bool bad = false;
         Q* HAMILTON_RESTRICT flat_out = o->data();
         const auto general = [&](std::size_t first, std::size_t count) {
+          poses();
           trajectory.sample_checked(t.data() + first, count, q.data() + first, r.data() + first, QueryScan{true, true});
           equation(pts, o, first, count);
           for (std::size_t j = first; j < first + count; ++j) bad = bad || !point_finite(pts[j]);
@@ -378,6 +385,7 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
     }
     if (bad_point < m) refuse_point(pts, base, bad_point);
     // (Checked above, so the trajectory does not scan the times again.)
+    poses();
     trajectory.sample_checked(t.data(), m, q.data(), r.data(), scan);
     equation(pts, o, 0, m);
   }
