@@ -404,7 +404,7 @@ TEST_CASE("georeference: the fused loop of sorted double batches, on segments of
         std::uniform_real_distribution<double> ut(0.001, 0.999), ur(-400, 400);
         const std::size_t n = 3000;
         std::vector<double> t(n);
-        std::vector<Vector3d> pts(n), out(n), general(n);
+        std::vector<Vector3d> pts(n), out(n);
         for (std::size_t i = 0; i < n; ++i) {
           t[i] = ut(rng);
           pts[i] = Vector3d(ur(rng), ur(rng), ur(rng));

@@ -191,7 +191,8 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
     }
     return Eigen::Matrix<P, 3, 3>(to_rotation_matrix(Quaternion<P>(rot / norm)));
   };
-  const auto finite3 = [](const Position& v) { return is_finite(v.x()) && is_finite(v.y()) && is_finite(v.z()); };
+  // (For the parameters' vectors and the points alike.)
+  const auto finite3 = [](const auto& v) { return is_finite(v.x()) && is_finite(v.y()) && is_finite(v.z()); };
   if (!finite3(g.lever_arm)) refuse("the lever arm is not finite");
   if (!finite3(g.origin)) refuse("the origin is not finite");
   if (!is_finite(g.time_offset)) refuse("the time offset is not finite");
@@ -262,9 +263,6 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
   // times, sorted times inside the span.
   constexpr bool fusable = !inverse && std::is_same_v<T, double> && std::is_same_v<Time, double> &&
                            std::is_same_v<P, double>;
-  const auto point_finite = [](const Eigen::Matrix<S, 3, 1>& v) {
-    return is_finite(v.x()) && is_finite(v.y()) && is_finite(v.z());
-  };
   const auto refuse_point = [&](const Eigen::Matrix<S, 3, 1>* pts, std::size_t base, std::size_t j) {
     std::ostringstream os;
     os.precision(17);
@@ -308,7 +306,7 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
           poses();
           trajectory.sample_checked(t.data() + first, count, q.data() + first, r.data() + first, QueryScan{true, true});
           equation(pts, o, first, count);
-          for (std::size_t j = first; j < first + count; ++j) bad = bad || !point_finite(pts[j]);
+          for (std::size_t j = first; j < first + count; ++j) bad = bad || !finite3(pts[j]);
         };
         const std::size_t rest = for_each_segment_run(
             trajectory.times(), t.data(), 0, m, [&](std::size_t k, std::size_t first, std::size_t count) {
@@ -344,7 +342,7 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
         if (rest < m) general(rest, m - rest);  // the end time
         if (bad) {
           for (std::size_t j = 0; j < m; ++j) {
-            if (!point_finite(pts[j])) refuse_point(pts, base, j);
+            if (!finite3(pts[j])) refuse_point(pts, base, j);
           }
         }
         continue;
@@ -362,7 +360,7 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
     std::size_t bad_point = m;
     if (not_finite != 0) {
       for (bad_point = 0; bad_point < m; ++bad_point) {
-        if (!point_finite(pts[bad_point])) break;
+        if (!finite3(pts[bad_point])) break;
       }
     }
     // The times: inside the span, or what the trajectory's extrapolation says of them.
