@@ -74,7 +74,12 @@ void run(hamilton_fuzz::Input& in) {
     const Q qr = hamilton::from_rotation_matrix(row_major);
     HAMILTON_FUZZ_CHECK(std::memcmp(qr.data(), plain.data(), sizeof(Q)) == 0);
     HAMILTON_FUZZ_CHECK(sign_rule(q));
-    HAMILTON_FUZZ_CHECK(unit(q, T(4)));
+    // u is unit only to rounding, so m is orthonormal only to e = max |mᵀm − I| (up to 4 eps):
+    // for m = R(u) with |u|² = 1 + δ the extraction gives |q|² − 1 = δ (1 − q_k²) / q_k², at most
+    // 3δ with q_k² ≥ ¼, while e ≥ (8/3)(1 − q_k²)|δ|, so 1.5 e, plus the extraction's own rounding
+    // (≤ 4 eps on exact rotations) and e's (a few eps).
+    const T e = hamilton::orthonormality_error(m);
+    HAMILTON_FUZZ_CHECK(std::abs(q.squared_norm() - T(1)) <= T(8) * eps + T(2) * e);
     const std::size_t n = 1 + in.index(40), offset = in.index(8);
     const std::vector<M> ms(n, m);
     std::vector<Q> out(n + offset);
@@ -82,7 +87,6 @@ void run(hamilton_fuzz::Input& in) {
     for (std::size_t i = 0; i < n; ++i) {
       HAMILTON_FUZZ_CHECK(std::memcmp(out[offset + i].data(), plain.data(), sizeof(Q)) == 0);
     }
-    (void)eps;
   }
 }
 
