@@ -2,7 +2,8 @@
 // line, 100 lines/s) from a 200 Hz INS trajectory, hamilton::to_mapping_frame on the spline
 // and on the SLERP trajectory, beside the same job written plainly with Eigen (per point a
 // binary search, Eigen's slerp, linear position, Matrix3d · vector), and beside the memory
-// floor: a loop that only reads the times and points and writes the results.
+// floor: a loop that only reads the times and points and writes the results (with ordinary
+// stores, and with non-temporal ones).
 #include "libraries.hpp"
 
 #include <hamilton/georeference.hpp>
@@ -12,6 +13,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace {
 
@@ -135,6 +141,41 @@ void memory_floor(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(s.t.size()));
 }
 
+#if defined(__SSE2__)
+// The same with the results written by non-temporal stores (SSE2's movntpd, two points in
+// three stores), which do not read the outputs' cache lines first: the floor of a loop that
+// streams its results out. to_mapping_frame does not: staging its chunks' results in L1 and
+// streaming them out (as batch.hpp's rotations do) was no faster, its arithmetic being the
+// time (3.0–3.6 ms either way, interleaved runs).
+void memory_floor_streaming(benchmark::State& state) {
+  const Survey& s = survey();
+  auto out = bench::output<Eigen::Vector3d>(s.t.size());
+  if (reinterpret_cast<std::uintptr_t>(out.data()) % 16 != 0) {
+    state.SkipWithError("outputs not 16-byte aligned");
+    return;
+  }
+  for (auto _ : state) {
+    const double* HAMILTON_RESTRICT t = s.t.data();
+    const double* HAMILTON_RESTRICT p = s.points.data()->data();
+    double* HAMILTON_RESTRICT o = out.data()->data();
+    const std::size_t pairs = s.t.size() / 2;
+    for (std::size_t k = 0; k < pairs; ++k) {
+      const __m128d t0 = _mm_set1_pd(t[2 * k]), t1 = _mm_set1_pd(t[2 * k + 1]);
+      const __m128d a = _mm_add_pd(_mm_loadu_pd(p + 6 * k), t0);
+      const __m128d b = _mm_add_pd(_mm_loadu_pd(p + 6 * k + 2), _mm_unpacklo_pd(t0, t1));
+      const __m128d c = _mm_add_pd(_mm_loadu_pd(p + 6 * k + 4), t1);
+      _mm_stream_pd(o + 6 * k, a);
+      _mm_stream_pd(o + 6 * k + 2, b);
+      _mm_stream_pd(o + 6 * k + 4, c);
+    }
+    _mm_sfence();
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(s.t.size()));
+}
+#endif
+
 }  // namespace
 
 BENCHMARK(georeference_spline)->Name("georeference/double/hamilton_spline")->Unit(benchmark::kMillisecond);
@@ -142,5 +183,8 @@ BENCHMARK(georeference_slerp)->Name("georeference/double/hamilton_slerp")->Unit(
 BENCHMARK(georeference_eigen)->Name("georeference/double/Eigen")->Unit(benchmark::kMillisecond);
 BENCHMARK(georeference_spline_in_cache)->Name("georeference/double/hamilton_spline_512_in_cache");
 BENCHMARK(memory_floor)->Name("georeference/double/memory_floor")->Unit(benchmark::kMillisecond);
+#if defined(__SSE2__)
+BENCHMARK(memory_floor_streaming)->Name("georeference/double/memory_floor_streaming")->Unit(benchmark::kMillisecond);
+#endif
 
 BENCHMARK_MAIN();
