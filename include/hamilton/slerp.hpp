@@ -212,8 +212,11 @@ template <typename T>
 HAMILTON_ALWAYS_INLINE Quaternion<T> slerp(const Quaternion<T>& q1, const Quaternion<T>& q2, const detail::type_identity_t<T>& t) {
 #if HAMILTON_SSE_SLERP
   if constexpr (std::is_same_v<T, double> || std::is_same_v<T, float>) {
+    // One result object for both forms: with two returns GCC splits the quaternion into its
+    // scalars and packs the kernel's register again (9 shuffles a call; double 6% faster).
     Quaternion<T> r;
-    if (detail::slerp_sse2(q1, q2, t, r)) return r;
+    if (!detail::slerp_sse2(q1, q2, t, r)) r = detail::slerp_on(detail::GreatCircle<T>(q1, q2), t);
+    return r;
   }
 #endif
   return detail::slerp_on(detail::GreatCircle<T>(q1, q2), t);

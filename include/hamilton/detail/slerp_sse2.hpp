@@ -59,9 +59,11 @@ HAMILTON_ALWAYS_INLINE __m128d sinc_tail(__m128d x2) {
   return _mm_add_pd(_mm_add_pd(p01, _mm_mul_pd(x4, p23)), _mm_mul_pd(x8, p45));
 }
 
-/// P(x²) of sin x / x = 1 + x² P(x²) for the lanes of x² ∈ [0, (π/4)²], float: degree 3.
+/// P(x²) of sin x / x = 1 + x² P(x²) for lanes 0 and 1 of x² ∈ [0, (π/4)²], float: degree 3
+/// (lanes 2 and 3 are 0 for 0). The constants are (v, v, 0, 0), not _mm_set1_ps(v), which GCC
+/// loads as a scalar and broadcasts: two instructions each instead of a memory operand.
 HAMILTON_ALWAYS_INLINE __m128 sinc_tail(__m128 x2) {
-  const auto c = [](float v) { return _mm_set1_ps(v); };
+  const auto c = [](float v) { return _mm_setr_ps(v, v, 0.0f, 0.0f); };
   const __m128 x4 = _mm_mul_ps(x2, x2);
   const __m128 p01 = _mm_add_ps(c(-0.1666666716337204f), _mm_mul_ps(x2, c(0.008333331905305386f)));
   const __m128 p23 = _mm_add_ps(c(-0.00019840087043121457f), _mm_mul_ps(x2, c(2.7249925551586784e-06f)));
@@ -134,7 +136,8 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<float>& q1, const Quater
   const float A = _mm_cvtss_f32(_mm_min_ss(minus_plus, plus_minus));
   if (!(A <= slerp_sse2_max_chord2<float>)) return false;  // NaN as well
   const __m128 flip = _mm_cmpgt_ps(float_lanes<0x00>(minus_plus), float_lanes<0x55>(minus_plus));
-  const __m128 e = _mm_xor_ps(b, _mm_and_ps(flip, _mm_set1_ps(-0.0f)));
+  // (The sign bits as the mask shifted, one instruction: GCC broadcasts _mm_set1_ps(-0.0f).)
+  const __m128 e = _mm_xor_ps(b, _mm_castsi128_ps(_mm_slli_epi32(_mm_castps_si128(flip), 31)));
   const __m128 Av = _mm_set1_ps(A);
   const __m128 A2 = _mm_mul_ps(Av, Av);
   const auto qk = [](float q, float k) { return _mm_setr_ps(q, k, 0.0f, 0.0f); };
@@ -147,7 +150,7 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<float>& q1, const Quater
   // while the polynomials are evaluated; so are the exact ends, as for double: where w = 1,
   // w²A and wA are 0 (x² = 0, w θ/sin θ = 1); for equal ends w = (1, 0) and A = 0 (not at
   // t = 1).
-  const __m128 one = _mm_set1_ps(1.0f);
+  const __m128 one = _mm_setr_ps(1.0f, 1.0f, 0.0f, 0.0f);  // (lanes 2 and 3 stay 0 throughout)
   const __m128 t_lanes = _mm_setr_ps(1.0f - t, t, 0.0f, 0.0f);
   const __m128 at_end = _mm_cmpeq_ps(t_lanes, one);
   const __m128 equal_ends = _mm_andnot_ps(_mm_cmpeq_ps(_mm_set1_ps(t), one), _mm_cmpeq_ps(Av, _mm_setzero_ps()));
