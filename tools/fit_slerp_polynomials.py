@@ -1,16 +1,23 @@
 #!/usr/bin/env python3
-"""Coefficients of include/hamilton/detail/slerp_sse2.hpp: Chebyshev fits (mpmath's chebyfit,
-40 digits) on exactly the ranges the SSE2 slerp kernels evaluate, rounded to the kernel's type.
+"""Coefficients of include/hamilton/detail/slerp_sse2.hpp, fitted on exactly the ranges the SSE2
+slerp kernels evaluate and rounded to the kernel's type.
 
-For each polynomial it prints the C++ literals (lowest degree first) and the largest relative
-error, in units of the type's epsilon, that the rounded coefficients leave in the function
-they feed, evaluated exactly on 4001 points (the kernels' own rounding comes on top).
+Double: sin x / x = 1 + x² P(x²), a Chebyshev fit (mpmath's chebyfit, 40 digits).
+Float: sin(wθ)/sin θ = w + w (1 − u) A H(A, u) with u = w², A = 4 sin²(θ/2), and
+H = Σ_k A^k h_k(u), h_k of degrees 0, 1, 2, 2, 1: a least-squares fit (numpy) of the
+coefficient's relative error on a 60 × 60 Chebyshev grid of [0, 2 − √2] × [0, 1], reweighted
+(Lawson) towards the minimax fit, the function itself evaluated in mpmath.
 
-    /usr/bin/python3 tools/fit_slerp_polynomials.py      (Debian's python3-mpmath)
+For each it prints the C++ literals and the largest relative error, in units of the type's
+epsilon, that the rounded coefficients leave in the function they feed, evaluated exactly
+(mpmath) on a grid (the kernels' own rounding comes on top).
+
+    /usr/bin/python3 tools/fit_slerp_polynomials.py      (Debian's python3-mpmath, python3-numpy)
 """
 import struct
 
 import mpmath as mp
+import numpy as np
 
 mp.mp.dps = 40
 
@@ -30,17 +37,11 @@ def angle(A):  # θ for A = |q1 − q2|² = 4 sin²(θ/2)
     return 2 * mp.asin(mp.sqrt(A) / 2)
 
 
-def theta2_tail(A):  # (θ²/A − 1)/A
-    if A == 0:
-        return mp.mpf(1) / 12
-    return (angle(A) ** 2 / A - 1) / A
-
-
-def theta_over_sin_tail(A):  # (θ/sin θ − 1)/A
-    if A == 0:
-        return mp.mpf(1) / 6
+def coefficient_tail(A, u):  # H(A, u) = (sin(wθ)/(w sin θ) − 1)/(A (1 − u)), w = √u; and sin(wθ)/(w sin θ)
+    A, u = mp.mpf(A), mp.mpf(u)
     th = angle(A)
-    return (th / mp.sin(th) - 1) / A
+    F = th / mp.sin(th) if u == 0 else mp.sin(mp.sqrt(u) * th) / (mp.sqrt(u) * mp.sin(th))
+    return (F - 1) / (A * (1 - u)), F
 
 
 def fit(name, f, hi, degree, rounding, eps, suffix):
@@ -58,9 +59,37 @@ def fit(name, f, hi, degree, rounding, eps, suffix):
     print(f'    relative error of 1 + x·P: {mp.nstr(worst / eps, 3)} eps')
 
 
+def fit_coefficient(degrees, hi, n=60, iterations=30):
+    terms = [(k, j) for k, d in enumerate(degrees) for j in range(d + 1)]  # A^k u^j
+    node = [(1 - np.cos(np.pi * (i + 0.5) / n)) / 2 for i in range(n)]
+    grid = [(float(hi) * a, u) for a in node for u in node]
+    target, weight = [], []
+    for A, u in grid:
+        h, F = coefficient_tail(A, u)
+        target.append(float(h))
+        weight.append(float(A * (1 - u) / F))  # δH → relative error of the coefficient
+    target, weight = np.array(target), np.array(weight)
+    X = np.array([[A ** k * u ** j for (k, j) in terms] for A, u in grid])
+    lawson = np.ones(len(grid))
+    for _ in range(iterations):
+        sw = weight * lawson
+        c, *_ = np.linalg.lstsq(X * sw[:, None], target * sw, rcond=None)
+        lawson = np.maximum(lawson * np.abs(X @ c - target) * weight, 1e-300)
+        lawson /= lawson.sum()
+    c = [f32(v) for v in c]
+    worst = mp.mpf(0)
+    for A in np.linspace(1e-6, float(hi), 41):
+        for u in np.linspace(0, 1 - 1e-9, 41):
+            h, F = coefficient_tail(A, u)
+            p = sum(mp.mpf(cv) * mp.mpf(A) ** k * mp.mpf(u) ** j for cv, (k, j) in zip(c, terms))
+            worst = max(worst, abs(mp.mpf(A) * (1 - mp.mpf(u)) * (p - h) / F))
+    print(f'float sin(wθ)/sin θ, A ≤ {mp.nstr(hi, 6)}, h_k of degrees {degrees}:')
+    for k in range(len(degrees)):
+        print(f'    h_{k}: ' + ', '.join(repr(cv) + 'f' for cv, (kk, j) in zip(c, terms) if kk == k) + '  (u⁰ first)')
+    print(f'    relative error of the coefficient: {mp.nstr(worst / mp.mpf(2) ** -23, 3)} eps')
+
+
 quarter_turn2 = (mp.pi / 4) ** 2
 max_chord2 = 2 - mp.sqrt(2)
 fit('double sinc, x² ≤ (π/4)²', sinc_tail, quarter_turn2, 5, float, mp.mpf(2) ** -52, '')
-fit('float sinc, x² ≤ (π/4)²', sinc_tail, quarter_turn2, 3, f32, mp.mpf(2) ** -23, 'f')
-fit('float θ²/A, A ≤ 2 − √2', theta2_tail, max_chord2, 4, f32, mp.mpf(2) ** -23, 'f')
-fit('float θ/sin θ, A ≤ 2 − √2', theta_over_sin_tail, max_chord2, 4, f32, mp.mpf(2) ** -23, 'f')
+fit_coefficient([0, 1, 2, 2, 1], max_chord2)

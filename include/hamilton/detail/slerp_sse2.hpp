@@ -6,7 +6,8 @@
 // square root, no inverse trigonometric call and at most one division lies on that chain:
 // with A = |q1 − q2|² and B = |q1 + q2|² (q2 on q1's hemisphere: A ≤ B), unit ends give
 // A = 4 sin²(θ/2), B = 4 cos²(θ/2), so θ and θ/sin θ are smooth functions of A alone, and
-//     sin(wθ)/sin θ = w · S(w²θ²) · θ/sin θ,   S(x²) = sin x / x,   w ∈ {1 − t, t}.
+//     sin(wθ)/sin θ = w · S(w²θ²) · θ/sin θ,   S(x²) = sin x / x,   w ∈ {1 − t, t}
+// (double), or one polynomial in A whose coefficients are polynomials in w² (float).
 // A is a sum of squares of differences, which are exact for nearly equal ends (Sterbenz: no
 // 1 − cos θ cancellation), and both coefficients tend to (1 − t, t) as A → 0 whatever
 // rounding does to A, so ends so close that A underflows need no scaling.
@@ -14,8 +15,8 @@
 // Taken for t ∈ [0, 1] and ends at most π/4 apart on the unit sphere (θ ≤ π/4: attitudes within
 // 90°, A ≤ 2 − √2), which covers interpolation between samples of any real trajectory; other
 // t, larger turns and non-finite input return false and slerp() takes the general form
-// (slerp.hpp). The polynomials are Chebyshev fits on exactly those ranges, computed for
-// hamilton by tools/fit_slerp_polynomials.py (mpmath), each below 0.1 eps before rounding.
+// (slerp.hpp). The polynomials are fits on exactly those ranges, computed for hamilton by
+// tools/fit_slerp_polynomials.py (mpmath, numpy), each below 0.1 eps before the kernel's rounding.
 //
 // Accuracy (tests/test_slerp.cpp, against long double by a different formula): ≤ 2 eps in
 // double and float, unit to 2 eps, the same bounds as the general form; exactly q1 at t = 0
@@ -57,17 +58,6 @@ HAMILTON_ALWAYS_INLINE __m128d sinc_tail(__m128d x2) {
   const __m128d p23 = _mm_add_pd(c(-0.00019841269836758574), _mm_mul_pd(x2, c(2.755731610255244e-06)));
   const __m128d p45 = _mm_add_pd(c(-2.5051131845003624e-08), _mm_mul_pd(x2, c(1.5918129294866608e-10)));
   return _mm_add_pd(_mm_add_pd(p01, _mm_mul_pd(x4, p23)), _mm_mul_pd(x8, p45));
-}
-
-/// P(x²) of sin x / x = 1 + x² P(x²) for lanes 0 and 1 of x² ∈ [0, (π/4)²], float: degree 3
-/// (lanes 2 and 3 are 0 for 0). The constants are (v, v, 0, 0), not _mm_set1_ps(v), which GCC
-/// loads as a scalar and broadcasts: two instructions each instead of a memory operand.
-HAMILTON_ALWAYS_INLINE __m128 sinc_tail(__m128 x2) {
-  const auto c = [](float v) { return _mm_setr_ps(v, v, 0.0f, 0.0f); };
-  const __m128 x4 = _mm_mul_ps(x2, x2);
-  const __m128 p01 = _mm_add_ps(c(-0.1666666716337204f), _mm_mul_ps(x2, c(0.008333331905305386f)));
-  const __m128 p23 = _mm_add_ps(c(-0.00019840087043121457f), _mm_mul_ps(x2, c(2.7249925551586784e-06f)));
-  return _mm_add_ps(p01, _mm_mul_ps(x4, p23));
 }
 
 /// slerp(q1, q2, t) into r for t ∈ [0, 1] and attitudes within 90° (see the top of this
@@ -120,47 +110,57 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<double>& q1, const Quate
   return true;
 }
 
-/// The float kernel: no division at all. θ² = A (1 + A Q(A)) and θ/sin θ = 1 + A K(A)
-/// (θ = 2 asin(√A/2)), Q and K of degree 4 evaluated together in the lanes of one register.
+/// The float kernel: no division, and after A a single short polynomial. With u = w²,
+///     sin(wθ)/sin θ = w + w (1 − u) A H(A, u),   H(A, u) = Σ_{k=0}^{4} A^k h_k(u),
+/// because sin(wθ)/(w sin θ) − 1 is a series in θ² (so in A) whose every term vanishes at u = 1
+/// and whose A^k term is a polynomial of degree k in u; h_0 … h_4, of degrees 0, 1, 2, 2, 1 in u,
+/// are a fit of the coefficient's relative error on exactly [0, 2 − √2] × [0, 1] (0.05 eps after
+/// rounding to float; tools/fit_slerp_polynomials.py). The h_k depend on t alone, so they are
+/// formed while A is computed; after A only H's Estrin form and one multiply-add remain (a
+/// chain of θ²(A) into sin x / x at x² = w²θ² is twice as long: 0.64× Eigen's time against 0.51×).
+/// Exact ends by construction: w = 1 makes 1 − u exactly 0 and the coefficient exactly 1,
+/// w = 0 makes it 0; equal ends (A = 0, t < 1) take w = (1, 0).
 /// Precondition: q1 and q2 unit.
 HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<float>& q1, const Quaternion<float>& q2, float t,
                                        Quaternion<float>& r) {
   if (!(t >= 0.0f && t <= 1.0f)) return false;
+  // The constants in lanes (w = 1 − t, w = t, w = 1 − t, w = t): lanes 0 and 1 carry h_0, h_1
+  // and h_4, lanes 2 and 3 h_2 and h_3, so that one multiply-add by A gives both h_0 + A h_1
+  // and h_2 + A h_3. (Not _mm_set1_ps: GCC loads a uniform constant as a scalar and broadcasts.)
+  const auto c = [](float lo, float hi) { return _mm_setr_ps(lo, lo, hi, hi); };
+  const __m128 tv = _mm_set1_ps(t);
+  const __m128 w = _mm_add_ps(_mm_setr_ps(1.0f, 0.0f, 1.0f, 0.0f), _mm_mul_ps(_mm_setr_ps(-1.0f, 1.0f, -1.0f, 1.0f), tv));
+  const __m128 u = _mm_mul_ps(w, w);
+  // h_0 (lanes 0, 1), h_2 (lanes 2, 3); h_1, h_3; h_4; w (1 − u) (lanes 0, 1).
+  const __m128 h02 = _mm_add_ps(c(0.16666696965694427f, 0.0071901436895132065f),
+                                _mm_mul_ps(u, _mm_add_ps(c(0.0f, -0.0025686484295874834f),
+                                                         _mm_mul_ps(u, c(0.0f, 0.00019133566820528358f)))));
+  const __m128 h13 = _mm_add_ps(c(0.033326733857393265f, 0.0014402150409296155f),
+                                _mm_mul_ps(u, _mm_add_ps(c(-0.00833500362932682f, -0.000681285688187927f),
+                                                         _mm_mul_ps(u, c(0.0f, 0.00010498315532458946f)))));
+  const __m128 h4 = _mm_add_ps(c(0.0005607422208413482f, 0.0f), _mm_mul_ps(u, c(-0.0002012787153944373f, 0.0f)));
+  const __m128 w1u = _mm_mul_ps(w, _mm_sub_ps(c(1.0f, 0.0f), u));
+  // A = min(|q1 − q2|², |q1 + q2|²), in all four lanes.
   const __m128 a = _mm_load_ps(q1.data());
   const __m128 b = _mm_load_ps(q2.data());
   const __m128 m = _mm_sub_ps(a, b), s = _mm_add_ps(a, b);
   const __m128 mm = _mm_mul_ps(m, m), ss = _mm_mul_ps(s, s);
   const __m128 h = _mm_add_ps(_mm_unpacklo_ps(mm, ss), _mm_unpackhi_ps(mm, ss));
   const __m128 minus_plus = _mm_add_ps(h, _mm_movehl_ps(h, h));  // lanes |q1 − q2|², |q1 + q2|²
-  const __m128 plus_minus = float_lanes<_MM_SHUFFLE(3, 2, 0, 1)>(minus_plus);
-  const float A = _mm_cvtss_f32(_mm_min_ss(minus_plus, plus_minus));
-  if (!(A <= slerp_sse2_max_chord2<float>)) return false;  // NaN as well
+  const __m128 Av = _mm_min_ps(float_lanes<_MM_SHUFFLE(1, 0, 1, 0)>(minus_plus),
+                               float_lanes<_MM_SHUFFLE(0, 1, 0, 1)>(minus_plus));
+  if (!(_mm_cvtss_f32(Av) <= slerp_sse2_max_chord2<float>)) return false;  // NaN as well
   const __m128 flip = _mm_cmpgt_ps(float_lanes<0x00>(minus_plus), float_lanes<0x55>(minus_plus));
   // (The sign bits as the mask shifted, one instruction: GCC broadcasts _mm_set1_ps(-0.0f).)
   const __m128 e = _mm_xor_ps(b, _mm_castsi128_ps(_mm_slli_epi32(_mm_castps_si128(flip), 31)));
-  const __m128 Av = _mm_set1_ps(A);
+  const __m128 equal_ends =
+      _mm_andnot_ps(_mm_cmpeq_ps(tv, c(1.0f, 1.0f)), _mm_cmpeq_ps(Av, _mm_setzero_ps()));
+  const __m128 w_or_ends = select_ps(equal_ends, _mm_setr_ps(1.0f, 0.0f, 1.0f, 0.0f), w);
   const __m128 A2 = _mm_mul_ps(Av, Av);
-  const auto qk = [](float q, float k) { return _mm_setr_ps(q, k, 0.0f, 0.0f); };
-  const __m128 p01 = _mm_add_ps(qk(0.0833333358168602f, 0.1666666865348816f),
-                                _mm_mul_ps(Av, qk(0.011110924184322357f, 0.033331964164972305f)));
-  const __m128 p23 = _mm_add_ps(qk(0.0017882351530715823f, 0.007161302492022514f),
-                                _mm_mul_ps(Av, qk(0.00030574563425034285f, 0.0015019187703728676f)));
-  const __m128 QK = _mm_add_ps(p01, _mm_mul_ps(A2, _mm_add_ps(p23, _mm_mul_ps(A2, qk(8.158377750078216e-05f, 0.0005157759296707809f)))));
-  // x² = w²θ² = w²A + w²A² Q and w θ/sin θ = w + wA K, their first terms and factors formed
-  // while the polynomials are evaluated; so are the exact ends, as for double: where w = 1,
-  // w²A and wA are 0 (x² = 0, w θ/sin θ = 1); for equal ends w = (1, 0) and A = 0 (not at
-  // t = 1).
-  const __m128 one = _mm_setr_ps(1.0f, 1.0f, 0.0f, 0.0f);  // (lanes 2 and 3 stay 0 throughout)
-  const __m128 t_lanes = _mm_setr_ps(1.0f - t, t, 0.0f, 0.0f);
-  const __m128 at_end = _mm_cmpeq_ps(t_lanes, one);
-  const __m128 equal_ends = _mm_andnot_ps(_mm_cmpeq_ps(_mm_set1_ps(t), one), _mm_cmpeq_ps(Av, _mm_setzero_ps()));
-  const __m128 w = select_ps(equal_ends, _mm_set_ss(1.0f), t_lanes);
-  const __m128 wA = _mm_andnot_ps(at_end, _mm_mul_ps(w, Av));
-  const __m128 w2A = _mm_mul_ps(w, wA);
-  const __m128 x2 = _mm_add_ps(w2A, _mm_mul_ps(_mm_mul_ps(w2A, Av), float_lanes<0x00>(QK)));
-  const __m128 wk = _mm_add_ps(w, _mm_mul_ps(wA, float_lanes<0x55>(QK)));
-  const __m128 c = _mm_add_ps(wk, _mm_mul_ps(_mm_mul_ps(wk, x2), sinc_tail(x2)));
-  _mm_store_ps(r.data(), _mm_add_ps(_mm_mul_ps(float_lanes<0x00>(c), a), _mm_mul_ps(float_lanes<0x55>(c), e)));
+  const __m128 p = _mm_add_ps(h02, _mm_mul_ps(Av, h13));  // h_0 + A h_1, h_2 + A h_3
+  const __m128 H = _mm_add_ps(_mm_add_ps(p, _mm_mul_ps(_mm_mul_ps(A2, A2), h4)), _mm_mul_ps(A2, _mm_movehl_ps(p, p)));
+  const __m128 k = _mm_add_ps(w_or_ends, _mm_mul_ps(_mm_mul_ps(w1u, Av), H));
+  _mm_store_ps(r.data(), _mm_add_ps(_mm_mul_ps(float_lanes<0x00>(k), a), _mm_mul_ps(float_lanes<0x55>(k), e)));
   return true;
 }
 
