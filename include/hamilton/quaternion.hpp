@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <ostream>
 #include <stdexcept>
@@ -372,10 +373,13 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> product_sse2(const Quaternion<T>& a, const 
     const __m128d minus_high = _mm_castsi128_pd(_mm_set_epi64x(INT64_MIN, 0));
     const __m128d wx1 = _mm_sub_pd(_mm_mul_pd(a0, b01), _mm_mul_pd(a3, b32));
     const __m128d wx2 = _mm_add_pd(_mm_mul_pd(a1, b10), _mm_mul_pd(a2, b23));
-    _mm_store_pd(r.data(), _mm_add_pd(wx1, _mm_xor_pd(wx2, minus_low)));
     const __m128d yz1 = _mm_add_pd(_mm_mul_pd(a0, b23), _mm_mul_pd(a3, b10));
     const __m128d yz2 = _mm_sub_pd(_mm_mul_pd(a2, b01), _mm_mul_pd(a1, b32));
-    _mm_store_pd(r.data() + 2, _mm_add_pd(yz1, _mm_xor_pd(yz2, minus_high)));
+    // Copied, not stored through r.data(): GCC then keeps no dead stores of r in callers' loops.
+    const struct alignas(32) { __m128d wx, yz; } lanes{_mm_add_pd(wx1, _mm_xor_pd(wx2, minus_low)),
+                                                       _mm_add_pd(yz1, _mm_xor_pd(yz2, minus_high))};
+    static_assert(sizeof lanes == sizeof r, "two lanes of two doubles");
+    std::memcpy(static_cast<void*>(&r), &lanes, sizeof r);
   }
   return r;
 }
