@@ -17,7 +17,6 @@
 
 #include <cassert>
 #include <cmath>
-#include <cstring>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
