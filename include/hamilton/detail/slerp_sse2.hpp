@@ -139,7 +139,8 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<float>& q1, const Quater
                                 _mm_mul_ps(u, _mm_add_ps(c(-0.00833500362932682f, -0.000681285688187927f),
                                                          _mm_mul_ps(u, c(0.0f, 0.00010498315532458946f)))));
   const __m128 h4 = _mm_add_ps(c(0.0005607422208413482f, 0.0f), _mm_mul_ps(u, c(-0.0002012787153944373f, 0.0f)));
-  const __m128 w1u = _mm_mul_ps(w, _mm_sub_ps(c(1.0f, 0.0f), u));
+  const __m128 one = c(1.0f, 0.0f);  // (lanes 0 and 1 are the ones used below)
+  const __m128 w1u = _mm_mul_ps(w, _mm_sub_ps(one, u));
   // A = min(|q1 − q2|², |q1 + q2|²), in all four lanes.
   const __m128 a = _mm_load_ps(q1.data());
   const __m128 b = _mm_load_ps(q2.data());
@@ -154,7 +155,7 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<float>& q1, const Quater
   // (The sign bits as the mask shifted, one instruction: GCC broadcasts _mm_set1_ps(-0.0f).)
   const __m128 e = _mm_xor_ps(b, _mm_castsi128_ps(_mm_slli_epi32(_mm_castps_si128(flip), 31)));
   const __m128 equal_ends =
-      _mm_andnot_ps(_mm_cmpeq_ps(tv, c(1.0f, 1.0f)), _mm_cmpeq_ps(Av, _mm_setzero_ps()));
+      _mm_andnot_ps(_mm_cmpeq_ps(tv, one), _mm_cmpeq_ps(Av, _mm_setzero_ps()));
   const __m128 w_or_ends = select_ps(equal_ends, _mm_setr_ps(1.0f, 0.0f, 1.0f, 0.0f), w);
   const __m128 A2 = _mm_mul_ps(Av, Av);
   const __m128 p = _mm_add_ps(h02, _mm_mul_ps(Av, h13));  // h_0 + A h_1, h_2 + A h_3
