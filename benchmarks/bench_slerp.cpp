@@ -27,6 +27,19 @@ struct SlerpInputs {
   }
 };
 
+// n pairs of independent random attitudes (four in five more than 90° apart) and t uniform in
+// [-0.25, 1.25]: batch::slerp's general form, where its float kernel on AVX-512 does not apply.
+template <typename T>
+struct FarSlerpInputs {
+  bench::Array<hamilton::Quaternion<T>> a, b;
+  bench::Array<T> t;
+  explicit FarSlerpInputs(std::size_t n) : a(bench::random_quaternions<T>(n, 6)), b(bench::random_quaternions<T>(n, 7)), t(n) {
+    std::mt19937_64 g(8);
+    std::uniform_real_distribution<double> u(-0.25, 1.25);
+    for (std::size_t i = 0; i < n; ++i) t[i] = static_cast<T>(u(g));
+  }
+};
+
 template <typename Lib, typename T>
 void slerp(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
@@ -49,6 +62,19 @@ template <typename T>
 void batch_slerp(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   const auto& in = bench::cached<SlerpInputs<T>>(n);
+  auto out = bench::output<hamilton::Quaternion<T>>(n);
+  for (auto _ : state) {
+    hamilton::batch::slerp(in.a.data(), in.b.data(), in.t.data(), out.data(), n);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+template <typename T>
+void batch_slerp_far(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const auto& in = bench::cached<FarSlerpInputs<T>>(n);
   auto out = bench::output<hamilton::Quaternion<T>>(n);
   for (auto _ : state) {
     hamilton::batch::slerp(in.a.data(), in.b.data(), in.t.data(), out.data(), n);
@@ -169,6 +195,8 @@ HAMILTON_BENCH_SLERP(bench::Glm, float);
 
 BENCHMARK_TEMPLATE(batch_slerp, double)->Name("batch_slerp/double/hamilton")->Apply(bench::sizes);
 BENCHMARK_TEMPLATE(batch_slerp, float)->Name("batch_slerp/float/hamilton")->Apply(bench::sizes);
+BENCHMARK_TEMPLATE(batch_slerp_far, double)->Name("batch_slerp_far/double/hamilton")->Arg(1024);
+BENCHMARK_TEMPLATE(batch_slerp_far, float)->Name("batch_slerp_far/float/hamilton")->Arg(1024);
 
 BENCHMARK_TEMPLATE(to_euler_hamilton, double)->Name("to_euler/double/hamilton")->Apply(bench::sizes);
 BENCHMARK_TEMPLATE(to_euler_eigen, double)->Name("to_euler/double/Eigen")->Apply(bench::sizes);

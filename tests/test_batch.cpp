@@ -23,6 +23,14 @@ using namespace hamilton_test;
 
 namespace {
 
+// Whether plain C++ here rounds as the hand-written kernels do: not where the compiler may
+// contract multiplies and adds (an FMA target) or reorder them (-ffast-math).
+#if defined(__FMA__)
+constexpr bool chord_bit_exact = false;
+#else
+constexpr bool chord_bit_exact = !fast_math;
+#endif
+
 template <typename T>
 struct Data {
   std::vector<hamilton::Quaternion<T>> a, b;
@@ -91,15 +99,31 @@ void check_batches(const Data<T>& d, std::size_t n, std::size_t in_offset, std::
   for (std::size_t i = 0; i < n; ++i) REQUIRE(hamilton::is_approx(q[i], hamilton::from_rotation_matrix(r[i]), tol));
 
   hamilton::batch::slerp(a, b, t, q, n);
+  std::size_t by_chord = 0;
   for (std::size_t i = 0; i < n; ++i) {
     // The batch takes |v| from the errno-free root, as slerp_vectorisable does; slerp() in a
     // scalar build from std::sqrt, up to 1 ulp apart, which moves the result by up to 2.25
-    // eps (tests/test_edge_cases.cpp, issue 15.10).
-    REQUIRE(hamilton::is_approx(q[i], hamilton::detail::slerp_vectorisable(a[i], b[i], t[i]), tol));
+    // eps (tests/test_edge_cases.cpp, issue 15.10). Float on AVX-512 takes the chord
+    // polynomial where it applies (detail/slerp_avx512.hpp): slerp_by_chord's result there,
+    // bit for bit where the build does not contract multiplies and adds (test_batch_native does).
+    hamilton::Quaternion<T> expected = hamilton::detail::slerp_vectorisable(a[i], b[i], t[i]);
+#if HAMILTON_AVX512_SLERP
+    if constexpr (std::is_same_v<T, float>) {
+      if (hamilton::detail::avx512_slerp::active() && hamilton::detail::slerp_by_chord(a[i], b[i], t[i], expected)) {
+        ++by_chord;
+        if (chord_bit_exact) REQUIRE(q[i] == expected);
+      }
+    }
+#endif
+    REQUIRE(hamilton::is_approx(q[i], expected, tol));
     REQUIRE(hamilton::is_approx(q[i], hamilton::slerp(a[i], b[i], t[i]), tol + 2 * std::numeric_limits<T>::epsilon()));
     if (t[i] == T(0)) REQUIRE(q[i] == a[i]);
     if (t[i] == T(1)) REQUIRE((q[i] == b[i] || q[i] == -b[i]));
   }
+#if HAMILTON_AVX512_SLERP
+  // (The random pairs are within 90° about once in five.)
+  if (std::is_same_v<T, float> && n >= 127 && hamilton::detail::avx512_slerp::active()) REQUIRE(by_chord > 0);
+#endif
 
   hamilton::batch::slerp(d.a[3], d.b[3], t, q, n);
   for (std::size_t i = 0; i < n; ++i)

@@ -1,5 +1,6 @@
 // Tests of hamilton/slerp.hpp against a long-double reference by a different formula,
 // q1 (q1* q2)^t, and the seed's properties of SLERP.
+#include <hamilton/batch.hpp>
 #include <hamilton/rotation.hpp>
 #include <hamilton/slerp.hpp>
 
@@ -12,6 +13,7 @@
 #include <limits>
 #include <random>
 #include <type_traits>
+#include <vector>
 
 using hamilton::Quaterniond;
 using hamilton::Quaternionf;
@@ -196,6 +198,63 @@ void check_baseline_form() {
 }
 
 }  // namespace
+
+// The chord polynomial (detail/slerp_chord.hpp: the float formula of the SSE2 kernel and of
+// batch::slerp's AVX-512 kernel, in plain C++ here, so checked in every build) and batch::slerp
+// over the same kind of inputs, against long double: rotations on both sides of 90°, angles
+// from 10^-40 rad, t at and next to 0 and 1, either sign of q2.
+TEST_CASE("float slerp by the chord polynomial and batch::slerp, within 2 eps: tiny angles, 90° turns, t next to 0 and 1",
+          "[slerp][batch]") {
+  std::mt19937_64 g(47);
+  std::uniform_real_distribution<double> U(0, 1);
+  const LD pi = pi_ld();
+  const float tiny_t = std::numeric_limits<float>::epsilon() / 4;
+  const float ts[] = {0.0f, tiny_t, std::numeric_limits<float>::epsilon(), 0.5f, 1.0f - std::numeric_limits<float>::epsilon() / 2,
+                      1.0f};
+  const std::size_t n = 30011;
+  std::vector<hamilton::Quaternion<float>> qa(n), qb(n), out(n);
+  std::vector<float> t(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const QuatL a = haar_quaternion(g);
+    const Vec3L u = random_unit_vector(g);
+    const bool boundary = i % 10 == 0;
+    const LD angle = boundary ? pi / 2 + static_cast<LD>((U(g) - 0.5) * 2e-4)
+                              : std::pow(10.0L, static_cast<LD>(-40 + (std::log10(3.14159) + 40) * U(g)));
+    QuatL b = a * QuatL(std::cos(angle / 2), std::sin(angle / 2) * u(0), std::sin(angle / 2) * u(1),
+                        std::sin(angle / 2) * u(2));
+    if (i % 2) b = -b;
+    qa[i] = to<float>(a);
+    qb[i] = to<float>(b);
+    t[i] = i % 7 < 6 ? ts[i % 7] : static_cast<float>(U(g));
+  }
+  hamilton::batch::slerp(qa.data(), qb.data(), t.data(), out.data(), n);
+  LD worst_chord = 0, worst_batch = 0, worst_norm = 0;
+  std::size_t taken = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    INFO("pair " << i << ", t = " << t[i]);
+    const auto reference = [&](const hamilton::Quaternion<float>& r) {
+      return quaternion_error(r, reference_slerp(qa[i].cast<LD>(), qb[i].cast<LD>(), t[i], r.cast<LD>()));
+    };
+    hamilton::Quaternion<float> r;
+    if (hamilton::detail::slerp_by_chord(qa[i], qb[i], t[i], r)) {
+      ++taken;
+      worst_chord = std::max(worst_chord, reference(r));
+      worst_norm = std::max(worst_norm, norm_error(r));
+      if (t[i] == 0.0f) REQUIRE(r == qa[i]);
+      if (t[i] == 1.0f) REQUIRE((r == qb[i] || r == -qb[i]));
+      REQUIRE(hamilton::dot(qa[i], r) >= 0.0f);
+    }
+    worst_batch = std::max(worst_batch, reference(out[i]));
+    if (t[i] == 0.0f) REQUIRE(out[i] == qa[i]);
+    if (t[i] == 1.0f) REQUIRE((out[i] == qb[i] || out[i] == -qb[i]));
+  }
+  INFO("chord polynomial on " << taken << " of " << n << " pairs: " << in_eps<float>(worst_chord) << " eps, norm "
+                              << in_eps<float>(worst_norm) << " eps; batch::slerp " << in_eps<float>(worst_batch) << " eps");
+  CHECK(taken > n / 2);
+  CHECK(in_eps<float>(worst_chord) <= (fast_math ? 2.5 : 2));
+  CHECK(in_eps<float>(worst_norm) <= 2);
+  CHECK(in_eps<float>(worst_batch) <= (fast_math ? 2.5 : 2));
+}
 
 TEST_CASE("slerp's baseline form and the general form, both within 2 eps: tiny angles, 90° turns, t next to 0 and 1 (double)",
           "[slerp]") {

@@ -12,6 +12,7 @@
 
 #include <cstring>
 #include <new>
+#include <type_traits>
 
 namespace {
 
@@ -100,7 +101,15 @@ void run(hamilton_fuzz::Input& in) {
   hamilton::batch::slerp(a.data(), b.data(), t.data(), qo.data(), n);
   for (std::size_t i = 0; i < n; ++i) {
     if (ambiguous(a[i], b[i])) continue;
-    HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], hamilton::slerp(a[i], b[i], t[i]), slerp_tol(t[i])));
+    // Float on AVX-512 takes the chord polynomial where it applies (detail/slerp_avx512.hpp),
+    // slerp_by_chord's formula; slerp() takes the general form in AVX builds.
+    Q expected = hamilton::slerp(a[i], b[i], t[i]);
+#if HAMILTON_AVX512_SLERP
+    if constexpr (std::is_same_v<T, float>) {
+      if (hamilton::detail::avx512_slerp::active()) hamilton::detail::slerp_by_chord(a[i], b[i], t[i], expected);
+    }
+#endif
+    HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], expected, slerp_tol(t[i])));
   }
   if (n > 0 && !ambiguous(a[0], b[0])) {
     hamilton::batch::slerp(a[0], b[0], t.data(), qo.data(), n);

@@ -24,6 +24,7 @@
 #pragma once
 
 #include <hamilton/detail/fast_trig.hpp>
+#include <hamilton/detail/slerp_chord.hpp>
 #include <hamilton/quaternion.hpp>
 
 #if HAMILTON_SSE_PRODUCT
@@ -110,16 +111,11 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<double>& q1, const Quate
   return true;
 }
 
-/// The float kernel: no division, and after A a single short polynomial. With u = w²,
-///     sin(wθ)/sin θ = w + w (1 − u) A H(A, u),   H(A, u) = Σ_{k=0}^{4} A^k h_k(u),
-/// because sin(wθ)/(w sin θ) − 1 is a series in θ² (so in A) whose every term vanishes at u = 1
-/// and whose A^k term is a polynomial of degree k in u; h_0 … h_4, of degrees 0, 1, 2, 2, 1 in u,
-/// are a fit of the coefficient's relative error on exactly [0, 2 − √2] × [0, 1] (0.05 eps after
-/// rounding to float; tools/fit_slerp_polynomials.py). The h_k depend on t alone, so they are
-/// formed while A is computed; after A only H's Estrin form and one multiply-add remain (a
-/// chain of θ²(A) into sin x / x at x² = w²θ² is twice as long: 0.64× Eigen's time against 0.51×).
-/// Exact ends by construction: w = 1 makes 1 − u exactly 0 and the coefficient exactly 1,
-/// w = 0 makes it 0; equal ends (A = 0, t < 1) take w = (1, 0).
+/// The float kernel: the chord polynomial of detail/slerp_chord.hpp (no division, and after A a
+/// single short polynomial), slerp_by_chord's operations in its order, both coefficients in
+/// two lanes. The h_k depend on t alone, so they are formed while A is computed; after A only
+/// H's Estrin form and one multiply-add remain (a chain of θ²(A) into sin x / x at x² = w²θ²
+/// is twice as long: 0.64× Eigen's time against 0.51×).
 /// Precondition: q1 and q2 unit.
 HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<float>& q1, const Quaternion<float>& q2, float t,
                                        Quaternion<float>& r) {
@@ -127,18 +123,19 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<float>& q1, const Quater
   // The constants in lanes (w = 1 − t, w = t, w = 1 − t, w = t): lanes 0 and 1 carry h_0, h_1
   // and h_4, lanes 2 and 3 h_2 and h_3, so that one multiply-add by A gives both h_0 + A h_1
   // and h_2 + A h_3. (Not _mm_set1_ps: GCC loads a uniform constant as a scalar and broadcasts.)
+  using C = SlerpChordFloat;
   const auto c = [](float lo, float hi) { return _mm_setr_ps(lo, lo, hi, hi); };
   const __m128 tv = _mm_set1_ps(t);
   const __m128 w = _mm_add_ps(_mm_setr_ps(1.0f, 0.0f, 1.0f, 0.0f), _mm_mul_ps(_mm_setr_ps(-1.0f, 1.0f, -1.0f, 1.0f), tv));
   const __m128 u = _mm_mul_ps(w, w);
   // h_0 (lanes 0, 1), h_2 (lanes 2, 3); h_1, h_3; h_4; w (1 − u) (lanes 0, 1).
-  const __m128 h02 = _mm_add_ps(c(0.16666696965694427f, 0.0071901436895132065f),
-                                _mm_mul_ps(u, _mm_add_ps(c(0.0f, -0.0025686484295874834f),
-                                                         _mm_mul_ps(u, c(0.0f, 0.00019133566820528358f)))));
-  const __m128 h13 = _mm_add_ps(c(0.033326733857393265f, 0.0014402150409296155f),
-                                _mm_mul_ps(u, _mm_add_ps(c(-0.00833500362932682f, -0.000681285688187927f),
-                                                         _mm_mul_ps(u, c(0.0f, 0.00010498315532458946f)))));
-  const __m128 h4 = _mm_add_ps(c(0.0005607422208413482f, 0.0f), _mm_mul_ps(u, c(-0.0002012787153944373f, 0.0f)));
+  const __m128 h02 = _mm_add_ps(c(C::h0, C::h2[0]),
+                                _mm_mul_ps(u, _mm_add_ps(c(0.0f, C::h2[1]),
+                                                         _mm_mul_ps(u, c(0.0f, C::h2[2])))));
+  const __m128 h13 = _mm_add_ps(c(C::h1[0], C::h3[0]),
+                                _mm_mul_ps(u, _mm_add_ps(c(C::h1[1], C::h3[1]),
+                                                         _mm_mul_ps(u, c(0.0f, C::h3[2])))));
+  const __m128 h4 = _mm_add_ps(c(C::h4[0], 0.0f), _mm_mul_ps(u, c(C::h4[1], 0.0f)));
   const __m128 one = c(1.0f, 0.0f);  // (lanes 0 and 1 are the ones used below)
   const __m128 w1u = _mm_mul_ps(w, _mm_sub_ps(one, u));
   // A = min(|q1 − q2|², |q1 + q2|²), in all four lanes.
@@ -150,7 +147,7 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<float>& q1, const Quater
   const __m128 minus_plus = _mm_add_ps(h, _mm_movehl_ps(h, h));  // lanes |q1 − q2|², |q1 + q2|²
   const __m128 Av = _mm_min_ps(float_lanes<_MM_SHUFFLE(1, 0, 1, 0)>(minus_plus),
                                float_lanes<_MM_SHUFFLE(0, 1, 0, 1)>(minus_plus));
-  if (!(_mm_cvtss_f32(Av) <= slerp_sse2_max_chord2<float>)) return false;  // NaN as well
+  if (!(_mm_cvtss_f32(Av) <= C::max_chord2)) return false;  // NaN as well
   const __m128 flip = _mm_cmpgt_ps(float_lanes<0x00>(minus_plus), float_lanes<0x55>(minus_plus));
   // (The sign bits as the mask shifted, one instruction: GCC broadcasts _mm_set1_ps(-0.0f).)
   const __m128 e = _mm_xor_ps(b, _mm_castsi128_ps(_mm_slli_epi32(_mm_castps_si128(flip), 31)));
