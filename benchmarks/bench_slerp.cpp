@@ -7,6 +7,7 @@
 #include <hamilton/batch.hpp>
 
 #include <algorithm>
+#include <type_traits>
 
 namespace {
 
@@ -58,24 +59,12 @@ void slerp(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
-template <typename T>
+// batch::slerp on the pairs of Inputs (SlerpInputs or FarSlerpInputs).
+template <typename Inputs>
 void batch_slerp(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const auto& in = bench::cached<SlerpInputs<T>>(n);
-  auto out = bench::output<hamilton::Quaternion<T>>(n);
-  for (auto _ : state) {
-    hamilton::batch::slerp(in.a.data(), in.b.data(), in.t.data(), out.data(), n);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(state.iterations() * state.range(0));
-}
-
-template <typename T>
-void batch_slerp_far(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  const auto& in = bench::cached<FarSlerpInputs<T>>(n);
-  auto out = bench::output<hamilton::Quaternion<T>>(n);
+  const auto& in = bench::cached<Inputs>(n);
+  auto out = bench::output<typename std::decay_t<decltype(in.a)>::value_type>(n);
   for (auto _ : state) {
     hamilton::batch::slerp(in.a.data(), in.b.data(), in.t.data(), out.data(), n);
     benchmark::DoNotOptimize(out.data());
@@ -193,10 +182,10 @@ HAMILTON_BENCH_SLERP(bench::Glm, double);
 HAMILTON_BENCH_SLERP(bench::Glm, float);
 #endif
 
-BENCHMARK_TEMPLATE(batch_slerp, double)->Name("batch_slerp/double/hamilton")->Apply(bench::sizes);
-BENCHMARK_TEMPLATE(batch_slerp, float)->Name("batch_slerp/float/hamilton")->Apply(bench::sizes);
-BENCHMARK_TEMPLATE(batch_slerp_far, double)->Name("batch_slerp_far/double/hamilton")->Arg(1024);
-BENCHMARK_TEMPLATE(batch_slerp_far, float)->Name("batch_slerp_far/float/hamilton")->Arg(1024);
+BENCHMARK_TEMPLATE(batch_slerp, SlerpInputs<double>)->Name("batch_slerp/double/hamilton")->Apply(bench::sizes);
+BENCHMARK_TEMPLATE(batch_slerp, SlerpInputs<float>)->Name("batch_slerp/float/hamilton")->Apply(bench::sizes);
+BENCHMARK_TEMPLATE(batch_slerp, FarSlerpInputs<double>)->Name("batch_slerp_far/double/hamilton")->Arg(1024);
+BENCHMARK_TEMPLATE(batch_slerp, FarSlerpInputs<float>)->Name("batch_slerp_far/float/hamilton")->Arg(1024);
 
 BENCHMARK_TEMPLATE(to_euler_hamilton, double)->Name("to_euler/double/hamilton")->Apply(bench::sizes);
 BENCHMARK_TEMPLATE(to_euler_eigen, double)->Name("to_euler/double/Eigen")->Apply(bench::sizes);

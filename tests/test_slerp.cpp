@@ -151,32 +151,49 @@ TEST_CASE("slerp in float: t·θ beyond 2^23·π/2 (no angle in float) gives q1,
 
 namespace {
 
+// The ends and t of case n of the adversarial SLERP inputs: a tenth of the pairs within
+// 10^-4 rad of a 90° turn (the baseline forms' limit), the rest log-uniform from 10^-300 rad
+// (double; 10^-40 float) to π; q2 negated in every other case; t at and next to 0 and 1 in
+// six cases of seven, uniform in [0, 1] in the seventh.
+template <typename T>
+struct AdversarialSlerpCase {
+  hamilton::Quaternion<T> a, b;
+  T t;
+  bool near_90;
+};
+
+template <typename T>
+AdversarialSlerpCase<T> adversarial_slerp_case(std::mt19937_64& g, std::size_t n) {
+  std::uniform_real_distribution<double> U(0, 1);
+  const T tiny_t = std::numeric_limits<T>::epsilon() / 4;  // 1 − t rounds to 1
+  const T ts[] = {T(0), tiny_t, std::numeric_limits<T>::epsilon(), T(0.5), T(1) - std::numeric_limits<T>::epsilon() / 2,
+                  T(1)};
+  const QuatL a = haar_quaternion(g);
+  const Vec3L u = random_unit_vector(g);
+  const bool boundary = n % 10 == 0;
+  const double lo = std::is_same_v<T, double> ? -300 : -40;
+  const LD angle = boundary ? pi_ld() / 2 + static_cast<LD>((U(g) - 0.5) * 2e-4)
+                            : std::pow(10.0L, static_cast<LD>(lo + (std::log10(3.14159) - lo) * U(g)));
+  QuatL b = a * QuatL(std::cos(angle / 2), std::sin(angle / 2) * u(0), std::sin(angle / 2) * u(1),
+                      std::sin(angle / 2) * u(2));
+  if (n % 2) b = -b;
+  const T t = n % 7 < 6 ? ts[n % 7] : static_cast<T>(U(g));
+  return {to<T>(a), to<T>(b), t, boundary};
+}
+
 // slerp() beside the general form (GreatCircle, the only form off baseline x86-64) on the
 // inputs where the baseline SSE2 form (detail/slerp_sse2.hpp) is taken or just refused:
 // rotations on both sides of its 90° limit, angles from 10^-300 up, t at and next to 0 and 1.
 template <typename T>
 void check_baseline_form() {
   std::mt19937_64 g(46);
-  std::uniform_real_distribution<double> U(0, 1);
-  const LD pi = pi_ld();
   LD worst = 0, worst_general = 0, worst_norm = 0, worst_boundary = 0;
-  const T tiny_t = std::numeric_limits<T>::epsilon() / 4;  // 1 − t rounds to 1
-  const T ts[] = {T(0), tiny_t, std::numeric_limits<T>::epsilon(), T(0.5), T(1) - std::numeric_limits<T>::epsilon() / 2,
-                  T(1)};
-  for (int n = 0; n < 20000; ++n) {
-    const QuatL a = haar_quaternion(g);
-    const Vec3L u = random_unit_vector(g);
-    // Rotation angles: a tenth of the pairs within 10^-4 rad of 90°, the rest log-uniform
-    // from 10^-300 rad (double; 10^-40 float) to π.
-    const bool boundary = n % 10 == 0;
-    const double lo = std::is_same_v<T, double> ? -300 : -40;
-    const LD angle = boundary ? pi / 2 + static_cast<LD>((U(g) - 0.5) * 2e-4)
-                              : std::pow(10.0L, static_cast<LD>(lo + (std::log10(3.14159) - lo) * U(g)));
-    QuatL b = a * QuatL(std::cos(angle / 2), std::sin(angle / 2) * u(0), std::sin(angle / 2) * u(1),
-                        std::sin(angle / 2) * u(2));
-    if (n % 2) b = -b;
-    const hamilton::Quaternion<T> qa = to<T>(a), qb = to<T>(b);
-    const T t = n % 7 < 6 ? ts[n % 7] : static_cast<T>(U(g));
+  for (std::size_t n = 0; n < 20000; ++n) {
+    const AdversarialSlerpCase<T> c = adversarial_slerp_case<T>(g, n);
+    const hamilton::Quaternion<T>& qa = c.a;
+    const hamilton::Quaternion<T>& qb = c.b;
+    const T t = c.t;
+    const bool boundary = c.near_90;
     const hamilton::Quaternion<T> r = hamilton::slerp(qa, qb, t);
     const hamilton::Quaternion<T> r_general = hamilton::detail::slerp_on(hamilton::detail::GreatCircle<T>(qa, qb), t);
     const LD e = quaternion_error(r, reference_slerp(qa.template cast<LD>(), qb.template cast<LD>(), t, r.template cast<LD>()));
@@ -201,31 +218,18 @@ void check_baseline_form() {
 
 // The chord polynomial (detail/slerp_chord.hpp: the float formula of the SSE2 kernel and of
 // batch::slerp's AVX-512 kernel, in plain C++ here, so checked in every build) and batch::slerp
-// over the same kind of inputs, against long double: rotations on both sides of 90°, angles
-// from 10^-40 rad, t at and next to 0 and 1, either sign of q2.
+// over the adversarial inputs above (angles from 10^-40 rad), against long double.
 TEST_CASE("float slerp by the chord polynomial and batch::slerp, within 2 eps: tiny angles, 90° turns, t next to 0 and 1",
           "[slerp][batch]") {
   std::mt19937_64 g(47);
-  std::uniform_real_distribution<double> U(0, 1);
-  const LD pi = pi_ld();
-  const float tiny_t = std::numeric_limits<float>::epsilon() / 4;
-  const float ts[] = {0.0f, tiny_t, std::numeric_limits<float>::epsilon(), 0.5f, 1.0f - std::numeric_limits<float>::epsilon() / 2,
-                      1.0f};
   const std::size_t n = 30011;
   std::vector<hamilton::Quaternion<float>> qa(n), qb(n), out(n);
   std::vector<float> t(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const QuatL a = haar_quaternion(g);
-    const Vec3L u = random_unit_vector(g);
-    const bool boundary = i % 10 == 0;
-    const LD angle = boundary ? pi / 2 + static_cast<LD>((U(g) - 0.5) * 2e-4)
-                              : std::pow(10.0L, static_cast<LD>(-40 + (std::log10(3.14159) + 40) * U(g)));
-    QuatL b = a * QuatL(std::cos(angle / 2), std::sin(angle / 2) * u(0), std::sin(angle / 2) * u(1),
-                        std::sin(angle / 2) * u(2));
-    if (i % 2) b = -b;
-    qa[i] = to<float>(a);
-    qb[i] = to<float>(b);
-    t[i] = i % 7 < 6 ? ts[i % 7] : static_cast<float>(U(g));
+    const AdversarialSlerpCase<float> c = adversarial_slerp_case<float>(g, i);
+    qa[i] = c.a;
+    qb[i] = c.b;
+    t[i] = c.t;
   }
   hamilton::batch::slerp(qa.data(), qb.data(), t.data(), out.data(), n);
   LD worst_chord = 0, worst_batch = 0, worst_norm = 0;
