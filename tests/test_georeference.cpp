@@ -467,9 +467,9 @@ TEST_CASE("georeference: the fused loop refuses the first non-finite point, afte
   for (std::size_t i = 0; i < n; ++i) t[i] = 0.0006 * static_cast<double>(i);
   const Vector3d sentinel(-7, -7, -7);
   for (const std::size_t at : {std::size_t(0), std::size_t(700), std::size_t(1499)}) {
-    for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+    for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}) {
       std::vector<Vector3d> p = pts, out(n + 2, sentinel);
-      p[at].z() = bad;
+      p[at](static_cast<Eigen::Index>(at % 3)) = bad;
       if (at == 700) p[1200].x() = bad;  // a later one too: the first is named
       std::string what = "no throw";
       try {
@@ -483,4 +483,25 @@ TEST_CASE("georeference: the fused loop refuses the first non-finite point, afte
       CHECK(out[n + 1] == sentinel);
     }
   }
+  // Float points, each component and sign; and the largest finite values, which are points
+  // (their results overflow, as the general form's do), not refused.
+  std::vector<Eigen::Vector3f> pf(n, Eigen::Vector3f(0, 5, 300));
+  std::vector<Eigen::Vector3f> outf(n);
+  for (const float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+                          -std::numeric_limits<float>::infinity()}) {
+    for (Eigen::Index c = 0; c < 3; ++c) {
+      std::vector<Eigen::Vector3f> p = pf;
+      p[900](c) = bad;
+      CHECK_THROWS_WITH(hamilton::to_mapping_frame(traj, g, t.data(), p.data(), n, outf.data()),
+                        Catch::StartsWith("hamilton::to_mapping_frame: point 900 (") && Catch::Contains("not finite"));
+    }
+  }
+  std::vector<Eigen::Vector3f> huge_f = pf;
+  huge_f[3] = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+  huge_f[4] = Eigen::Vector3f::Constant(-std::numeric_limits<float>::max());
+  CHECK_NOTHROW(hamilton::to_mapping_frame(traj, g, t.data(), huge_f.data(), n, outf.data()));
+  std::vector<Vector3d> huge_d = pts, outd(n);
+  huge_d[5] = Vector3d::Constant(std::numeric_limits<double>::max());
+  huge_d[6] = Vector3d(std::numeric_limits<double>::denorm_min(), -std::numeric_limits<double>::max(), 0);
+  CHECK_NOTHROW(hamilton::to_mapping_frame(traj, g, t.data(), huge_d.data(), n, outd.data()));
 }

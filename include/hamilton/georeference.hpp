@@ -29,6 +29,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -85,6 +86,23 @@ struct FusedSegment {
   double base[3];               // p_k − o
 };
 
+// x's exponent field plus one unit of it: the sign bit of the result is set when x is
+// infinite or NaN (the field all ones), clear otherwise, for the fused loop to OR together
+// (integer operations only, and not folded away under -ffinite-math-only).
+template <typename S>
+HAMILTON_ALWAYS_INLINE auto exponent_all_ones_flag(S x) {
+  static_assert(std::is_same_v<S, double> || std::is_same_v<S, float>, "IEEE binary64 or binary32");
+  if constexpr (std::is_same_v<S, double>) {
+    std::uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return (b & 0x7FF0000000000000ull) + 0x0010000000000000ull;
+  } else {
+    std::uint32_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return (b & 0x7F800000u) + 0x00800000u;
+  }
+}
+
 // The fused loop over m points of segment k (times t, sensor points as 3m scalars, outputs
 // as 3m scalars); whether some point had a non-finite component.
 template <bool tiny, typename S, typename Q>
@@ -105,27 +123,29 @@ bool fused_forward_run(const FusedSegment& k, const double* HAMILTON_RESTRICT t,
     for (std::size_t j = 0; j < m; ++j) {
       const double s = (t[j] - t0) * inv;
       const S px = pts[3 * j], py = pts[3 * j + 1], pz = pts[3 * j + 2];
-      f |= static_cast<Flag>(!is_finite(px)) | static_cast<Flag>(!is_finite(py)) | static_cast<Flag>(!is_finite(pz));
+      f |= exponent_all_ones_flag(px) | exponent_all_ones_flag(py) | exponent_all_ones_flag(pz);
       const double sx = double(px), sy = double(py), sz = double(pz);
       const double ux = m00 * sx + m01 * sy + m02 * sz + lx;
       const double uy = m10 * sx + m11 * sy + m12 * sz + ly;
       const double uz = m20 * sx + m21 * sy + m22 * sz + lz;
-      const double rx = ((rax * s + rbx) * s + rcx) * s;
-      const double ry = ((ray * s + rby) * s + rcy) * s;
-      const double rz = ((raz * s + rbz) * s + rcz) * s;
+      // The cubics as (a s + b) s² + c s: one multiplication more than Horner's, a step
+      // shorter on the chain s, r, θ², the series, their terms, the sums.
+      const double s2 = s * s;
+      const double rx = (rax * s + rbx) * s2 + rcx * s;
+      const double ry = (ray * s + rby) * s2 + rcy * s;
+      const double rz = (raz * s + rbz) * s2 + rcz * s;
       const double z = rx * rx + ry * ry + rz * rz;  // θ²
-      double sa, sb;  // sin θ/θ, (1 − cos θ)/θ²
+      double sa, sb;  // sin θ/θ − 1, (1 − cos θ)/θ²
       if constexpr (tiny) {
-        sa = (z * (1.0 / 120.0) - 1.0 / 6.0) * z + 1.0;
-        sb = (z * (1.0 / 720.0) - 1.0 / 24.0) * z + 0.5;
+        sa = (z * (1.0 / 120.0) - 1.0 / 6.0) * z;
+        sb = (0.5 - z * (1.0 / 24.0)) + (z * z) * (1.0 / 720.0);
       } else {
         sa = 1.0 / 6227020800.0;
         sa = sa * z - 1.0 / 39916800.0;
         sa = sa * z + 1.0 / 362880.0;
         sa = sa * z - 1.0 / 5040.0;
         sa = sa * z + 1.0 / 120.0;
-        sa = sa * z - 1.0 / 6.0;
-        sa = sa * z + 1.0;
+        sa = (sa * z - 1.0 / 6.0) * z;
         sb = 1.0 / 479001600.0;
         sb = sb * z - 1.0 / 3628800.0;
         sb = sb * z + 1.0 / 40320.0;
@@ -135,10 +155,13 @@ bool fused_forward_run(const FusedSegment& k, const double* HAMILTON_RESTRICT t,
       }
       const double cx = ry * uz - rz * uy, cy = rz * ux - rx * uz, cz = rx * uy - ry * ux;  // r × u
       const double dx = ry * cz - rz * cy, dy = rz * cx - rx * cz, dz = rx * cy - ry * cx;  // r × (r × u)
-      const double ex = sa * cx + (sb * dx + ((pax * s + pbx) * s + pcx) * s);
-      const double ey = sa * cy + (sb * dy + ((pay * s + pby) * s + pcy) * s);
-      const double ez = sa * cz + (sb * dz + ((paz * s + pbz) * s + pcz) * s);
-      const double x = bx + (ux + ex), y = by + (uy + ey), w = bz + (uz + ez);
+      // The first-order terms (r × u and Δp) early; the second-order ones, which wait for the
+      // series, added last but one.
+      const double gx = cx + ((pax * s + pbx) * s2 + pcx * s);
+      const double gy = cy + ((pay * s + pby) * s2 + pcy * s);
+      const double gz = cz + ((paz * s + pbz) * s2 + pcz * s);
+      const double hx = sa * cx + sb * dx, hy = sa * cy + sb * dy, hz = sa * cz + sb * dz;
+      const double x = bx + ((ux + gx) + hx), y = by + ((uy + gy) + hy), w = bz + ((uz + gz) + hz);
       if constexpr (std::is_same_v<Q, double>) {
         out[3 * j] = x;
         out[3 * j + 1] = y;
@@ -151,14 +174,15 @@ bool fused_forward_run(const FusedSegment& k, const double* HAMILTON_RESTRICT t,
     }
     bad = f;
   });
-  return bad != 0;
+  return (bad >> (8 * sizeof(Flag) - 1)) != 0;
 }
 
 // The batch of georeference.hpp, forward or inverse, on points of scalar S into outputs
-// of scalar Q. Chunks of `chunk` points: times shifted and checked; then for sorted times
-// inside the span with double attitudes (forward) the fused loop per segment run, which
-// checks the points as it reads them; otherwise points checked, the trajectory sampled (one
-// pass for sorted runs), then the equation in a vectorised loop.
+// of scalar Q. Chunks of `chunk` points: times shifted (unless the offset is zero) and
+// checked; then for sorted times inside the span with double attitudes (forward) the fused
+// loop per segment run, which checks the points as it reads them; otherwise points
+// checked, the trajectory sampled (one pass for sorted runs), then the equation in a
+// vectorised loop.
 template <bool inverse, typename T, typename Time, typename S, typename Q>
 void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajectory,
                         const GeoreferenceParameters<T, Time>& g, const Time* times,
@@ -167,7 +191,7 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
   using Position = typename PoseTrajectory<T, Time>::Position;
   constexpr std::size_t chunk = 512;
   const std::size_t c = std::min(n, chunk);
-  std::vector<Time> t(c);
+  std::vector<Time> t;  // the chunk's INS times, where the offset is not zero (allocated on first use)
   std::vector<Quaternion<T>> q;  // the sampled poses, for the general form (allocated on first use)
   std::vector<Position> r;
   const auto poses = [&] {
@@ -273,14 +297,19 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
     const std::size_t m = std::min(chunk, n - base);
     const Eigen::Matrix<S, 3, 1>* HAMILTON_RESTRICT pts = points + base;
     Eigen::Matrix<Q, 3, 1>* HAMILTON_RESTRICT o = out + base;
-    // The INS times.
-    Time* HAMILTON_RESTRICT shifted = t.data();
-    const Time* HAMILTON_RESTRICT sensor_times = times + base;
+    // The INS times: the sensor's, shifted into t unless the offset is zero.
+    const Time* HAMILTON_RESTRICT ts = times + base;
     const Time offset = g.time_offset;
-    dispatched([&, m, offset]() HAMILTON_LAMBDA_INLINE {
-      for (std::size_t j = 0; j < m; ++j) shifted[j] = Time(sensor_times[j] + offset);
-    });
-    const QueryScan scan = scan_queries(t.data(), m, trajectory.start_time(), trajectory.end_time());
+    if (offset != Time(0)) {
+      if (t.empty()) t.resize(c);
+      Time* HAMILTON_RESTRICT shifted = t.data();
+      const Time* HAMILTON_RESTRICT sensor_times = times + base;
+      dispatched([&, m, offset]() HAMILTON_LAMBDA_INLINE {
+        for (std::size_t j = 0; j < m; ++j) shifted[j] = Time(sensor_times[j] + offset);
+      });
+      ts = t.data();
+    }
+    const QueryScan scan = scan_queries(ts, m, trajectory.start_time(), trajectory.end_time());
 #if defined(__GNUC__)
     // The next chunk's times, requested now: read in a burst at its start, after a loop that
     // streams points and outputs, they would arrive one miss at a time.
@@ -304,12 +333,12 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
         Q* HAMILTON_RESTRICT flat_out = o->data();
         const auto general = [&](std::size_t first, std::size_t count) {
           poses();
-          trajectory.sample_checked(t.data() + first, count, q.data() + first, r.data() + first, QueryScan{true, true});
+          trajectory.sample_checked(ts + first, count, q.data() + first, r.data() + first, QueryScan{true, true});
           equation(pts, o, first, count);
           for (std::size_t j = first; j < first + count; ++j) bad = bad || !finite3(pts[j]);
         };
         const std::size_t rest = for_each_segment_run(
-            trajectory.times(), t.data(), 0, m, [&](std::size_t k, std::size_t first, std::size_t count) {
+            trajectory.times(), ts, 0, m, [&](std::size_t k, std::size_t first, std::size_t count) {
               if (count == 0) return;
               const PoseSegment<double, double> seg = trajectory.segment(k);
               const P bound = scaled_norm(seg.a) + scaled_norm(seg.b) + scaled_norm(seg.c);
@@ -335,8 +364,8 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
                 f.base[i] = seg.position(i) - g.origin(i);
               }
               const bool b = bound <= P(0.01)
-                                 ? fused_forward_run<true>(f, t.data() + first, flat + 3 * first, flat_out + 3 * first, count)
-                                 : fused_forward_run<false>(f, t.data() + first, flat + 3 * first, flat_out + 3 * first, count);
+                                 ? fused_forward_run<true>(f, ts + first, flat + 3 * first, flat_out + 3 * first, count)
+                                 : fused_forward_run<false>(f, ts + first, flat + 3 * first, flat_out + 3 * first, count);
               bad = bad || b;
             });
         if (rest < m) general(rest, m - rest);  // the end time
@@ -367,15 +396,15 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
     if (!scan.inside) {
       for (std::size_t j = 0; j < std::min(m, bad_point); ++j) {
         if (is_nan(times[base + j])) fail(base + j, "the time is NaN", false);
-        if (is_nan(t[j])) fail(base + j, "the time plus the offset is NaN", false);
-        if (t[j] >= trajectory.start_time() && t[j] <= trajectory.end_time()) continue;
+        if (is_nan(ts[j])) fail(base + j, "the time plus the offset is NaN", false);
+        if (ts[j] >= trajectory.start_time() && ts[j] <= trajectory.end_time()) continue;
         std::ostringstream os;
         os.precision(17);
-        os << "INS time " << t[j] << " is outside the trajectory's span [" << trajectory.start_time() << ", "
+        os << "INS time " << ts[j] << " is outside the trajectory's span [" << trajectory.start_time() << ", "
            << trajectory.end_time() << "]";
         if (trajectory.extrapolation() == Extrapolation::none) fail(base + j, os.str() + " and it does not extrapolate", true);
         try {
-          (void)trajectory.position(t[j]);  // constant_velocity refuses a time too far out
+          (void)trajectory.position(ts[j]);  // constant_velocity refuses a time too far out
         } catch (const std::out_of_range& e) {
           fail(base + j, e.what(), true);
         }
@@ -384,7 +413,7 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
     if (bad_point < m) refuse_point(pts, base, bad_point);
     // (Checked above, so the trajectory does not scan the times again.)
     poses();
-    trajectory.sample_checked(t.data(), m, q.data(), r.data(), scan);
+    trajectory.sample_checked(ts, m, q.data(), r.data(), scan);
     equation(pts, o, 0, m);
   }
 }

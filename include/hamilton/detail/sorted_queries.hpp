@@ -34,12 +34,30 @@ struct QueryScan {
 /// Scans n query times against the span [lo, hi] without a branch per time, vectorised
 /// on the instructions simd_level() picks for float and double (a branch or a flag kept in
 /// memory per time had cost as much as the evaluation the check guards). NaN is outside,
-/// under -ffinite-math-only too.
+/// under -ffinite-math-only too. Sorted times without NaN, the usual case, take one
+/// comparison per time: they lie in [lo, hi] when the first and the last do.
 template <typename Time>
 QueryScan scan_queries(const Time* HAMILTON_RESTRICT t, std::size_t n, const Time& lo, const Time& hi) {
   if constexpr (std::is_same_v<Time, double> || std::is_same_v<Time, float>) {
     // Flags as wide as the times, so that a vector of comparisons is a vector of flags.
     using Flag = std::conditional_t<std::is_same_v<Time, double>, std::uint64_t, std::uint32_t>;
+    if (n == 0) return QueryScan{true, true};
+    // Sorted and without NaN: !(t[i] ≥ t[i − 1]) is true for a descent and for a NaN on
+    // either side, where NaN is honoured; under -ffinite-math-only the bits say NaN.
+    Flag unordered = 0;
+    dispatched([&]() HAMILTON_LAMBDA_INLINE {
+      Flag u = 0;
+      for (std::size_t i = 1; i < n; ++i) {
+#if HAMILTON_FINITE_MATH_ONLY
+        u |= static_cast<Flag>(t[i] < t[i - 1]) | static_cast<Flag>(is_nan(t[i]));
+#else
+        u |= static_cast<Flag>(!(t[i] >= t[i - 1]));
+#endif
+      }
+      unordered = u;
+    });
+    if (unordered == 0 && !is_nan(t[0])) return QueryScan{t[0] >= lo && t[n - 1] <= hi, true};
+    // Otherwise each time against the span, and the order again.
     Flag outside = 0, descending = 0;
     dispatched([&, l = lo, h = hi]() HAMILTON_LAMBDA_INLINE {
       Flag o = 0, d = 0;
