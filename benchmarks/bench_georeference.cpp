@@ -144,9 +144,9 @@ void memory_floor(benchmark::State& state) {
 #if defined(__SSE2__)
 // The same with the results written by non-temporal stores (SSE2's movntpd, two points in
 // three stores), which do not read the outputs' cache lines first: the floor of a loop that
-// streams its results out. to_mapping_frame does not: staging its chunks' results in L1 and
-// streaming them out (as batch.hpp's rotations do) was no faster, its arithmetic being the
-// time (3.0–3.6 ms either way, interleaved runs).
+// streams its results out. to_mapping_frame does not: streaming them from its AVX-512 kernel
+// was within the noise (1.81–1.88 against 1.87–1.90 ms, interleaved runs, 2026-12-22), and
+// would leave the results out of the cache for the caller.
 void memory_floor_streaming(benchmark::State& state) {
   const Survey& s = survey();
   auto out = bench::output<Eigen::Vector3d>(s.t.size());

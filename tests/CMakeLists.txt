@@ -93,11 +93,12 @@ catch_discover_tests(test_batch_streaming TEST_PREFIX "test_batch_streaming: ")
 # And once more for this machine's widest vectors (-march=native: the AVX-512 kernels and
 # streaming stores where the CPU has them), the machine that builds being the one that runs:
 # the batch tests (streaming on) and the rotation-matrix tests (accuracy and adversarial
-# inputs for the branch-free R -> q kernel), and the trig kernels (FMA contraction).
+# inputs for the branch-free R -> q kernel), the trig kernels (FMA contraction), and the
+# georeference tests (the fused loop's AVX-512 kernel compiled for the build's own target).
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native HAMILTON_HAVE_MARCH_NATIVE)
 if(HAMILTON_HAVE_MARCH_NATIVE)
-  foreach(name IN ITEMS test_batch test_rotation_matrix test_edge_cases test_fast_trig)
+  foreach(name IN ITEMS test_batch test_rotation_matrix test_edge_cases test_fast_trig test_georeference)
     add_executable(${name}_native ${name}.cpp)
     target_include_directories(${name}_native PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(${name}_native PRIVATE hamilton::hamilton Catch2::Catch2WithMain Boost::headers)

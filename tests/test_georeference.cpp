@@ -505,3 +505,103 @@ TEST_CASE("georeference: the fused loop refuses the first non-finite point, afte
   huge_d[6] = Vector3d(std::numeric_limits<double>::denorm_min(), -std::numeric_limits<double>::max(), 0);
   CHECK_NOTHROW(hamilton::to_mapping_frame(traj, g, t.data(), huge_d.data(), n, outd.data()));
 }
+
+TEST_CASE("georeference: the fused loop's AVX-512 kernel against its plain loop, at every length, offset and lane",
+          "[georeference]") {
+  // The kernel (detail/georeference_avx512.hpp) contracts the plain loop's products and sums
+  // into FMA: within 2 eps of the scale summed (|R r + a| + |r_ins − o|) of the plain loop,
+  // which the AVX2 level (or the baseline) runs. Runs of every length from 1 to 80 (the
+  // kernel's groups of 16 and 8, the plain tail), arrays at every 8-byte offset mod 64,
+  // prefetches bounded by the arrays, a run that crosses a key; both series classes;
+  // nothing written past n. Where the CPU has no AVX-512, or the build targets it (no
+  // dispatch), both calls take one path and agree exactly.
+  struct RestoreLimit {
+    ~RestoreLimit() { hamilton::set_simd_limit(hamilton::SimdLevel::avx512); }
+  } restore;
+  const Mount mount;
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (const double rate : {0.05, 1.0}) {  // 0.005 and 0.1 rad per 10 Hz segment: both classes
+    std::vector<double> kt;
+    std::vector<Quaterniond> kq;
+    std::vector<Vector3d> kp;
+    for (int i = 0; i <= 3; ++i) {
+      const double ti = 0.1 * i;
+      const Vector3d axis = Vector3d(std::cos(3 * ti), std::sin(3 * ti), 0.5).normalized();
+      kq.push_back(hamilton::from_rotation_vector(Vector3d(rate * ti * axis)));
+      kt.push_back(ti);
+      kp.push_back(Vector3d(512345.25 + 6 * ti, 5412345.5 + 3 * std::sin(7 * ti), 300 + ti * ti));
+    }
+    const PoseTrajectory<double> traj(kt, kq, kp, hamilton::PoseOptions<double>());
+    GeoreferenceParameters<double> g;
+    g.boresight = quaternion_of(mount.boresight);
+    g.lever_arm = mount.lever.cast<double>();
+    g.navigation_to_mapping = hamilton::ned_to_grid_enu(0.02);
+    g.origin = Vector3d(512000, 5412000, 0);
+    std::mt19937_64 rng(29);
+    std::uniform_real_distribution<double> ur(-400, 400);
+    const Vector3d sentinel(-7, -7, -7);
+    double worst = 0;
+    for (std::size_t n = 1; n <= 80; ++n) {
+      for (std::size_t offset = 0; offset < 8; ++offset) {
+        // The batch from element `offset` of its arrays (24-byte points from a 16-byte
+        // boundary: every 8-byte offset mod 64), a point each 1/2000 s from 0.013 + offset/100
+        // s (the last offsets' runs cross the key at 0.1 s).
+        std::vector<double> tb(n + 8);
+        std::vector<Vector3d> pb(n + 8), plain(n + 10, sentinel), kernel(n + 10, sentinel);
+        for (std::size_t i = 0; i < n; ++i) {
+          tb[offset + i] = 0.013 + static_cast<double>(offset) / 100 + static_cast<double>(i) / 2000;
+          pb[offset + i] = Vector3d(ur(rng), ur(rng), ur(rng));
+        }
+        const double* t = tb.data() + offset;
+        const Vector3d* pts = pb.data() + offset;
+        hamilton::set_simd_limit(hamilton::SimdLevel::avx2);
+        hamilton::to_mapping_frame(traj, g, t, pts, n, plain.data() + offset);
+        hamilton::set_simd_limit(hamilton::SimdLevel::avx512);
+        hamilton::to_mapping_frame(traj, g, t, pts, n, kernel.data() + offset);
+        for (std::size_t i = 0; i < n; ++i) {
+          const double scale = (g.lever_arm + pts[i]).norm() + (traj.position(t[i]) - g.origin).norm();
+          worst = std::max(worst, (kernel[offset + i] - plain[offset + i]).norm() / scale);
+        }
+        CHECK(kernel[offset + n] == sentinel);
+        CHECK(plain[offset + n] == sentinel);
+      }
+    }
+    INFO("rate " << rate << " rad/s, level " << static_cast<int>(hamilton::simd_level()) << ": kernel against the plain loop "
+                 << worst / eps << " eps");
+    CHECK(worst <= 2 * eps);
+  }
+}
+
+TEST_CASE("georeference: the fused loop refuses a non-finite point in every lane of its groups", "[georeference]") {
+  // Points 2048 … 2088, one run in the second chunk (a point each 10 µs, 500 a segment): the
+  // kernel's groups of 16 and 8 and the plain tail; each component and NaN, +Inf, −Inf in
+  // turn; at each dispatch level.
+  struct RestoreLimit {
+    ~RestoreLimit() { hamilton::set_simd_limit(hamilton::SimdLevel::avx512); }
+  } restore;
+  const Flight f;
+  const Mount m;
+  const PoseTrajectory<double> traj = sbet(f, 0, 1, hamilton::PoseOptions<double>(), true);
+  const GeoreferenceParameters<double> g = parameters(f, m, true);
+  const std::size_t n = 2048 + 41;
+  std::vector<double> t(n);
+  for (std::size_t i = 0; i < n; ++i) t[i] = 0.00001 * static_cast<double>(i);
+  const std::vector<Vector3d> pts(n, Vector3d(0, 5, 300));
+  std::vector<Vector3d> out(n);
+  const double bad[] = {std::nan(""), std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  for (const auto level : {hamilton::SimdLevel::baseline, hamilton::SimdLevel::avx2, hamilton::SimdLevel::avx512}) {
+    hamilton::set_simd_limit(level);
+    int refused = 0;
+    for (std::size_t at = 2048; at < n; ++at) {
+      std::vector<Vector3d> p = pts;
+      p[at](static_cast<Eigen::Index>(at % 3)) = bad[(at / 3) % 3];
+      try {
+        hamilton::to_mapping_frame(traj, g, t.data(), p.data(), n, out.data());
+      } catch (const std::invalid_argument& e) {
+        if (std::string(e.what()).rfind("hamilton::to_mapping_frame: point " + std::to_string(at) + " (", 0) == 0) ++refused;
+      }
+    }
+    INFO("level " << static_cast<int>(hamilton::simd_level()));
+    CHECK(refused == static_cast<int>(n - 2048));
+  }
+}

@@ -8,7 +8,9 @@
 // cached. Header-only: nothing is linked but the compiler's own runtime (libgcc's or
 // compiler-rt's CPU model). With GCC the clones round as the baseline code does (no FMA
 // contraction): results within 1 eps of the build's own loop; Clang contracts inside them,
-// within 3 eps (tests/test_batch.cpp, "every dispatch path …").
+// within 3 eps (tests/test_batch.cpp, "every dispatch path …"). One kernel contracts by
+// design: georeference.hpp's fused loop on AVX-512 (detail/georeference_avx512.hpp), within
+// 2 eps of the plain loop (1.2 measured, tests/test_georeference.cpp).
 //
 // Compiled-in paths: those above what the build's own target already has (-march=native on
 // an AVX-512 CPU leaves nothing to dispatch to), on x86-64 with GCC or Clang.

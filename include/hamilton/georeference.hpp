@@ -17,6 +17,8 @@
 // and outputs.
 #pragma once
 
+#include <hamilton/detail/fused_segment.hpp>
+#include <hamilton/detail/georeference_avx512.hpp>
 #include <hamilton/detail/scalar.hpp>
 #include <hamilton/detail/sorted_queries.hpp>
 #include <hamilton/dispatch.hpp>
@@ -67,25 +69,6 @@ HAMILTON_ALWAYS_INLINE void rotate_by(P w, P x, P y, P z, P vx, P vy, P vz, P& o
   oz = vz + k * dz;
 }
 
-// The forward equation fused with the sampling of one segment of the trajectory, for
-// double attitudes and times: on segment k, R_b^n(t) = R_k E(r(s)) with E(r) the rotation
-// of the rotation vector r = ((a s + b) s + c) s (PoseSegment), and R E(r) = E(R r) R, so
-//     r_m = (p_k − o) + Δp(s) + E(r_m(s)) u,   u = M r_s + l,
-// with M = R_n^m R_k R_s^b, l = R_n^m R_k a_b and r_m(s) = R_n^m R_k r(s) (its cubic's
-// coefficients rotated once per segment): per point one matrix-vector product, E by
-// Rodrigues, u + (sin θ/θ) r_m × u + ((1 − cos θ)/θ²) r_m × (r_m × u), both coefficients
-// Taylor series in θ² (no square root, division or branch), and the two cubics. Degree 2
-// for θ ≤ 1/100 (tiny = true: 100 Hz keys turning 1 rad/s), 6 and 5 for θ ≤ 0.3: the first
-// neglected term times θ or θ², as the terms it scales, is below 2^-55 of |u| (0.3) and
-// 2^-58 (1/100). Any θ ≤ 0.3 of segment k bounded by |a| + |b| + |c|.
-struct FusedSegment {
-  double t0, inv;
-  double m[9], l[3];            // M (row-major) and l
-  double ra[3], rb[3], rc[3];   // r_m's cubic: s³, s², s coefficients
-  double pa[3], pb[3], pc[3];   // Δp's cubic
-  double base[3];               // p_k − o
-};
-
 // x's exponent field plus one unit of it: the sign bit of the result is set when x is
 // infinite or NaN (the field all ones), clear otherwise, for the fused loop to OR together
 // (integer operations only, and not folded away under -ffinite-math-only).
@@ -104,10 +87,28 @@ HAMILTON_ALWAYS_INLINE auto exponent_all_ones_flag(S x) {
 }
 
 // The fused loop over m points of segment k (times t, sensor points as 3m scalars, outputs
-// as 3m scalars); whether some point had a non-finite component.
+// as 3m scalars; `ahead` ≥ m points in the arrays from pts and out on, the bound of the
+// AVX-512 kernel's prefetches); whether some point had a non-finite component. Double
+// points and outputs on AVX-512 take the kernel (detail/georeference_avx512.hpp) for all but
+// the last m mod 8, which take the loop below.
 template <bool tiny, typename S, typename Q>
 bool fused_forward_run(const FusedSegment& k, const double* HAMILTON_RESTRICT t, const S* HAMILTON_RESTRICT pts,
-                       Q* HAMILTON_RESTRICT out, std::size_t m) {
+                       Q* HAMILTON_RESTRICT out, std::size_t m, std::size_t ahead) {
+  bool kernel_bad = false;
+#if HAMILTON_AVX512_GEOREFERENCE
+  if constexpr (std::is_same_v<S, double> && std::is_same_v<Q, double>) {
+    if (avx512_georeference::active()) {
+      const std::size_t done = m - m % 8;
+      kernel_bad = avx512_georeference::run<tiny>(k, t, pts, out, done, ahead);
+      t += done;
+      pts += 3 * done;
+      out += 3 * done;
+      m -= done;
+    }
+  }
+#else
+  (void)ahead;
+#endif
   using Flag = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
   Flag bad = 0;
   dispatched([&, k]() HAMILTON_LAMBDA_INLINE {
@@ -174,7 +175,7 @@ bool fused_forward_run(const FusedSegment& k, const double* HAMILTON_RESTRICT t,
     }
     bad = f;
   });
-  return (bad >> (8 * sizeof(Flag) - 1)) != 0;
+  return kernel_bad || (bad >> (8 * sizeof(Flag) - 1)) != 0;
 }
 
 // The batch of georeference.hpp, forward or inverse, on points of scalar S into outputs
@@ -189,7 +190,9 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
                         const Eigen::Matrix<S, 3, 1>* points, std::size_t n, Eigen::Matrix<Q, 3, 1>* out) {
   using P = typename PoseTrajectory<T, Time>::PositionScalar;
   using Position = typename PoseTrajectory<T, Time>::Position;
-  constexpr std::size_t chunk = 512;
+  // Chunks of 2048: the times' check and the trajectory's walk per chunk, then the loop over
+  // its points (16 KiB of times in L1; 512 had cost 5% more on 10⁶ points).
+  constexpr std::size_t chunk = 2048;
   const std::size_t c = std::min(n, chunk);
   std::vector<Time> t;  // the chunk's INS times, where the offset is not zero (allocated on first use)
   std::vector<Quaternion<T>> q;  // the sampled poses, for the general form (allocated on first use)
@@ -293,6 +296,29 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
     os << "the point is not finite (" << pts[j].x() << ", " << pts[j].y() << ", " << pts[j].z() << ")";
     fail(base + j, os.str(), false);
   };
+  // The fused loop's segment, set up once for all the chunks that fall in it: its index, its
+  // class (0: beyond the series, the general form; 1: θ ≤ 0.3; 2: θ ≤ 0.01) and constants.
+  std::size_t fused_k = static_cast<std::size_t>(-1);
+  int fused_class = 0;
+  FusedSegment fused{};
+  const auto set_up = [&](const auto& seg) {
+    const Eigen::Matrix<P, 3, 3> NR = N * to_rotation_matrix(seg.attitude);
+    const Eigen::Matrix<P, 3, 3> M = NR * B;
+    const Position l = NR * g.lever_arm, ra = NR * seg.a, rb = NR * seg.b, rc = NR * seg.c;
+    fused.t0 = seg.start;
+    fused.inv = seg.inverse_duration;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) fused.m[3 * i + j] = M(i, j);
+      fused.l[i] = l(i);
+      fused.ra[i] = ra(i);
+      fused.rb[i] = rb(i);
+      fused.rc[i] = rc(i);
+      fused.pa[i] = seg.c3(i);
+      fused.pb[i] = seg.c2(i);
+      fused.pc[i] = seg.c1(i);
+      fused.base[i] = seg.position(i) - g.origin(i);
+    }
+  };
   for (std::size_t base = 0; base < n; base += chunk) {
     const std::size_t m = std::min(chunk, n - base);
     const Eigen::Matrix<S, 3, 1>* HAMILTON_RESTRICT pts = points + base;
@@ -340,32 +366,22 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
         const std::size_t rest = for_each_segment_run(
             trajectory.times(), ts, 0, m, [&](std::size_t k, std::size_t first, std::size_t count) {
               if (count == 0) return;
-              const PoseSegment<double, double> seg = trajectory.segment(k);
-              const P bound = scaled_norm(seg.a) + scaled_norm(seg.b) + scaled_norm(seg.c);
-              if (!(bound <= P(0.3))) {
+              if (k != fused_k) {
+                fused_k = k;
+                const PoseSegment<double, double> seg = trajectory.segment(k);
+                const P bound = scaled_norm(seg.a) + scaled_norm(seg.b) + scaled_norm(seg.c);
+                fused_class = !(bound <= P(0.3)) ? 0 : bound <= P(0.01) ? 2 : 1;
+                if (fused_class != 0) set_up(seg);
+              }
+              if (fused_class == 0) {
                 general(first, count);
                 return;
               }
-              const Eigen::Matrix<P, 3, 3> NR = N * to_rotation_matrix(seg.attitude);
-              const Eigen::Matrix<P, 3, 3> M = NR * B;
-              const Position l = NR * g.lever_arm, ra = NR * seg.a, rb = NR * seg.b, rc = NR * seg.c;
-              FusedSegment f;
-              f.t0 = seg.start;
-              f.inv = seg.inverse_duration;
-              for (int i = 0; i < 3; ++i) {
-                for (int j = 0; j < 3; ++j) f.m[3 * i + j] = M(i, j);
-                f.l[i] = l(i);
-                f.ra[i] = ra(i);
-                f.rb[i] = rb(i);
-                f.rc[i] = rc(i);
-                f.pa[i] = seg.c3(i);
-                f.pb[i] = seg.c2(i);
-                f.pc[i] = seg.c1(i);
-                f.base[i] = seg.position(i) - g.origin(i);
-              }
-              const bool b = bound <= P(0.01)
-                                 ? fused_forward_run<true>(f, ts + first, flat + 3 * first, flat_out + 3 * first, count)
-                                 : fused_forward_run<false>(f, ts + first, flat + 3 * first, flat_out + 3 * first, count);
+              const std::size_t ahead = n - (base + first);
+              const bool b = fused_class == 2 ? fused_forward_run<true>(fused, ts + first, flat + 3 * first,
+                                                                        flat_out + 3 * first, count, ahead)
+                                              : fused_forward_run<false>(fused, ts + first, flat + 3 * first,
+                                                                         flat_out + 3 * first, count, ahead);
               bad = bad || b;
             });
         if (rest < m) general(rest, m - rest);  // the end time
@@ -430,12 +446,14 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
 /// and time: std::invalid_argument for a NaN time or a
 /// non-finite point, std::out_of_range for a time outside the trajectory's span when its
 /// extrapolation is none (or too far out for constant_velocity); the first offender by
-/// index is named. Outputs in the refused point's chunk of 512 and before it may have been
+/// index is named. Outputs in the refused point's chunk of 2048 and before it may have been
 /// written; nothing past n ever is. The trajectory's attitudes are body → navigation frame,
 /// its positions already in the mapping frame.
 /// Sorted runs of times with double attitudes and times take one loop per segment that
-/// samples and applies the equation together (≤ 1.3 eps of |R r + a| + |r_ins − o| measured,
-/// tests/test_georeference.cpp); other batches sample first, then apply it, rounding the
+/// samples and applies the equation together (≤ 1.3 eps of |R r + a| + |r_ins − o| measured
+/// at every dispatch level, tests/test_georeference.cpp; on AVX-512, double points and
+/// outputs take a kernel that contracts it into FMA, within 2 eps of the plain loop); other
+/// batches sample first, then apply it, rounding the
 /// position at |r_ins| before the origin is subtracted (0.5 nm at 5·10⁶ m).
 template <typename T, typename Time, typename S, typename Q>
 void to_mapping_frame(const PoseTrajectory<T, Time>& trajectory, const GeoreferenceParameters<T, Time>& g,

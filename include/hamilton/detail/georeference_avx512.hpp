@@ -1,0 +1,209 @@
+// hamilton/detail/georeference_avx512.hpp — georeference.hpp's fused loop (sorted double
+// times, double points and outputs, segments within its series) sixteen points at a time
+// in AVX-512 registers. The plain loop's formula (fused_forward_run) with its products and
+// sums contracted into FMA where one feeds the other: 68 operations per point where the
+// plain loop has 103, and results within 2 eps of |R r + a| + |r_ins − o| of it, the same
+// 4 eps bound against long double (tests/test_georeference.cpp). What else it does that
+// GCC's vectorisation of the plain loop did not (docs/georeferencing.md has the figures):
+//  - the segment's 36 constants read as broadcast operands of the arithmetic, where GCC
+//    kept them in registers and spilled most of them to the stack;
+//  - two groups of eight points interleaved, each operation applied to both before the
+//    next, so that the out-of-order window holds independent work;
+//  - the points' and outputs' cache lines requested 256 points (6 KiB) ahead: without it,
+//    a loop whose arithmetic is the time left the processor's prefetchers to bring them
+//    late, and the 10⁶-point time moved by 30% with where the arrays lay;
+//  - the points' finiteness by vfpclasspd into a mask.
+//
+// Compiled where the build targets AVX-512 (F, VL, DQ, BW), or, with runtime dispatch
+// (hamilton/dispatch.hpp), as a clone for CPUs that have it (set_simd_limit below
+// SimdLevel::avx512 or HAMILTON_DISABLE_DISPATCH leave it out). GCC and Clang.
+#pragma once
+
+#include <hamilton/detail/fused_segment.hpp>
+#include <hamilton/dispatch.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+
+#if (defined(__GNUC__) || defined(__clang__)) && \
+    ((defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__) && defined(__AVX512BW__)) || \
+     HAMILTON_DISPATCH_AVX512)
+#define HAMILTON_AVX512_GEOREFERENCE 1
+#include <immintrin.h>
+#if defined(__AVX512F__)
+#define HAMILTON_GEOREFERENCE_AVX512_TARGET inline
+#else
+#define HAMILTON_GEOREFERENCE_AVX512_TARGET HAMILTON_TARGET_AVX512 inline
+#endif
+#else
+#define HAMILTON_AVX512_GEOREFERENCE 0
+#endif
+
+#if HAMILTON_AVX512_GEOREFERENCE
+
+namespace hamilton {
+namespace detail {
+namespace avx512_georeference {
+
+/// Whether the fused loop runs this kernel now: always in an AVX-512 build, where the
+/// dispatch picks AVX-512 otherwise.
+inline bool active() {
+#if defined(__AVX512F__)
+  return true;
+#else
+  return simd_level() == SimdLevel::avx512;
+#endif
+}
+
+/// G registers of eight doubles: G groups of eight points, each operation applied to every
+/// group before the next operation.
+template <std::size_t G>
+struct Lanes {
+  __m512d v[G];
+};
+
+/// Lane group i of an operand: a register of x, or the scalar x broadcast.
+template <std::size_t G>
+HAMILTON_GEOREFERENCE_AVX512_TARGET __attribute__((always_inline)) __m512d lane(const Lanes<G>& x, std::size_t i) {
+  return x.v[i];
+}
+HAMILTON_GEOREFERENCE_AVX512_TARGET __attribute__((always_inline)) __m512d lane(double x, std::size_t) {
+  return _mm512_set1_pd(x);
+}
+template <typename X>
+struct width_of {
+  static constexpr std::size_t value = 0;
+};
+template <std::size_t G>
+struct width_of<Lanes<G>> {
+  static constexpr std::size_t value = G;
+};
+template <typename... X>
+inline constexpr std::size_t width = std::max({width_of<X>::value...});
+
+/// The operations, on Lanes or scalars (broadcast): a b, a + b, a − b, and a b + c and
+/// a b − c rounded once.
+#define HAMILTON_GEOREFERENCE_BINARY(name, intrinsic)                                             \
+  template <typename A, typename B, std::size_t G = width<A, B>>                                          \
+  HAMILTON_GEOREFERENCE_AVX512_TARGET __attribute__((always_inline)) Lanes<G> name(A a, B b) {    \
+    Lanes<G> r;                                                                                   \
+    for (std::size_t i = 0; i < G; ++i) r.v[i] = intrinsic(lane(a, i), lane(b, i));                       \
+    return r;                                                                                     \
+  }
+#define HAMILTON_GEOREFERENCE_TERNARY(name, intrinsic)                                            \
+  template <typename A, typename B, typename C, std::size_t G = width<A, B, C>>                           \
+  HAMILTON_GEOREFERENCE_AVX512_TARGET __attribute__((always_inline)) Lanes<G> name(A a, B b, C c) { \
+    Lanes<G> r;                                                                                   \
+    for (std::size_t i = 0; i < G; ++i) r.v[i] = intrinsic(lane(a, i), lane(b, i), lane(c, i));           \
+    return r;                                                                                     \
+  }
+HAMILTON_GEOREFERENCE_BINARY(mul, _mm512_mul_pd)
+HAMILTON_GEOREFERENCE_BINARY(add, _mm512_add_pd)
+HAMILTON_GEOREFERENCE_BINARY(sub, _mm512_sub_pd)
+HAMILTON_GEOREFERENCE_TERNARY(fma, _mm512_fmadd_pd)
+HAMILTON_GEOREFERENCE_TERNARY(fms, _mm512_fmsub_pd)
+#undef HAMILTON_GEOREFERENCE_BINARY
+#undef HAMILTON_GEOREFERENCE_TERNARY
+
+/// 8G points: times t, points p and outputs o as 24G doubles each (x y z interleaved).
+/// Non-finite point components set their lanes in `bad`. The segment's constants are read
+/// through k inside the loop (the outputs may alias them as far as the compiler knows), so
+/// that they are broadcast operands rather than registers spilled to the stack.
+template <bool tiny, std::size_t G>
+HAMILTON_GEOREFERENCE_AVX512_TARGET __attribute__((always_inline)) void points8(const FusedSegment& k, const double* t,
+                                                                                 const double* p, double* o,
+                                                                                 __mmask8& bad) {
+  Lanes<G> tv, px, py, pz;
+  for (std::size_t i = 0; i < G; ++i) {
+    tv.v[i] = _mm512_loadu_pd(t + 8 * i);
+    const double* q = p + 24 * i;
+    const __m512d a0 = _mm512_loadu_pd(q), a1 = _mm512_loadu_pd(q + 8), a2 = _mm512_loadu_pd(q + 16);
+    // a0 = x0 y0 z0 x1 y1 z1 x2 y2, a1 = z2 x3 y3 z3 x4 y4 z4 x5, a2 = y5 z5 x6 y6 z6 x7 y7 z7.
+    px.v[i] = _mm512_permutex2var_pd(_mm512_permutex2var_pd(a0, _mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0), a1),
+                                     _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 10, 13), a2);
+    py.v[i] = _mm512_permutex2var_pd(_mm512_permutex2var_pd(a0, _mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0), a1),
+                                     _mm512_setr_epi64(0, 1, 2, 3, 4, 8, 11, 14), a2);
+    pz.v[i] = _mm512_permutex2var_pd(_mm512_permutex2var_pd(a0, _mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0), a1),
+                                     _mm512_setr_epi64(0, 1, 2, 3, 4, 9, 12, 15), a2);
+    // NaN (quiet 0x01, signalling 0x80) or ±Inf (0x08, 0x10).
+    bad = static_cast<__mmask8>(bad | _mm512_fpclass_pd_mask(px.v[i], 0x99) | _mm512_fpclass_pd_mask(py.v[i], 0x99) |
+                                _mm512_fpclass_pd_mask(pz.v[i], 0x99));
+  }
+  const Lanes<G> s = mul(sub(tv, k.t0), k.inv);
+  const Lanes<G> ux = fma(k.m[0], px, fma(k.m[1], py, fma(k.m[2], pz, k.l[0])));
+  const Lanes<G> uy = fma(k.m[3], px, fma(k.m[4], py, fma(k.m[5], pz, k.l[1])));
+  const Lanes<G> uz = fma(k.m[6], px, fma(k.m[7], py, fma(k.m[8], pz, k.l[2])));
+  const Lanes<G> s2 = mul(s, s);
+  const Lanes<G> rx = fma(fma(k.ra[0], s, k.rb[0]), s2, mul(k.rc[0], s));
+  const Lanes<G> ry = fma(fma(k.ra[1], s, k.rb[1]), s2, mul(k.rc[1], s));
+  const Lanes<G> rz = fma(fma(k.ra[2], s, k.rb[2]), s2, mul(k.rc[2], s));
+  const Lanes<G> z = fma(rx, rx, fma(ry, ry, mul(rz, rz)));
+  Lanes<G> sa, sb;  // sin θ/θ − 1, (1 − cos θ)/θ²
+  if constexpr (tiny) {
+    sa = mul(fma(z, 1.0 / 120.0, -1.0 / 6.0), z);
+    sb = fma(mul(z, z), 1.0 / 720.0, fma(z, -1.0 / 24.0, 0.5));
+  } else {
+    sa = fma(z, 1.0 / 6227020800.0, -1.0 / 39916800.0);
+    sa = fma(sa, z, 1.0 / 362880.0);
+    sa = fma(sa, z, -1.0 / 5040.0);
+    sa = fma(sa, z, 1.0 / 120.0);
+    sa = mul(fma(sa, z, -1.0 / 6.0), z);
+    sb = fma(z, -1.0 / 479001600.0, 1.0 / 3628800.0);
+    sb = fma(sb, z, -1.0 / 40320.0);
+    sb = fma(sb, z, 1.0 / 720.0);
+    sb = fma(sb, z, -1.0 / 24.0);
+    sb = fma(sb, z, 0.5);
+  }
+  const Lanes<G> cx = fms(ry, uz, mul(rz, uy)), cy = fms(rz, ux, mul(rx, uz)), cz = fms(rx, uy, mul(ry, ux));
+  const Lanes<G> dx = fms(ry, cz, mul(rz, cy)), dy = fms(rz, cx, mul(rx, cz)), dz = fms(rx, cy, mul(ry, cx));
+  const Lanes<G> gx = add(cx, fma(fma(k.pa[0], s, k.pb[0]), s2, mul(k.pc[0], s)));
+  const Lanes<G> gy = add(cy, fma(fma(k.pa[1], s, k.pb[1]), s2, mul(k.pc[1], s)));
+  const Lanes<G> gz = add(cz, fma(fma(k.pa[2], s, k.pb[2]), s2, mul(k.pc[2], s)));
+  const Lanes<G> hx = fma(sa, cx, mul(sb, dx)), hy = fma(sa, cy, mul(sb, dy)), hz = fma(sa, cz, mul(sb, dz));
+  const Lanes<G> X = add(k.base[0], add(add(ux, gx), hx));
+  const Lanes<G> Y = add(k.base[1], add(add(uy, gy), hy));
+  const Lanes<G> Z = add(k.base[2], add(add(uz, gz), hz));
+  for (std::size_t i = 0; i < G; ++i) {
+    // o0 = x0 y0 z0 x1 y1 z1 x2 y2, o1 = z2 x3 y3 z3 x4 y4 z4 x5, o2 = y5 z5 x6 y6 z6 x7 y7 z7.
+    const __m512d xy0 = _mm512_permutex2var_pd(X.v[i], _mm512_setr_epi64(0, 8, 0, 1, 9, 1, 2, 10), Y.v[i]);
+    const __m512d xy1 = _mm512_permutex2var_pd(X.v[i], _mm512_setr_epi64(0, 3, 11, 0, 4, 12, 0, 5), Y.v[i]);
+    const __m512d xy2 = _mm512_permutex2var_pd(X.v[i], _mm512_setr_epi64(13, 0, 6, 14, 0, 7, 15, 0), Y.v[i]);
+    double* q = o + 24 * i;
+    _mm512_storeu_pd(q, _mm512_mask_permutexvar_pd(xy0, 0x24, _mm512_setr_epi64(0, 0, 0, 0, 0, 1, 0, 0), Z.v[i]));
+    _mm512_storeu_pd(q + 8, _mm512_mask_permutexvar_pd(xy1, 0x49, _mm512_setr_epi64(2, 0, 0, 3, 0, 0, 4, 0), Z.v[i]));
+    _mm512_storeu_pd(q + 16, _mm512_mask_permutexvar_pd(xy2, 0x92, _mm512_setr_epi64(0, 5, 0, 0, 6, 0, 0, 7), Z.v[i]));
+  }
+}
+
+/// How far ahead of the loop the points' and outputs' cache lines are requested, in points.
+inline constexpr std::size_t prefetch_distance = 256;
+
+/// The fused loop on the first m − m mod 8 of m points of one segment (times t, points p and
+/// outputs o as 3m doubles); whether some point among them had a non-finite component.
+/// `ahead`: how many points the arrays hold from p and o on (≥ m), the bound of the
+/// prefetches.
+template <bool tiny>
+HAMILTON_GEOREFERENCE_AVX512_TARGET __attribute__((noinline)) bool run(const FusedSegment& k, const double* t,
+                                                                        const double* p, double* o, std::size_t m,
+                                                                        std::size_t ahead) {
+  __mmask8 bad = 0;
+  std::size_t j = 0;
+  for (; j + 16 <= m; j += 16) {
+    if (j + prefetch_distance + 16 <= ahead) {
+      const char* pp = reinterpret_cast<const char*>(p + 3 * (j + prefetch_distance));
+      const char* po = reinterpret_cast<const char*>(o + 3 * (j + prefetch_distance));
+      for (int l = 0; l < 6; ++l) _mm_prefetch(pp + 64 * l, _MM_HINT_T0);
+      for (int l = 0; l < 6; ++l) _mm_prefetch(po + 64 * l, _MM_HINT_T0);
+    }
+    points8<tiny, 2>(k, t + j, p + 3 * j, o + 3 * j, bad);
+  }
+  if (j + 8 <= m) points8<tiny, 1>(k, t + j, p + 3 * j, o + 3 * j, bad);
+  return bad != 0;
+}
+
+}  // namespace avx512_georeference
+}  // namespace detail
+}  // namespace hamilton
+
+#endif  // HAMILTON_AVX512_GEOREFERENCE
