@@ -3,7 +3,8 @@
 // and on the SLERP trajectory, beside the same job written plainly with Eigen (per point a
 // binary search, Eigen's slerp, linear position, Matrix3d · vector), and beside the memory
 // floor: a loop that only reads the times and points and writes the results (with ordinary
-// stores, and with non-temporal ones).
+// stores, and with non-temporal ones). The float rows: float points into float outputs, and
+// their floor.
 #include "libraries.hpp"
 
 #include <hamilton/georeference.hpp>
@@ -97,6 +98,38 @@ void georeference_in_cache(benchmark::State& state, hamilton::AttitudeInterpolat
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(m));
 }
 
+// Float points into float outputs (with the survey's local origin: millimetres kept), the
+// arithmetic in double: the same call on 10⁶ points, and the floor for its 32 bytes a point.
+void georeference_float(benchmark::State& state) {
+  const Survey& s = survey();
+  const hamilton::PoseTrajectory<double> traj = trajectory(s, hamilton::AttitudeInterpolation::spline);
+  bench::Array<Eigen::Vector3f> points(s.points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) points[i] = s.points[i].cast<float>();
+  auto out = bench::output<Eigen::Vector3f>(s.t.size());
+  for (auto _ : state) {
+    hamilton::to_mapping_frame(traj, s.g, s.t.data(), points.data(), s.t.size(), out.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(s.t.size()));
+}
+
+void memory_floor_float(benchmark::State& state) {
+  const Survey& s = survey();
+  bench::Array<Eigen::Vector3f> points(s.points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) points[i] = s.points[i].cast<float>();
+  auto out = bench::output<Eigen::Vector3f>(s.t.size());
+  for (auto _ : state) {
+    const double* HAMILTON_RESTRICT t = s.t.data();
+    const Eigen::Vector3f* HAMILTON_RESTRICT p = points.data();
+    Eigen::Vector3f* HAMILTON_RESTRICT o = out.data();
+    for (std::size_t n = 0; n < s.t.size(); ++n) o[n] = p[n] + Eigen::Vector3f::Constant(static_cast<float>(t[n]));
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(s.t.size()));
+}
+
 void georeference_spline(benchmark::State& state) { georeference(state, hamilton::AttitudeInterpolation::spline); }
 void georeference_spline_in_cache(benchmark::State& state) { georeference_in_cache(state, hamilton::AttitudeInterpolation::spline); }
 void georeference_slerp(benchmark::State& state) { georeference(state, hamilton::AttitudeInterpolation::slerp); }
@@ -183,6 +216,8 @@ BENCHMARK(georeference_slerp)->Name("georeference/double/hamilton_slerp")->Unit(
 BENCHMARK(georeference_eigen)->Name("georeference/double/Eigen")->Unit(benchmark::kMillisecond);
 BENCHMARK(georeference_spline_in_cache)->Name("georeference/double/hamilton_spline_512_in_cache");
 BENCHMARK(memory_floor)->Name("georeference/double/memory_floor")->Unit(benchmark::kMillisecond);
+BENCHMARK(georeference_float)->Name("georeference/float/hamilton_spline")->Unit(benchmark::kMillisecond);
+BENCHMARK(memory_floor_float)->Name("georeference/float/memory_floor")->Unit(benchmark::kMillisecond);
 #if defined(__SSE2__)
 BENCHMARK(memory_floor_streaming)->Name("georeference/double/memory_floor_streaming")->Unit(benchmark::kMillisecond);
 #endif

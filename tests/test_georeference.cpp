@@ -14,9 +14,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 using hamilton::GeoreferenceParameters;
@@ -506,20 +509,69 @@ TEST_CASE("georeference: the fused loop refuses the first non-finite point, afte
   CHECK_NOTHROW(hamilton::to_mapping_frame(traj, g, t.data(), huge_d.data(), n, outd.data()));
 }
 
+// The kernel against the plain loop (see the test case below) for points of S and outputs
+// of Q on one trajectory: the worst difference over the scale summed, in eps of double, less
+// for float outputs one float ulp of each output (their rounding may fall either side).
+template <typename S, typename Q>
+double kernel_against_plain_loop(const PoseTrajectory<double>& traj, const GeoreferenceParameters<double>& g) {
+  using VS = Eigen::Matrix<S, 3, 1>;
+  using VQ = Eigen::Matrix<Q, 3, 1>;
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> ur(-400, 400);
+  const VQ sentinel = VQ::Constant(Q(-7));
+  double worst = 0;
+  for (std::size_t n = 1; n <= 80; ++n) {
+    for (std::size_t offset = 0; offset < 16; ++offset) {
+      // The batch from element `offset` of its arrays (12- or 24-byte points from a 16-byte
+      // boundary: every 4- or 8-byte offset mod 64), a point each 1/2000 s from
+      // 0.013 + offset/200 s (the last offsets' runs cross the key at 0.1 s).
+      std::vector<double> tb(n + 16);
+      std::vector<VS> pb(n + 16);
+      std::vector<VQ> plain(n + 18, sentinel), kernel(n + 18, sentinel);
+      for (std::size_t i = 0; i < n; ++i) {
+        tb[offset + i] = 0.013 + static_cast<double>(offset) / 200 + static_cast<double>(i) / 2000;
+        pb[offset + i] = Vector3d(ur(rng), ur(rng), ur(rng)).cast<S>();
+      }
+      const double* t = tb.data() + offset;
+      const VS* pts = pb.data() + offset;
+      hamilton::set_simd_limit(hamilton::SimdLevel::avx2);
+      hamilton::to_mapping_frame(traj, g, t, pts, n, plain.data() + offset);
+      hamilton::set_simd_limit(hamilton::SimdLevel::avx512);
+      hamilton::to_mapping_frame(traj, g, t, pts, n, kernel.data() + offset);
+      for (std::size_t i = 0; i < n; ++i) {
+        const VQ& k = kernel[offset + i];
+        const VQ& p = plain[offset + i];
+        const double scale =
+            (g.lever_arm + pts[i].template cast<double>()).norm() + (traj.position(t[i]) - g.origin).norm();
+        double error = 0;
+        for (Eigen::Index c = 0; c < 3; ++c) {
+          const Q a = std::abs(p(c));
+          const double rounding = std::is_same_v<Q, float> ? double(std::nextafter(a, std::numeric_limits<Q>::infinity()) - a) : 0.0;
+          error = std::max(error, std::max(0.0, std::abs(double(k(c)) - double(p(c))) - rounding));
+        }
+        worst = std::max(worst, error / scale);
+      }
+      CHECK(kernel[offset + n] == sentinel);
+      CHECK(plain[offset + n] == sentinel);
+    }
+  }
+  return worst / std::numeric_limits<double>::epsilon();
+}
+
 TEST_CASE("georeference: the fused loop's AVX-512 kernel against its plain loop, at every length, offset and lane",
           "[georeference]") {
   // The kernel (detail/georeference_avx512.hpp) contracts the plain loop's products and sums
   // into FMA: within 2 eps of the scale summed (|R r + a| + |r_ins − o|) of the plain loop,
-  // which the AVX2 level (or the baseline) runs. Runs of every length from 1 to 80 (the
-  // kernel's groups of 16 and 8, the plain tail), arrays at every 8-byte offset mod 64,
-  // prefetches bounded by the arrays, a run that crosses a key; both series classes;
-  // nothing written past n. Where the CPU has no AVX-512, or the build targets it (no
-  // dispatch), both calls take one path and agree exactly.
+  // which the AVX2 level (or the baseline) runs; float outputs within that and their own
+  // rounding. Float and double points and outputs; runs of every length from 1 to 80 (the
+  // kernel's groups of 16 and 8, the plain tail); arrays at every offset mod 64; prefetches
+  // bounded by the arrays; a run that crosses a key; both series classes; nothing written
+  // past n. Where the CPU has no AVX-512, or the build targets it (no dispatch), both calls
+  // take one path and agree exactly.
   struct RestoreLimit {
     ~RestoreLimit() { hamilton::set_simd_limit(hamilton::SimdLevel::avx512); }
   } restore;
   const Mount mount;
-  const double eps = std::numeric_limits<double>::epsilon();
   for (const double rate : {0.05, 1.0}) {  // 0.005 and 0.1 rad per 10 Hz segment: both classes
     std::vector<double> kt;
     std::vector<Quaterniond> kq;
@@ -537,38 +589,45 @@ TEST_CASE("georeference: the fused loop's AVX-512 kernel against its plain loop,
     g.lever_arm = mount.lever.cast<double>();
     g.navigation_to_mapping = hamilton::ned_to_grid_enu(0.02);
     g.origin = Vector3d(512000, 5412000, 0);
-    std::mt19937_64 rng(29);
-    std::uniform_real_distribution<double> ur(-400, 400);
-    const Vector3d sentinel(-7, -7, -7);
-    double worst = 0;
-    for (std::size_t n = 1; n <= 80; ++n) {
-      for (std::size_t offset = 0; offset < 8; ++offset) {
-        // The batch from element `offset` of its arrays (24-byte points from a 16-byte
-        // boundary: every 8-byte offset mod 64), a point each 1/2000 s from 0.013 + offset/100
-        // s (the last offsets' runs cross the key at 0.1 s).
-        std::vector<double> tb(n + 8);
-        std::vector<Vector3d> pb(n + 8), plain(n + 10, sentinel), kernel(n + 10, sentinel);
-        for (std::size_t i = 0; i < n; ++i) {
-          tb[offset + i] = 0.013 + static_cast<double>(offset) / 100 + static_cast<double>(i) / 2000;
-          pb[offset + i] = Vector3d(ur(rng), ur(rng), ur(rng));
-        }
-        const double* t = tb.data() + offset;
-        const Vector3d* pts = pb.data() + offset;
-        hamilton::set_simd_limit(hamilton::SimdLevel::avx2);
-        hamilton::to_mapping_frame(traj, g, t, pts, n, plain.data() + offset);
-        hamilton::set_simd_limit(hamilton::SimdLevel::avx512);
-        hamilton::to_mapping_frame(traj, g, t, pts, n, kernel.data() + offset);
-        for (std::size_t i = 0; i < n; ++i) {
-          const double scale = (g.lever_arm + pts[i]).norm() + (traj.position(t[i]) - g.origin).norm();
-          worst = std::max(worst, (kernel[offset + i] - plain[offset + i]).norm() / scale);
-        }
-        CHECK(kernel[offset + n] == sentinel);
-        CHECK(plain[offset + n] == sentinel);
+    const double dd = kernel_against_plain_loop<double, double>(traj, g);
+    const double fd = kernel_against_plain_loop<float, double>(traj, g);
+    const double df = kernel_against_plain_loop<double, float>(traj, g);
+    const double ff = kernel_against_plain_loop<float, float>(traj, g);
+    INFO("rate " << rate << " rad/s, level " << static_cast<int>(hamilton::simd_level()) << ": kernel against the plain loop "
+                 << dd << " eps (double points and outputs), " << fd << " (float points), " << df << " (float outputs), "
+                 << ff << " (float both)");
+    CHECK(dd <= 2);
+    CHECK(fd <= 2);
+    CHECK(df <= 2);
+    CHECK(ff <= 2);
+    // Float outputs beyond ±FLT_MAX are ±∞ on both paths (narrow_to), the finite ones equal.
+    std::vector<double> t(40);
+    std::vector<Vector3d> huge(40);
+    std::vector<Vector3f> plain(40), kernel(40);
+    for (std::size_t i = 0; i < 40; ++i) {
+      t[i] = 0.02 + static_cast<double>(i) / 2000;
+      const double x = (i % 2 ? 1 : -1) * std::ldexp(1.0, 100 + static_cast<int>(i % 40));
+      huge[i] = Vector3d(x, i % 3 ? x : 1.0, 3.0);
+    }
+    hamilton::set_simd_limit(hamilton::SimdLevel::avx2);
+    hamilton::to_mapping_frame(traj, g, t.data(), huge.data(), 40, plain.data());
+    hamilton::set_simd_limit(hamilton::SimdLevel::avx512);
+    hamilton::to_mapping_frame(traj, g, t.data(), huge.data(), 40, kernel.data());
+    // (Compared by their bits: -ffast-math folds std::isinf and comparisons with ∞.)
+    const auto bits = [](float x) {
+      std::uint32_t b;
+      std::memcpy(&b, &x, sizeof b);
+      return b;
+    };
+    int infinite = 0;
+    for (std::size_t i = 0; i < 40; ++i) {
+      for (Eigen::Index c = 0; c < 3; ++c) {
+        const bool inf = (bits(plain[i](c)) & 0x7FFFFFFFu) == 0x7F800000u;
+        infinite += inf ? 1 : 0;
+        if (inf) CHECK(bits(kernel[i](c)) == bits(plain[i](c)));
       }
     }
-    INFO("rate " << rate << " rad/s, level " << static_cast<int>(hamilton::simd_level()) << ": kernel against the plain loop "
-                 << worst / eps << " eps");
-    CHECK(worst <= 2 * eps);
+    CHECK(infinite > 20);
   }
 }
 
@@ -601,7 +660,22 @@ TEST_CASE("georeference: the fused loop refuses a non-finite point in every lane
         if (std::string(e.what()).rfind("hamilton::to_mapping_frame: point " + std::to_string(at) + " (", 0) == 0) ++refused;
       }
     }
+    // Float points: the same lanes.
+    const std::vector<Vector3f> pf(n, Vector3f(0, 5, 300));
+    int refused_float = 0;
+    for (std::size_t at = 2048; at < n; ++at) {
+      std::vector<Vector3f> p = pf;
+      p[at](static_cast<Eigen::Index>(at % 3)) = static_cast<float>(bad[(at / 3) % 3]);
+      try {
+        hamilton::to_mapping_frame(traj, g, t.data(), p.data(), n, out.data());
+      } catch (const std::invalid_argument& e) {
+        if (std::string(e.what()).rfind("hamilton::to_mapping_frame: point " + std::to_string(at) + " (", 0) == 0) {
+          ++refused_float;
+        }
+      }
+    }
     INFO("level " << static_cast<int>(hamilton::simd_level()));
     CHECK(refused == static_cast<int>(n - 2048));
+    CHECK(refused_float == static_cast<int>(n - 2048));
   }
 }

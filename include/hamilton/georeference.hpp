@@ -88,18 +88,20 @@ HAMILTON_ALWAYS_INLINE auto exponent_all_ones_flag(S x) {
 
 // The fused loop over m points of segment k (times t, sensor points as 3m scalars, outputs
 // as 3m scalars; `ahead` ≥ m points in the arrays from pts and out on, the bound of the
-// AVX-512 kernel's prefetches); whether some point had a non-finite component. Double
-// points and outputs on AVX-512 take the kernel (detail/georeference_avx512.hpp) for all but
-// the last m mod 8, which take the loop below.
+// AVX-512 kernel's prefetches); whether some point had a non-finite component. On AVX-512,
+// float and double points and outputs take the kernel (detail/georeference_avx512.hpp) for
+// all but the last m mod 8, which take the loop below.
 template <bool tiny, typename S, typename Q>
 bool fused_forward_run(const FusedSegment& k, const double* HAMILTON_RESTRICT t, const S* HAMILTON_RESTRICT pts,
                        Q* HAMILTON_RESTRICT out, std::size_t m, std::size_t ahead) {
   bool kernel_bad = false;
 #if HAMILTON_AVX512_GEOREFERENCE
-  if constexpr (std::is_same_v<S, double> && std::is_same_v<Q, double>) {
+  constexpr bool ieee_s = std::is_same_v<S, double> || std::is_same_v<S, float>;
+  constexpr bool ieee_q = std::is_same_v<Q, double> || std::is_same_v<Q, float>;
+  if constexpr (ieee_s && ieee_q) {
     if (avx512_georeference::active()) {
       const std::size_t done = m - m % 8;
-      kernel_bad = avx512_georeference::run<tiny>(k, t, pts, out, done, ahead);
+      kernel_bad = avx512_georeference::run<tiny, S, Q>(k, t, pts, out, done, ahead);
       t += done;
       pts += 3 * done;
       out += 3 * done;
@@ -451,8 +453,8 @@ void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajecto
 /// its positions already in the mapping frame.
 /// Sorted runs of times with double attitudes and times take one loop per segment that
 /// samples and applies the equation together (≤ 1.3 eps of |R r + a| + |r_ins − o| measured
-/// at every dispatch level, tests/test_georeference.cpp; on AVX-512, double points and
-/// outputs take a kernel that contracts it into FMA, within 2 eps of the plain loop); other
+/// at every dispatch level, tests/test_georeference.cpp; on AVX-512 a kernel that contracts
+/// it into FMA, within 2 eps of the plain loop); other
 /// batches sample first, then apply it, rounding the
 /// position at |r_ins| before the origin is subtracted (0.5 nm at 5·10⁶ m).
 template <typename T, typename Time, typename S, typename Q>
