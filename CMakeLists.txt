@@ -22,13 +22,26 @@ if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYP
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(HAMILTON_BUILD_TESTS "Build hamilton's tests" ${PROJECT_IS_TOP_LEVEL})
-option(HAMILTON_BUILD_EXAMPLES "Build hamilton's examples" ${PROJECT_IS_TOP_LEVEL})
-option(HAMILTON_BUILD_BENCHMARKS "Build hamilton's benchmarks (needs Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
-option(HAMILTON_BUILD_FUZZERS "Build the libFuzzer harnesses of tests/fuzz (needs Clang)" OFF)
-option(HAMILTON_TEST_FAST_MATH "Build and run the test suite a second time with -ffast-math" ${PROJECT_IS_TOP_LEVEL})
-option(HAMILTON_WARNINGS_AS_ERRORS "Treat warnings as errors in hamilton's own targets" OFF)
-option(HAMILTON_INSTALL "Generate hamilton's install rules" ${PROJECT_IS_TOP_LEVEL})
+# Every option's default may come from an environment variable of the same name
+# (HAMILTON_TEST_FAST_MATH=OFF cmake -S . -B build): a CI that builds the tree several ways
+# keeps one configure command and varies only the environment (.ci/run).
+macro(hamilton_option name help default)
+  if(DEFINED ENV{${name}})
+    option(${name} "${help}" "$ENV{${name}}")
+  else()
+    option(${name} "${help}" ${default})
+  endif()
+endmacro()
+
+hamilton_option(HAMILTON_BUILD_TESTS "Build hamilton's tests" ${PROJECT_IS_TOP_LEVEL})
+hamilton_option(HAMILTON_BUILD_EXAMPLES "Build hamilton's examples" ${PROJECT_IS_TOP_LEVEL})
+hamilton_option(HAMILTON_BUILD_BENCHMARKS "Build hamilton's benchmarks (needs Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
+hamilton_option(HAMILTON_BUILD_FUZZERS "Build the libFuzzer harnesses of tests/fuzz (needs Clang)" OFF)
+hamilton_option(HAMILTON_TEST_FAST_MATH "Build and run the test suite a second time with -ffast-math" ${PROJECT_IS_TOP_LEVEL})
+hamilton_option(HAMILTON_TEST_NATIVE "Build the tests' -march=native and AVX2 variants too (where the machine runs them)" ${PROJECT_IS_TOP_LEVEL})
+hamilton_option(HAMILTON_TEST_COMPILE_CHECKS "Test that each header compiles alone, that a consumer's build prints nothing (GCC and Clang, six flag sets) and that renamed names are deprecated" ${PROJECT_IS_TOP_LEVEL})
+hamilton_option(HAMILTON_WARNINGS_AS_ERRORS "Treat warnings as errors in hamilton's own targets" OFF)
+hamilton_option(HAMILTON_INSTALL "Generate hamilton's install rules" ${PROJECT_IS_TOP_LEVEL})
 
 # Eigen 3.3 up to 5. No version is passed to find_package: Eigen 3.4's version file
 # (SameMajorVersion) rejects the range 3.3...5, and Eigen 5's rejects a plain 3.3.

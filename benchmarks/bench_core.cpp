@@ -184,7 +184,7 @@ void batch_product(benchmark::State& state) {
   const auto& d = bench::cached<Arrays<bench::Hamilton, T>>(n);
   auto out = bench::output<hamilton::Quaternion<T>>(n);
   for (auto _ : state) {
-    hamilton::batch::multiply(d.a.data(), d.b.data(), out.data(), n);
+    hamilton::batch::multiply(d.a.data(), d.b.data(), n, out.data());
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
@@ -198,7 +198,7 @@ void batch_rotate(benchmark::State& state) {
   const auto& d = bench::cached<Arrays<bench::Hamilton, T>>(n);
   auto out = bench::output<Eigen::Matrix<T, 3, 1>>(n);
   for (auto _ : state) {
-    hamilton::batch::rotate(d.a.data(), d.v.data(), out.data(), n);
+    hamilton::batch::rotate(d.a.data(), d.v.data(), n, out.data());
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
@@ -213,7 +213,7 @@ void batch_rotate_one_quaternion(benchmark::State& state) {
   const auto& d = bench::cached<Arrays<bench::Hamilton, T>>(n);
   auto out = bench::output<Eigen::Matrix<T, 3, 1>>(n);
   for (auto _ : state) {
-    hamilton::batch::rotate(d.a[0], d.v.data(), out.data(), n);
+    hamilton::batch::rotate(d.a[0], d.v.data(), n, out.data());
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
@@ -243,7 +243,7 @@ void batch_to_matrix(benchmark::State& state) {
   const auto& d = bench::cached<Arrays<bench::Hamilton, T>>(n);
   auto out = bench::output<Eigen::Matrix<T, 3, 3>>(n);
   for (auto _ : state) {
-    hamilton::batch::to_rotation_matrix(d.a.data(), out.data(), n);
+    hamilton::batch::to_rotation_matrix(d.a.data(), n, out.data());
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
@@ -256,7 +256,7 @@ void batch_from_matrix(benchmark::State& state) {
   const auto& d = bench::cached<Arrays<bench::Hamilton, T>>(n);
   auto out = bench::output<hamilton::Quaternion<T>>(n);
   for (auto _ : state) {
-    hamilton::batch::from_rotation_matrix(d.m.data(), out.data(), n);
+    hamilton::batch::from_rotation_matrix(d.m.data(), n, out.data());
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }

@@ -66,7 +66,7 @@ void batch_slerp(benchmark::State& state) {
   const auto& in = bench::cached<Inputs>(n);
   auto out = bench::output<typename std::decay_t<decltype(in.a)>::value_type>(n);
   for (auto _ : state) {
-    hamilton::batch::slerp(in.a.data(), in.b.data(), in.t.data(), out.data(), n);
+    hamilton::batch::slerp(in.a.data(), in.b.data(), in.t.data(), n, out.data());
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }

@@ -188,7 +188,7 @@ void run(const Motion& m, const char* csv_dir, const char* tag) {
     if (n % 10 != 0) continue;  // rates on every tenth point
     const Vector3d w = true_rate(m, t);
     max_rate = std::max(max_rate, w.norm());
-    const double rs = (trajectory.angular_velocity_body(trajectory.segment_index(t)) - w).norm();
+    const double rs = (trajectory.segment_angular_velocity_body(trajectory.segment_index(t)) - w).norm();
     const double rp = (spline.angular_velocity_body(t) - w).norm();
     rate_spline_p = std::max(rate_spline_p, (spline_p.angular_velocity_body(t) - w).norm());
     if (n % 100 == 0) {

@@ -20,21 +20,21 @@ void print_q(const char* label, const Quaterniond& q) {
 int main() {
   // A scanner's mounting rotation: 30 deg about an axis tilted out of the xy-plane.
   const Vector3d axis = Vector3d(1, 2, 2).normalized();
-  const Quaterniond q = hamilton::from_axis_angle(axis, hamilton::degrees(30.0));
+  const Quaterniond q = hamilton::from_axis_angle(axis, hamilton::deg_to_rad(30.0));
 
   std::printf("One rotation, every representation\n");
   print_q("quaternion (w; x, y, z):", q);
   const hamilton::AxisAngle<double> aa = hamilton::to_axis_angle(q);
   std::printf("%-34s axis (% .12f, % .12f, % .12f), angle %.12f deg\n", "axis-angle:", aa.axis(0), aa.axis(1),
-              aa.axis(2), hamilton::to_degrees(aa.angle));
+              aa.axis(2), hamilton::rad_to_deg(aa.angle));
   const Vector3d rv = hamilton::to_rotation_vector(q);
   std::printf("%-34s (% .12f, % .12f, % .12f) rad\n", "rotation vector:", rv(0), rv(1), rv(2));
   const Eigen::Matrix3d R = hamilton::to_rotation_matrix(q);
   std::printf("rotation matrix:\n");
   for (int i = 0; i < 3; ++i) std::printf("    [% .12f % .12f % .12f]\n", R(i, 0), R(i, 1), R(i, 2));
   const hamilton::EulerAngles<double> opk = hamilton::to_omega_phi_kappa(q);
-  std::printf("%-34s (%.9f, %.9f, %.9f) deg\n", "omega-phi-kappa:", hamilton::to_degrees(opk[0]),
-              hamilton::to_degrees(opk[1]), hamilton::to_degrees(opk[2]));
+  std::printf("%-34s (%.9f, %.9f, %.9f) deg\n", "omega-phi-kappa:", hamilton::rad_to_deg(opk[0]),
+              hamilton::rad_to_deg(opk[1]), hamilton::rad_to_deg(opk[2]));
 
   std::printf("\nBack to the quaternion from each (angle to the original, rad)\n");
   const Quaterniond from_aa = hamilton::from_axis_angle(aa);
@@ -50,7 +50,7 @@ int main() {
   const std::vector<Vector3d> cloud = {Vector3d(1, 0, 0), Vector3d(0, 1, 0), Vector3d(0, 0, 1),
                                        Vector3d(1, 1, 1), Vector3d(-2, 0.5, 3), axis};
   std::vector<Vector3d> batch(cloud.size());
-  hamilton::batch::rotate(q, cloud.data(), batch.data(), cloud.size());
+  hamilton::batch::rotate(q, cloud.data(), cloud.size(), batch.data());
   std::printf("  %-28s %-40s %s\n", "point", "rotated", "|q v q* - R v|, |batch - R v|");
   for (std::size_t i = 0; i < cloud.size(); ++i) {
     const Vector3d& v = cloud[i];

@@ -2,7 +2,7 @@
 // element by element, to within 1 eps (the compiler may contract multiplies and adds into
 // FMAs differently in a vectorised loop). Built three times: as test_batch; as
 // test_batch_streaming with HAMILTON_BATCH_STREAMING_BYTES = 0, so that every size takes
-// the non-temporal-store path as well; and as test_batch_native, the same with
+// the non-temporal-store path as well; and as test_batch_native_streaming, the same with
 // -march=native, for the AVX-512 kernels where the machine has them.
 #include <hamilton/batch.hpp>
 #include <hamilton/dispatch.hpp>
@@ -82,34 +82,34 @@ void check_batches(const Data<T>& d, std::size_t n, std::size_t in_offset, std::
     REQUIRE(m_store.back() == Eigen::Matrix<T, 3, 3>::Constant(7));
   };
 
-  hamilton::batch::multiply(a, b, q, n);
+  hamilton::batch::multiply(a, b, n, q);
   for (std::size_t i = 0; i < n; ++i) REQUIRE(hamilton::is_approx(q[i], a[i] * b[i], tol));
 
-  hamilton::batch::rotate(a, u, v, n);
+  hamilton::batch::rotate(a, u, n, v);
   for (std::size_t i = 0; i < n; ++i) REQUIRE((v[i] - hamilton::rotate(a[i], u[i])).cwiseAbs().maxCoeff() <= 2 * tol);
 
-  hamilton::batch::rotate(d.a[5], u, v, n);
+  hamilton::batch::rotate(d.a[5], u, n, v);
   for (std::size_t i = 0; i < n; ++i)  // through R(q): within rotate's own 4 eps of it
     REQUIRE((v[i] - hamilton::rotate(d.a[5], u[i])).cwiseAbs().maxCoeff() <= 8 * tol);
 
-  hamilton::batch::to_rotation_matrix(a, m, n);
+  hamilton::batch::to_rotation_matrix(a, n, m);
   for (std::size_t i = 0; i < n; ++i) REQUIRE((m[i] - hamilton::to_rotation_matrix(a[i])).cwiseAbs().maxCoeff() <= tol);
 
-  hamilton::batch::from_rotation_matrix(r, q, n);
+  hamilton::batch::from_rotation_matrix(r, n, q);
   for (std::size_t i = 0; i < n; ++i) REQUIRE(hamilton::is_approx(q[i], hamilton::from_rotation_matrix(r[i]), tol));
 
-  hamilton::batch::slerp(a, b, t, q, n);
+  hamilton::batch::slerp(a, b, t, n, q);
   std::size_t by_chord = 0;
   for (std::size_t i = 0; i < n; ++i) {
     // The batch takes |v| from the errno-free root, as slerp_vectorisable does; slerp() in a
     // scalar build from std::sqrt, up to 1 ulp apart, which moves the result by up to 2.25
     // eps (tests/test_edge_cases.cpp, issue 15.10). Float on AVX-512 takes the chord
-    // polynomial where it applies (detail/slerp_avx512.hpp): slerp_by_chord's result there,
-    // bit for bit where the build does not contract multiplies and adds (test_batch_native does).
+    // polynomial where it applies (kernels/slerp_chord_avx512.hpp): slerp_by_chord's result there,
+    // bit for bit where the build does not contract multiplies and adds (test_batch_native_streaming does).
     hamilton::Quaternion<T> expected = hamilton::detail::slerp_vectorisable(a[i], b[i], t[i]);
-#if HAMILTON_AVX512_SLERP
+#if HAMILTON_AVX512_KERNELS
     if constexpr (std::is_same_v<T, float>) {
-      if (hamilton::detail::avx512_slerp::active() && hamilton::detail::slerp_by_chord(a[i], b[i], t[i], expected)) {
+      if (hamilton::detail::avx512_kernels_active() && hamilton::detail::slerp_by_chord(a[i].data(), b[i].data(), t[i], expected.data())) {
         ++by_chord;
         if (chord_bit_exact) REQUIRE(q[i] == expected);
       }
@@ -120,12 +120,12 @@ void check_batches(const Data<T>& d, std::size_t n, std::size_t in_offset, std::
     if (t[i] == T(0)) REQUIRE(q[i] == a[i]);
     if (t[i] == T(1)) REQUIRE((q[i] == b[i] || q[i] == -b[i]));
   }
-#if HAMILTON_AVX512_SLERP
+#if HAMILTON_AVX512_KERNELS
   // (The random pairs are within 90° about once in five.)
-  if (std::is_same_v<T, float> && n >= 127 && hamilton::detail::avx512_slerp::active()) REQUIRE(by_chord > 0);
+  if (std::is_same_v<T, float> && n >= 127 && hamilton::detail::avx512_kernels_active()) REQUIRE(by_chord > 0);
 #endif
 
-  hamilton::batch::slerp(d.a[3], d.b[3], t, q, n);
+  hamilton::batch::slerp(d.a[3], d.b[3], t, n, q);
   for (std::size_t i = 0; i < n; ++i)
     REQUIRE(hamilton::is_approx(q[i], hamilton::detail::slerp_vectorisable(d.a[3], d.b[3], t[i]), 2 * tol));
   untouched();

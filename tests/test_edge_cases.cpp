@@ -44,17 +44,17 @@ hamilton::EulerAngles<T> extract(EulerSequence s, bool extrinsic, const hamilton
 // through the quaternion and through the matrix overload.
 template <typename T>
 void check_exact_lock_grid() {
-  using hamilton::degrees;
+  using hamilton::deg_to_rad;
   int cases = 0;
   for (const EulerSequence s : all_sequences()) {
-    const T locks[2] = {proper(s) ? T(0) : degrees(T(-90)), proper(s) ? degrees(T(180)) : degrees(T(90))};
+    const T locks[2] = {proper(s) ? T(0) : deg_to_rad(T(-90)), proper(s) ? deg_to_rad(T(180)) : deg_to_rad(T(90))};
     for (const T b : locks) {
       for (int extrinsic = 0; extrinsic < 2; ++extrinsic) {
         for (int a = -180; a <= 180; a += 5) {
           for (int c = -180; c <= 180; c += 5) {
             const hamilton::Quaternion<T> q =
-                extrinsic ? hamilton::from_euler_extrinsic(s, degrees(T(a)), b, degrees(T(c)))
-                          : hamilton::from_euler(s, degrees(T(a)), b, degrees(T(c)));
+                extrinsic ? hamilton::from_euler_extrinsic(s, deg_to_rad(T(a)), b, deg_to_rad(T(c)))
+                          : hamilton::from_euler(s, deg_to_rad(T(a)), b, deg_to_rad(T(c)));
             const hamilton::EulerAngles<T> r = extract(s, extrinsic != 0, q);
             const hamilton::EulerAngles<T> rm =
                 extract(s, extrinsic != 0, hamilton::from_rotation_matrix(hamilton::to_rotation_matrix(q)));
@@ -74,22 +74,22 @@ void check_exact_lock_grid() {
 }  // namespace
 
 TEST_CASE("issue 15.1: gimbal lock is reported at an exact lock", "[edge][euler]") {
-  using hamilton::degrees;
+  using hamilton::deg_to_rad;
   // The reproducer: XYZ (−180°, 90°, −90°) came back (−180°, 89.99999999999999°, −90°), no lock.
   const hamilton::EulerAngles<double> r =
-      hamilton::to_euler(EulerSequence::XYZ, hamilton::from_euler(EulerSequence::XYZ, degrees(-180.0), degrees(90.0),
-                                                                  degrees(-90.0)));
+      hamilton::to_euler(EulerSequence::XYZ, hamilton::from_euler(EulerSequence::XYZ, deg_to_rad(-180.0), deg_to_rad(90.0),
+                                                                  deg_to_rad(-90.0)));
   CHECK(r.gimbal_lock);
-  CHECK(r[1] == degrees(90.0));  // the split rule puts the middle angle on the lock value
+  CHECK(r[1] == deg_to_rad(90.0));  // the split rule puts the middle angle on the lock value
   CHECK(r[2] == 0.0);
   // scipy's degenerate case, which FMA contraction turned into (50°, 90°−, 40°).
   const hamilton::EulerAngles<double> z =
-      hamilton::to_euler(EulerSequence::ZYX, hamilton::from_euler(EulerSequence::ZYX, degrees(45.0), degrees(90.0),
-                                                                  degrees(35.0)));
+      hamilton::to_euler(EulerSequence::ZYX, hamilton::from_euler(EulerSequence::ZYX, deg_to_rad(45.0), deg_to_rad(90.0),
+                                                                  deg_to_rad(35.0)));
   CHECK(z.gimbal_lock);
-  CHECK(z[1] == degrees(90.0));
+  CHECK(z[1] == deg_to_rad(90.0));
   CHECK(hamilton::is_same_rotation(hamilton::from_euler(EulerSequence::ZYX, z[0], z[1], z[2]),
-                                   hamilton::from_euler(EulerSequence::ZYX, degrees(45.0), degrees(90.0), degrees(35.0)),
+                                   hamilton::from_euler(EulerSequence::ZYX, deg_to_rad(45.0), deg_to_rad(90.0), deg_to_rad(35.0)),
                                    8 * eps));
   SECTION("5° grid, double") { check_exact_lock_grid<double>(); }
   SECTION("5° grid, float") { check_exact_lock_grid<float>(); }
@@ -152,7 +152,7 @@ void check_one_answer() {
       const std::size_t n = 40;
       const std::vector<Eigen::Matrix<T, 3, 3>> in(n, R);
       std::vector<hamilton::Quaternion<T>> out(n + offset);
-      hamilton::batch::from_rotation_matrix(in.data(), out.data() + offset, n);
+      hamilton::batch::from_rotation_matrix(in.data(), n, out.data() + offset);
       for (std::size_t i = 0; i < n; ++i) REQUIRE(same_bits(out[offset + i], plain));
     }
   }
@@ -372,7 +372,7 @@ TEST_CASE("issue 15.10: batch::slerp with one pair gives the scalar slerp's resu
     t[3] = 1;
     t[4] = 0;
     std::vector<Quaternionf> out(t.size());
-    hamilton::batch::slerp(a, b, t.data(), out.data(), t.size());
+    hamilton::batch::slerp(a, b, t.data(), t.size(), out.data());
     for (std::size_t i = 0; i < t.size(); ++i) {
       // The same circle in the same type (float since issue 14; double and rounded once
       // before): within the 1 eps (3 under Clang, 4 under -ffast-math) of a dispatched loop
@@ -390,7 +390,7 @@ TEST_CASE("issue 15.10: batch::slerp with one pair gives the scalar slerp's resu
 TEST_CASE("fuzzing (fuzz_slerp): ends differing by a denormal, t = 1 gives q2 exactly", "[edge][slerp]") {
   // Reproducer (corpus/slerp/finding_t1_denormal_difference): q2 = q1 but for one zero
   // component replaced by the smallest denormal. |q1 − q2|² underflows to 0, which the
-  // baseline SSE2 form (detail/slerp_sse2.hpp) took for equal ends and answered q1 at t = 1
+  // baseline SSE2 form (kernels/slerp_sse2.hpp) took for equal ends and answered q1 at t = 1
   // too; t = 1 now wins over that rule. (Under -ffast-math denormals are flushed: skipped.)
   if (!denormals_work()) return;
   auto check = [](auto one) {

@@ -132,9 +132,9 @@ TEST_CASE("away from lock the middle angle is within 2 eps", "[euler]") {
 }
 
 TEST_CASE("the seed's example: (90, 90, 90) and (180, 90, 0) omega-phi-kappa are one rotation", "[euler]") {
-  using hamilton::degrees;
-  const Quaterniond a = hamilton::from_omega_phi_kappa(degrees(90.0), degrees(90.0), degrees(90.0));
-  const Quaterniond b = hamilton::from_omega_phi_kappa(degrees(180.0), degrees(90.0), degrees(0.0));
+  using hamilton::deg_to_rad;
+  const Quaterniond a = hamilton::from_omega_phi_kappa(deg_to_rad(90.0), deg_to_rad(90.0), deg_to_rad(90.0));
+  const Quaterniond b = hamilton::from_omega_phi_kappa(deg_to_rad(180.0), deg_to_rad(90.0), deg_to_rad(0.0));
   CHECK(hamilton::is_same_rotation(a, b, 4 * eps));
   CHECK(hamilton::from_euler(EulerSequence::omega_phi_kappa, 0.1, 0.2, 0.3) ==
         hamilton::from_euler(EulerSequence::XYZ, 0.1, 0.2, 0.3));
@@ -145,7 +145,7 @@ TEST_CASE("the seed's example: (90, 90, 90) and (180, 90, 0) omega-phi-kappa are
   CHECK(r[0] == Approx(pi).margin(4 * eps));  // ω carries ω + κ = 180°
   CHECK(hamilton::is_same_rotation(hamilton::from_omega_phi_kappa(r[0], r[1], r[2]), a, 4 * eps));
   // At φ = 90°, changing ω and κ by opposite amounts changes nothing.
-  const Quaterniond c = hamilton::from_omega_phi_kappa(degrees(90.0) + 0.3, degrees(90.0), degrees(90.0) - 0.3);
+  const Quaterniond c = hamilton::from_omega_phi_kappa(deg_to_rad(90.0) + 0.3, deg_to_rad(90.0), deg_to_rad(90.0) - 0.3);
   CHECK(hamilton::is_same_rotation(a, c, 8 * eps));
   // Away from lock, no lock is reported.
   CHECK_FALSE(hamilton::to_omega_phi_kappa(hamilton::from_omega_phi_kappa(0.1, 0.2, 0.3)).gimbal_lock);
@@ -208,7 +208,7 @@ TEST_CASE("no NaN for slightly non-unit input, degree helpers", "[euler]") {
     const hamilton::EulerAngles<double> r = hamilton::to_euler(s, locked);
     for (std::size_t i = 0; i < 3; ++i) REQUIRE(std::isfinite(r[i]));
   }
-  CHECK(hamilton::degrees(180.0) == Approx(pi).epsilon(1e-16));
-  CHECK(hamilton::degrees(90) == Approx(pi / 2).epsilon(1e-16));
-  CHECK(hamilton::to_degrees(pi / 4) == Approx(45.0).epsilon(1e-15));
+  CHECK(hamilton::deg_to_rad(180.0) == Approx(pi).epsilon(1e-16));
+  CHECK(hamilton::deg_to_rad(90) == Approx(pi / 2).epsilon(1e-16));
+  CHECK(hamilton::rad_to_deg(pi / 4) == Approx(45.0).epsilon(1e-15));
 }

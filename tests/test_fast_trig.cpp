@@ -1,6 +1,6 @@
-// Tests of hamilton/detail/fast_trig.hpp against long double: the kernels SLERP and the
+// Tests of hamilton/core/fast_trig.hpp against long double: the kernels SLERP and the
 // trajectory use for float and double.
-#include <hamilton/detail/fast_trig.hpp>
+#include <hamilton/core/fast_trig.hpp>
 
 #include "support/build_flags.hpp"
 
@@ -126,7 +126,7 @@ TEST_CASE("fast first-quadrant atan2: absolute error <= 1.1 eps (1.25 under -ffa
   CHECK(hamilton::detail::atan2_first_quadrant(1.0f, 1.0f) == Approx(0.785398163f).epsilon(1e-7));
 }
 
-// sqrt_normal (detail/scalar.hpp): √x without errno, for SLERP's |v|. Under -fmath-errno
+// sqrt_normal (core/scalar.hpp): √x without errno, for SLERP's |v|. Under -fmath-errno
 // (this build's default) Newton's iteration; under -fno-math-errno std::sqrt itself. Against
 // the correctly rounded std::sqrt on every binade of the normal range.
 TEST_CASE("sqrt_normal: within 1 ulp of the correctly rounded root on 0 and normal numbers", "[fast_trig]") {

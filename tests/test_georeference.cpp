@@ -560,7 +560,7 @@ double kernel_against_plain_loop(const PoseTrajectory<double>& traj, const Geore
 
 TEST_CASE("georeference: the fused loop's AVX-512 kernel against its plain loop, at every length, offset and lane",
           "[georeference]") {
-  // The kernel (detail/georeference_avx512.hpp) contracts the plain loop's products and sums
+  // The kernel (kernels/georeference_avx512.hpp) contracts the plain loop's products and sums
   // into FMA: within 2 eps of the scale summed (|R r + a| + |r_ins − o|) of the plain loop,
   // which the AVX2 level (or the baseline) runs; float outputs within that and their own
   // rounding. Float and double points and outputs; runs of every length from 1 to 80 (the

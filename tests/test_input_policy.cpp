@@ -41,7 +41,7 @@ TEST_CASE("policy: arithmetic propagates NaN and infinity as IEEE does, unchecke
   CHECK_NAN_PROPAGATES(is_nan(hamilton::dot(a, b)));
   CHECK_NAN_PROPAGATES(any_nan(Quaterniond(hamilton::left_matrix(a) * b.coeffs())));
   std::vector<Quaterniond> x(3, a), y(3, b), out(3);
-  hamilton::batch::multiply(x.data(), y.data(), out.data(), 3);
+  hamilton::batch::multiply(x.data(), y.data(), 3, out.data());
   CHECK_NAN_PROPAGATES(any_nan(out[2]));
   // Huge values overflow to ∞ as the IEEE products do.
   CHECK(!is_finite((Quaterniond(huge, 0, 0, 0) * Quaterniond(huge, 0, 0, 0)).w()));
@@ -149,7 +149,7 @@ TEST_CASE("policy: from_rotation_matrix: unchecked, NaN in gives NaN out, never 
   std::vector<Eigen::Matrix3d> ms(20, Eigen::Matrix3d::Identity());
   ms[17](0, 0) = nan_;
   std::vector<Quaterniond> out(20);
-  hamilton::batch::from_rotation_matrix(ms.data(), out.data(), 20);
+  hamilton::batch::from_rotation_matrix(ms.data(), 20, out.data());
   CHECK_NAN_PROPAGATES(any_nan(out[17]));
   CHECK(out[16] == Quaterniond::identity());
 }
@@ -238,7 +238,7 @@ TEST_CASE("policy: AttitudeTrajectory queries: NaN invalid, outside the span as 
   CHECK(clamp.at(inf_) == r);
   CHECK_THROWS_AS(cv.at(inf_), std::out_of_range);
   CHECK(std::abs(cv.at(1e12).norm() - 1) <= 4 * eps);
-  CHECK_THROWS_AS(none.angular_velocity_world(1), std::out_of_range);
+  CHECK_THROWS_AS(none.segment_angular_velocity_world(1), std::out_of_range);
   std::vector<Quaterniond> out(2, Quaterniond(7, 7, 7, 7));
   const std::vector<double> ts = {0.5, nan_};
   CHECK_THROWS_AS(none.sample(ts.data(), 2, out.data()), std::invalid_argument);
@@ -270,12 +270,12 @@ TEST_CASE("policy: to_euler: any finite non-zero scale; NaN gives NaN angles, no
 TEST_CASE("policy: batch functions: n = 0 writes nothing; elements as the scalar functions", "[policy]") {
   std::vector<Quaterniond> a(1, unit_q), out(1, Quaterniond(7, 7, 7, 7));
   std::vector<double> t(1, 0.5);
-  hamilton::batch::multiply(a.data(), a.data(), out.data(), 0);
-  hamilton::batch::slerp(a.data(), a.data(), t.data(), out.data(), 0);
-  hamilton::batch::slerp(unit_q, unit_q, t.data(), out.data(), 0);
-  hamilton::batch::from_rotation_matrix(static_cast<const Eigen::Matrix3d*>(nullptr), out.data(), 0);
+  hamilton::batch::multiply(a.data(), a.data(), 0, out.data());
+  hamilton::batch::slerp(a.data(), a.data(), t.data(), 0, out.data());
+  hamilton::batch::slerp(unit_q, unit_q, t.data(), 0, out.data());
+  hamilton::batch::from_rotation_matrix(static_cast<const Eigen::Matrix3d*>(nullptr), 0, out.data());
   CHECK(out[0] == Quaterniond(7, 7, 7, 7));
   t[0] = nan_;
-  hamilton::batch::slerp(unit_q, unit_q, t.data(), out.data(), 1);
+  hamilton::batch::slerp(unit_q, unit_q, t.data(), 1, out.data());
   CHECK_NAN_PROPAGATES(any_nan(out[0]));
 }

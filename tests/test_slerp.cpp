@@ -182,7 +182,7 @@ AdversarialSlerpCase<T> adversarial_slerp_case(std::mt19937_64& g, std::size_t n
 }
 
 // slerp() beside the general form (GreatCircle, the only form off baseline x86-64) on the
-// inputs where the baseline SSE2 form (detail/slerp_sse2.hpp) is taken or just refused:
+// inputs where the baseline SSE2 form (kernels/slerp_sse2.hpp) is taken or just refused:
 // rotations on both sides of its 90° limit, angles from 10^-300 up, t at and next to 0 and 1.
 template <typename T>
 void check_baseline_form() {
@@ -216,7 +216,7 @@ void check_baseline_form() {
 
 }  // namespace
 
-// The chord polynomial (detail/slerp_chord.hpp: the float formula of the SSE2 kernel and of
+// The chord polynomial (kernels/slerp_chord.hpp: the float formula of the SSE2 kernel and of
 // batch::slerp's AVX-512 kernel, in plain C++ here, so checked in every build) and batch::slerp
 // over the adversarial inputs above (angles from 10^-40 rad), against long double.
 TEST_CASE("float slerp by the chord polynomial and batch::slerp, within 2 eps: tiny angles, 90° turns, t next to 0 and 1",
@@ -231,7 +231,7 @@ TEST_CASE("float slerp by the chord polynomial and batch::slerp, within 2 eps: t
     qb[i] = c.b;
     t[i] = c.t;
   }
-  hamilton::batch::slerp(qa.data(), qb.data(), t.data(), out.data(), n);
+  hamilton::batch::slerp(qa.data(), qb.data(), t.data(), n, out.data());
   LD worst_chord = 0, worst_batch = 0, worst_norm = 0;
   std::size_t taken = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -240,7 +240,7 @@ TEST_CASE("float slerp by the chord polynomial and batch::slerp, within 2 eps: t
       return quaternion_error(r, reference_slerp(qa[i].cast<LD>(), qb[i].cast<LD>(), t[i], r.cast<LD>()));
     };
     hamilton::Quaternion<float> r;
-    if (hamilton::detail::slerp_by_chord(qa[i], qb[i], t[i], r)) {
+    if (hamilton::detail::slerp_by_chord(qa[i].data(), qb[i].data(), t[i], r.data())) {
       ++taken;
       worst_chord = std::max(worst_chord, reference(r));
       worst_norm = std::max(worst_norm, norm_error(r));

@@ -1,10 +1,10 @@
-// Tests of hamilton/detail/sorted_queries.hpp, the batch sampling the three trajectories
+// Tests of hamilton/impl/sorted_queries.hpp, the batch sampling the three trajectories
 // share: the vectorised check of a batch of query times (against a plain per-time loop,
 // at every SIMD level, NaN and ±∞ at every position of a vector's lanes), the walk over
 // sorted queries (against a binary search per query), and the batch refusals of
 // AttitudeTrajectory, AttitudeSpline and PoseTrajectory (the first offending time, nothing
 // written).
-#include <hamilton/detail/sorted_queries.hpp>
+#include <hamilton/impl/sorted_queries.hpp>
 #include <hamilton/dispatch.hpp>
 #include <hamilton/pose_trajectory.hpp>
 

@@ -117,12 +117,12 @@ TEST_CASE("trajectory: angular velocity per segment", "[trajectory]") {
   }
   const AttitudeTrajectory<double> traj(t, q);
   for (std::size_t i = 0; i < 20; ++i) {
-    REQUIRE((traj.angular_velocity_world(i) - Vector3d(0, 0, 0.5)).cwiseAbs().maxCoeff() <= 1e-13);
+    REQUIRE((traj.segment_angular_velocity_world(i) - Vector3d(0, 0, 0.5)).cwiseAbs().maxCoeff() <= 1e-13);
     // In the body frame: base* z base.
     const Vector3d body = hamilton::rotate(q[i].conjugate(), Vector3d(0, 0, 0.5));
-    REQUIRE((traj.angular_velocity_body(i) - body).cwiseAbs().maxCoeff() <= 1e-13);
+    REQUIRE((traj.segment_angular_velocity_body(i) - body).cwiseAbs().maxCoeff() <= 1e-13);
   }
-  CHECK_THROWS_AS(traj.angular_velocity_world(20), std::out_of_range);
+  CHECK_THROWS_AS(traj.segment_angular_velocity_world(20), std::out_of_range);
   // Interpolation follows the constant rate exactly.
   REQUIRE(hamilton::is_same_rotation(traj.at(0.537),
                                      hamilton::from_axis_angle(Vector3d::UnitZ(), 0.5 * 0.537) * base, 1e-14));

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Coefficients of the slerp kernels, fitted on exactly the ranges they evaluate and rounded to
-the kernel's type: double in include/hamilton/detail/slerp_sse2.hpp, float (the chord polynomial
-of the SSE2 kernel and of batch::slerp's AVX-512 kernel) in include/hamilton/detail/slerp_chord.hpp.
+the kernel's type: double in include/hamilton/kernels/slerp_sse2.hpp, float (the chord polynomial
+of the SSE2 kernel and of batch::slerp's AVX-512 kernel) in include/hamilton/kernels/slerp_chord.hpp.
 
 Double: sin x / x = 1 + x² P(x²), a Chebyshev fit (mpmath's chebyfit, 40 digits).
 Float: sin(wθ)/sin θ = w + w (1 − u) A H(A, u) with u = w², A = 4 sin²(θ/2), and

@@ -27,9 +27,9 @@
 // itself multiplied by θ².
 #pragma once
 
-#include <hamilton/detail/fast_trig.hpp>
-#include <hamilton/detail/scalar.hpp>
-#include <hamilton/detail/sorted_queries.hpp>
+#include <hamilton/core/fast_trig.hpp>
+#include <hamilton/core/scalar.hpp>
+#include <hamilton/impl/sorted_queries.hpp>
 #include <hamilton/dispatch.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
@@ -123,6 +123,17 @@ Eigen::Matrix<W, 3, 1> jacobian_rate_term(const Eigen::Matrix<W, 3, 1>& r, const
 
 /// The largest |r| (radians) for exp_rotation_vector's short series.
 constexpr double short_series_bound = 0.3;
+
+/// The largest bound on a segment's |r(s)| (radians) for which exp_rotation_vector's series
+/// holds: a half turn less a margin for the rounding of the bound.
+constexpr double half_turn_series_bound = 3.1;
+
+/// The largest bound on a segment's |r(s)| accepted, 2^50 rad: beyond it a rotation angle
+/// is lost to rounding and the kinematics' squares overflow.
+constexpr double max_segment_turn = 1125899906842624.0;
+
+/// At most this many sweeps of the angular-rate equations (AttitudeSpline::solve).
+constexpr int max_rate_iterations = 200;
 
 /// exp(r) = (cos(θ/2); sin(θ/2)/θ · r) for a rotation vector r with θ = |r| ≤ π, without
 /// square root, division or branch (so that loops over it vectorise): both factors are
@@ -314,14 +325,14 @@ class AttitudeSpline {
   }
 
   /// As AttitudeTrajectory's: sample()'s one scan of the times, throwing as at() does.
-  detail::QueryScan checked_queries(const Time* query_times, std::size_t n) const {
+  QueryScan checked_queries(const Time* query_times, std::size_t n) const {
     const auto refuse_nan = [] { fail("query time is NaN"); };
     return detail::checked_queries(query_times, n, start_time(), end_time(), refuse_nan,
                                    [&](const Time& t) { (void)outside(t); });
   }
 
   /// As AttitudeTrajectory's: sample() after checked_queries(), given what it found.
-  void sample_checked(const Time* query_times, std::size_t n, Quaternion<T>* out, const detail::QueryScan& scan) const {
+  void sample_checked(const Time* query_times, std::size_t n, Quaternion<T>* out, const QueryScan& scan) const {
     if (!scan.sorted) {
       for (std::size_t i = 0; i < n; ++i) out[i] = at(query_times[i]);
       return;
@@ -527,146 +538,209 @@ class AttitudeSpline {
   //     = 6 ρ_{j−1}/Δ_{j−1}² + 6 ρ_j/Δ_j² − (dJ/dt) d_{j−1}   (at ρ_{j−1}),
   // block tridiagonal in the interior rates; the last term depends on ω_j and is iterated.
   void solve() {
-    const std::size_t n = times_.size();
-    const std::size_t m = n - 1;
-    std::vector<Vec3W> rho(m);
-    std::vector<W> dt(m);
+    const Chords chords = key_chords();
+    std::vector<Vec3W> w = end_rates(chords);
+    iterations_ = 0;
+    if (times_.size() > 2) solve_interior_rates(chords, w);
+    check_rates(w);
+    key_rates_.resize(w.size());
+    for (std::size_t i = 0; i < w.size(); ++i) key_rates_[i] = narrowed(w[i]);
+    build_segments(chords, w);
+  }
+
+  // Per segment i: ρ_i = log(q_i* q_{i+1}), its duration Δ_i, and J(ρ_i)'s coefficients.
+  struct Chords {
+    std::vector<Vec3W> rho;
+    std::vector<W> dt;
     std::vector<detail::So3JacobianCoefficients<W>> coef;
-    coef.reserve(m);
+  };
+
+  Chords key_chords() const {
+    const std::size_t m = times_.size() - 1;
+    Chords c;
+    c.rho.resize(m);
+    c.dt.resize(m);
+    c.coef.reserve(m);
     for (std::size_t i = 0; i < m; ++i) {
       const Quaternion<W> qa = attitudes_[i].template cast<W>(), qb = attitudes_[i + 1].template cast<W>();
-      rho[i] = to_rotation_vector(Quaternion<W>(qa.conjugate() * qb));
-      dt[i] = W(Time(times_[i + 1] - times_[i]));
-      coef.emplace_back(rho[i].norm());
+      c.rho[i] = to_rotation_vector(Quaternion<W>(qa.conjugate() * qb));
+      c.dt[i] = W(Time(times_[i + 1] - times_[i]));
+      c.coef.emplace_back(c.rho[i].norm());
     }
-    std::vector<Vec3W> w(n);
-    w[0] = rho[0] / dt[0];
-    w[n - 1] = rho[m - 1] / dt[m - 1];
+    return c;
+  }
+
+  // The rates at the two ends (the end chords', or the parabolic ends'); the interior ones 0.
+  std::vector<Vec3W> end_rates(const Chords& c) const {
+    const std::size_t n = times_.size(), m = n - 1;
+    std::vector<Vec3W> w(n, Vec3W::Zero());
+    w[0] = c.rho[0] / c.dt[0];
+    w[n - 1] = c.rho[m - 1] / c.dt[m - 1];
     if (ends_ == SplineEnds::parabolic && n > 2) {
       w[0] = parabolic_end_rate(true);
       w[n - 1] = parabolic_end_rate(false);
     }
-    iterations_ = 0;
-    if (n > 2) {
-      // Block LU of the tridiagonal matrix over the interior keys j = 1 … n−2 (index
-      // j−1 below): D'_j = D_j − L_j G_{j−1}, G_j = D'_j⁻¹ U_j.
-      const std::size_t k = n - 2;
-      const auto jr = [&](std::size_t i) {  // J(ρ_i) as a matrix
-        Mat3W out;
-        for (int col = 0; col < 3; ++col) out.col(col) = detail::right_jacobian_times(rho[i], coef[i], Vec3W(Vec3W::Unit(col)));
-        return out;
-      };
-      const auto jr_inv = [&](std::size_t i) {
-        Mat3W out;
-        for (int col = 0; col < 3; ++col)
-          out.col(col) = detail::inverse_right_jacobian_times(rho[i], coef[i], Vec3W(Vec3W::Unit(col)));
-        return out;
-      };
-      std::vector<Mat3W> lower(k), dinv(k), g(k);
-      for (std::size_t j = 0; j < k; ++j) {
-        const std::size_t key = j + 1;
-        Mat3W d = Mat3W::Identity() * (W(4) * (W(1) / dt[key - 1] + W(1) / dt[key]));
-        lower[j] = jr(key - 1) * (W(2) / dt[key - 1]);
-        if (j > 0) d -= lower[j] * g[j - 1];
-        dinv[j] = detail::inverse3(d);
-        if (j + 1 < k) g[j] = dinv[j] * (jr_inv(key) * (W(2) / dt[key]));
-      }
-      // Constant part of the right-hand side, the known end rates moved over.
-      std::vector<Vec3W> b0(k), y(k);
-      for (std::size_t j = 0; j < k; ++j) {
-        const std::size_t key = j + 1;
-        b0[j] = W(6) * (rho[key - 1] / (dt[key - 1] * dt[key - 1]) + rho[key] / (dt[key] * dt[key]));
-      }
-      b0[0] -= lower[0] * w[0];
-      b0[k - 1] -= jr_inv(n - 2) * (W(2) / dt[n - 2]) * w[n - 1];
-      // The chord rates as the first guess; iterate until no rate moves by more than
-      // a few ulps of the largest.
-      for (std::size_t key = 1; key + 1 < n; ++key) w[key] = (rho[key - 1] / dt[key - 1] + rho[key] / dt[key]) / W(2);
-      W scale = W(0);
-      for (std::size_t i = 0; i < m; ++i) scale = std::max(scale, W(rho[i].norm() / dt[i]));
-      const W tolerance = W(8) * std::numeric_limits<W>::epsilon() * (scale > W(0) ? scale : W(1));
-      constexpr int max_iterations = 200;
-      bool converged = false;
-      while (!converged && iterations_ < max_iterations) {
-        ++iterations_;
-        for (std::size_t j = 0; j < k; ++j) {
-          const std::size_t key = j + 1;
-          const Vec3W d = detail::inverse_right_jacobian_times(rho[key - 1], coef[key - 1], w[key]);
-          Vec3W rhs = b0[j] - detail::jacobian_rate_term(rho[key - 1], coef[key - 1], d);
-          if (j > 0) rhs -= lower[j] * y[j - 1];
-          y[j] = dinv[j] * rhs;
-        }
-        W change = W(0);
-        Vec3W next = w[n - 1];  // ω_{j+1} for the back substitution (unused at the last key)
-        for (std::size_t j = k; j-- > 0;) {
-          const Vec3W v = j + 1 < k ? Vec3W(y[j] - g[j] * next) : y[j];
-          change = std::max(change, W((v - w[j + 1]).cwiseAbs().maxCoeff()));
-          w[j + 1] = v;
-          next = v;
-        }
-        if (!detail::is_finite(change)) break;
-        converged = change <= tolerance;
-      }
-      if (!converged) {
-        std::ostringstream os;
-        os << "the angular-rate equations did not converge in " << max_iterations
-           << " iterations (keys nearly a half turn apart at very uneven spacing?)";
-        fail(os.str());
-      }
+    return w;
+  }
+
+  // J(ρ_i) and J(ρ_i)⁻¹ as matrices.
+  static Mat3W jacobian_matrix(const Chords& c, std::size_t i) {
+    Mat3W out;
+    for (int col = 0; col < 3; ++col) {
+      out.col(col) = detail::right_jacobian_times(c.rho[i], c.coef[i], Vec3W(Vec3W::Unit(col)));
     }
-    for (std::size_t i = 0; i < n; ++i) {
+    return out;
+  }
+  static Mat3W inverse_jacobian_matrix(const Chords& c, std::size_t i) {
+    Mat3W out;
+    for (int col = 0; col < 3; ++col) {
+      out.col(col) = detail::inverse_right_jacobian_times(c.rho[i], c.coef[i], Vec3W(Vec3W::Unit(col)));
+    }
+    return out;
+  }
+
+  // Block LU of the tridiagonal matrix over the interior keys j = 1 … n−2 (index j−1):
+  // D'_j = D_j − L_j G_{j−1}, G_j = D'_j⁻¹ U_j; and the constant part of the right-hand side
+  // with the known end rates moved over.
+  struct InteriorSystem {
+    std::vector<Mat3W> lower, dinv, g;
+    std::vector<Vec3W> b0;
+  };
+
+  static InteriorSystem factor_interior(const Chords& c, const std::vector<Vec3W>& w) {
+    const std::size_t n = w.size(), k = n - 2;
+    const std::vector<W>& dt = c.dt;
+    InteriorSystem sys;
+    sys.lower.resize(k);
+    sys.dinv.resize(k);
+    sys.g.resize(k);
+    for (std::size_t j = 0; j < k; ++j) {
+      const std::size_t key = j + 1;
+      Mat3W d = Mat3W::Identity() * (W(4) * (W(1) / dt[key - 1] + W(1) / dt[key]));
+      sys.lower[j] = jacobian_matrix(c, key - 1) * (W(2) / dt[key - 1]);
+      if (j > 0) d -= sys.lower[j] * sys.g[j - 1];
+      sys.dinv[j] = detail::inverse3(d);
+      if (j + 1 < k) sys.g[j] = sys.dinv[j] * (inverse_jacobian_matrix(c, key) * (W(2) / dt[key]));
+    }
+    sys.b0.resize(k);
+    for (std::size_t j = 0; j < k; ++j) {
+      const std::size_t key = j + 1;
+      sys.b0[j] = W(6) * (c.rho[key - 1] / (dt[key - 1] * dt[key - 1]) + c.rho[key] / (dt[key] * dt[key]));
+    }
+    sys.b0[0] -= sys.lower[0] * w[0];
+    sys.b0[k - 1] -= inverse_jacobian_matrix(c, n - 2) * (W(2) / dt[n - 2]) * w[n - 1];
+    return sys;
+  }
+
+  // The interior rates: from the chord rates as the first guess, sweeps of the factored
+  // system with the (dJ/dt) term of the current rates, until no rate moves by more than a
+  // few ulps of the largest.
+  void solve_interior_rates(const Chords& c, std::vector<Vec3W>& w) {
+    const std::size_t n = w.size(), m = n - 1, k = n - 2;
+    const InteriorSystem sys = factor_interior(c, w);
+    for (std::size_t key = 1; key + 1 < n; ++key) {
+      w[key] = (c.rho[key - 1] / c.dt[key - 1] + c.rho[key] / c.dt[key]) / W(2);
+    }
+    W scale = W(0);
+    for (std::size_t i = 0; i < m; ++i) scale = std::max(scale, W(c.rho[i].norm() / c.dt[i]));
+    const W tolerance = W(8) * std::numeric_limits<W>::epsilon() * (scale > W(0) ? scale : W(1));
+    std::vector<Vec3W> y(k);
+    bool converged = false;
+    while (!converged && iterations_ < detail::max_rate_iterations) {
+      ++iterations_;
+      for (std::size_t j = 0; j < k; ++j) {
+        const std::size_t key = j + 1;
+        const Vec3W d = detail::inverse_right_jacobian_times(c.rho[key - 1], c.coef[key - 1], w[key]);
+        Vec3W rhs = sys.b0[j] - detail::jacobian_rate_term(c.rho[key - 1], c.coef[key - 1], d);
+        if (j > 0) rhs -= sys.lower[j] * y[j - 1];
+        y[j] = sys.dinv[j] * rhs;
+      }
+      W change = W(0);
+      Vec3W next = w[n - 1];  // ω_{j+1} for the back substitution (unused at the last key)
+      for (std::size_t j = k; j-- > 0;) {
+        const Vec3W v = j + 1 < k ? Vec3W(y[j] - sys.g[j] * next) : y[j];
+        change = std::max(change, W((v - w[j + 1]).cwiseAbs().maxCoeff()));
+        w[j + 1] = v;
+        next = v;
+      }
+      if (!detail::is_finite(change)) break;
+      converged = change <= tolerance;
+    }
+    if (!converged) {
+      std::ostringstream os;
+      os << "the angular-rate equations did not converge in " << detail::max_rate_iterations
+         << " iterations (keys nearly a half turn apart at very uneven spacing?)";
+      fail(os.str());
+    }
+  }
+
+  void check_rates(const std::vector<Vec3W>& w) const {
+    for (std::size_t i = 0; i < w.size(); ++i) {
       if (!detail::is_finite(W(w[i].norm())) || !(w[i].norm() <= W(std::numeric_limits<T>::max()))) {
         std::ostringstream os;
         os << "the angular rate at key " << i << " is not representable (keys too close in time for the turn between them)";
         fail(os.str());
       }
     }
-    key_rates_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) key_rates_[i] = narrowed(w[i]);
+  }
+
+  // Each segment's cubic from its chord and end rates, with the checks that it can be
+  // evaluated in T and which series its exp takes.
+  void build_segments(const Chords& ch, const std::vector<Vec3W>& w) {
+    const std::size_t m = ch.rho.size();
     segments_.resize(m);
     beyond_half_turn_.assign(m, 0);
     short_series_.assign(m, 0);
     for (std::size_t i = 0; i < m; ++i) {
-      const Vec3W c = w[i] * dt[i];  // Δ ω_i
-      const Vec3W e = detail::inverse_right_jacobian_times(rho[i], coef[i], w[i + 1]) * dt[i];  // Δ d_i
+      const Vec3W c = w[i] * ch.dt[i];  // Δ ω_i
+      const Vec3W e = detail::inverse_right_jacobian_times(ch.rho[i], ch.coef[i], w[i + 1]) * ch.dt[i];  // Δ d_i
+      const Vec3W a = W(-2) * ch.rho[i] + c + e;
+      const Vec3W b = W(3) * ch.rho[i] - W(2) * c - e;
       segments_[i].inverse_duration = Time(Time(1) / Time(times_[i + 1] - times_[i]));
-      segments_[i].a = narrowed(Vec3W(W(-2) * rho[i] + c + e));
-      segments_[i].b = narrowed(Vec3W(W(3) * rho[i] - W(2) * c - e));
+      segments_[i].a = narrowed(a);
+      segments_[i].b = narrowed(b);
       segments_[i].c = narrowed(c);
-      bool finite = true;
-      for (int k = 0; k < 3; ++k) {
-        finite = finite && detail::is_finite(segments_[i].a(k)) && detail::is_finite(segments_[i].b(k)) &&
-                 detail::is_finite(segments_[i].c(k));
-      }
-      if (!finite) {
-        std::ostringstream os;
-        os << "segment " << i << "'s cubic is not representable in the attitudes' scalar (a rate too large for "
-           << "the segment's duration)";
-        fail(os.str());
-      }
+      check_segment_cubic(i);
       // |r(s)| ≤ |A| + |B| + |C| on [0, 1]: where that may pass a half turn (less a margin
       // for rounding), evaluate exp by from_rotation_vector instead of the series.
-      const W bound = detail::scaled_norm(Vec3W(W(-2) * rho[i] + c + e)) +
-                      detail::scaled_norm(Vec3W(W(3) * rho[i] - W(2) * c - e)) + detail::scaled_norm(c);
-      beyond_half_turn_[i] = !(bound <= W(3.1));
+      const W bound = detail::scaled_norm(a) + detail::scaled_norm(b) + detail::scaled_norm(c);
+      beyond_half_turn_[i] = !(bound <= W(detail::half_turn_series_bound));
       short_series_[i] = bound <= W(detail::short_series_bound);
-      // A segment that may turn through 2^50 rad (rate × duration) has attitudes whose
-      // angle is lost to rounding, and kinematics whose squares overflow: refused.
-      if (!(bound <= W(1125899906842624.0))) {
-        std::ostringstream os;
-        os << "segment " << i << " may turn through " << bound << " rad (its rates times its duration): "
-           << "beyond 2^50 rad the attitudes carry no angle";
-        fail(os.str());
-      }
-      // Its angular acceleration is at most of the order of bound (1 + bound) / Δ²: where
-      // that overflows W (keys ~1e-150 s apart) the kinematics would be ∞ − ∞.
-      const W inv_dt = W(1) / dt[i];
-      if (!detail::is_finite(W(W(W(bound * inv_dt) * inv_dt) * W(W(8) + bound)))) {
-        std::ostringstream os;
-        os << "segment " << i << " (" << dt[i] << " long, turning " << bound
-           << " rad) has an angular acceleration beyond the range of the arithmetic";
-        fail(os.str());
-      }
+      check_segment_turn(i, bound, ch.dt[i]);
+    }
+  }
+
+  void check_segment_cubic(std::size_t i) const {
+    bool finite = true;
+    for (int k = 0; k < 3; ++k) {
+      finite = finite && detail::is_finite(segments_[i].a(k)) && detail::is_finite(segments_[i].b(k)) &&
+               detail::is_finite(segments_[i].c(k));
+    }
+    if (!finite) {
+      std::ostringstream os;
+      os << "segment " << i << "'s cubic is not representable in the attitudes' scalar (a rate too large for "
+         << "the segment's duration)";
+      fail(os.str());
+    }
+  }
+
+  void check_segment_turn(std::size_t i, const W& bound, const W& dt) const {
+    // A segment that may turn through 2^50 rad (rate × duration) has attitudes whose angle
+    // is lost to rounding, and kinematics whose squares overflow: refused.
+    if (!(bound <= W(detail::max_segment_turn))) {
+      std::ostringstream os;
+      os << "segment " << i << " may turn through " << bound << " rad (its rates times its duration): "
+         << "beyond 2^50 rad the attitudes carry no angle";
+      fail(os.str());
+    }
+    // Its angular acceleration is at most of the order of bound (1 + bound) / Δ²: where
+    // that overflows W (keys ~1e-150 s apart) the kinematics would be ∞ − ∞.
+    const W inv_dt = W(1) / dt;
+    if (!detail::is_finite(W(W(W(bound * inv_dt) * inv_dt) * W(W(8) + bound)))) {
+      std::ostringstream os;
+      os << "segment " << i << " (" << dt << " long, turning " << bound
+         << " rad) has an angular acceleration beyond the range of the arithmetic";
+      fail(os.str());
     }
   }
 
@@ -676,7 +750,7 @@ class AttitudeSpline {
   SplineEnds ends_;
   std::vector<Segment> segments_;
   std::vector<Vector3> key_rates_;
-  std::vector<unsigned char> beyond_half_turn_;  // per segment: |r(s)| may exceed 3.1 rad
+  std::vector<unsigned char> beyond_half_turn_;  // per segment: |r(s)| may exceed half_turn_series_bound
   std::vector<unsigned char> short_series_;      // per segment: |r(s)| ≤ short_series_bound
   int iterations_ = 0;
 };

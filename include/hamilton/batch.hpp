@@ -1,7 +1,7 @@
 // hamilton/batch.hpp — the hot operations over contiguous arrays.
 //
 // Each function is a plain loop over non-aliasing arrays (n elements, pointers to the
-// first), written so that the compiler can vectorise across elements: no calls, no branches,
+// first; the inputs, then n, then the output, as a trajectory's sample() takes them), written so that the compiler can vectorise across elements: no calls, no branches,
 // only arithmetic, square roots that cannot set errno (detail::sqrt_normal), divisions and
 // selects that GCC can if-convert. Each loop is compiled for the build's own target and, on
 // x86-64, again for AVX2 + FMA and AVX-512 where those are above it; the CPU picks one at
@@ -12,13 +12,13 @@
 // functions' (the same formulas, element by element; within 1 eps where the compiler
 // contracts multiplies and adds into FMAs differently, 3 eps for Clang's clones).
 //
-// Every loop runs under detail::batch_loop (hamilton/detail/batch_loop.hpp): the few
+// Every loop runs under detail::batch_loop (hamilton/core/batch_loop.hpp): the few
 // elements before the output's first 64-byte boundary first, so that vector stores do not
 // straddle cache lines; for the product and the rotations, outputs larger than 8 MiB
 // written with non-temporal stores. On AVX-512F targets the double product runs a
-// hand-vectorised kernel (hamilton/detail/avx512_kernels.hpp); on AVX-512 CPUs, dispatched or
-// built for, float slerp runs sixteen at a time by the chord polynomial
-// (hamilton/detail/slerp_avx512.hpp: the same bits as slerp() in a baseline build, 5× the
+// hand-vectorised kernel (hamilton/kernels/product_avx512.hpp); on AVX-512 CPUs,
+// dispatched or built for, float slerp runs sixteen at a time by the chord polynomial
+// (hamilton/kernels/slerp_chord_avx512.hpp: the same bits as slerp() in a baseline build, 5× the
 // speed of the compiler's loop for t ∈ [0, 1] and attitudes within 90°; other elements by the
 // general form).
 //
@@ -26,10 +26,10 @@
 // not checked here. Output arrays must not overlap the inputs.
 #pragma once
 
-#include <hamilton/detail/avx512_kernels.hpp>
-#include <hamilton/detail/batch_loop.hpp>
-#include <hamilton/detail/scalar.hpp>
-#include <hamilton/detail/slerp_avx512.hpp>
+#include <hamilton/kernels/product_avx512.hpp>
+#include <hamilton/core/batch_loop.hpp>
+#include <hamilton/core/scalar.hpp>
+#include <hamilton/impl/batch_slerp_avx512.hpp>
 #include <hamilton/dispatch.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
@@ -46,8 +46,8 @@ namespace batch {
 
 /// out[i] = a[i] b[i], the Hamilton product.
 template <typename T>
-void multiply(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILTON_RESTRICT b,
-              Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
+void multiply(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILTON_RESTRICT b, std::size_t n,
+              Quaternion<T>* HAMILTON_RESTRICT out) {
   detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
     const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) HAMILTON_LAMBDA_INLINE {
       std::size_t done = 0;
@@ -71,8 +71,8 @@ void multiply(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAM
 /// out[i] = q v[i] q*, one unit quaternion and many vectors: through R(q) once, 9
 /// multiplications and 6 additions a vector.
 template <typename T>
-void rotate(const Quaternion<T>& q, const Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT v,
-            Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT out, std::size_t n) {
+void rotate(const Quaternion<T>& q, const Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT v, std::size_t n,
+            Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT out) {
   const Eigen::Matrix<T, 3, 3> R = to_rotation_matrix(q);
   const T r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2);
   const T r10 = R(1, 0), r11 = R(1, 1), r12 = R(1, 2);
@@ -93,7 +93,7 @@ void rotate(const Quaternion<T>& q, const Eigen::Matrix<T, 3, 1>* HAMILTON_RESTR
 /// out[i] = q[i] v[i] q[i]*, many unit quaternions and as many vectors (rotate()).
 template <typename T>
 void rotate(const Quaternion<T>* HAMILTON_RESTRICT q, const Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT v,
-            Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT out, std::size_t n) {
+            std::size_t n, Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT out) {
   detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
     const auto fill = [&](Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) HAMILTON_LAMBDA_INLINE {
       for (std::size_t j = 0; j < count; ++j) dst[j] = hamilton::rotate(q[first + j], v[first + j]);
@@ -104,8 +104,8 @@ void rotate(const Quaternion<T>* HAMILTON_RESTRICT q, const Eigen::Matrix<T, 3, 
 
 /// out[i] = R(q[i]) for unit quaternions (to_rotation_matrix()).
 template <typename T>
-void to_rotation_matrix(const Quaternion<T>* HAMILTON_RESTRICT q, Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT out,
-                        std::size_t n) {
+void to_rotation_matrix(const Quaternion<T>* HAMILTON_RESTRICT q, std::size_t n,
+                        Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT out) {
   detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
     const auto fill = [&](Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) HAMILTON_LAMBDA_INLINE {
       for (std::size_t j = 0; j < count; ++j) dst[j] = detail::scaled_rotation_matrix(q[first + j]);
@@ -118,8 +118,8 @@ void to_rotation_matrix(const Quaternion<T>* HAMILTON_RESTRICT q, Eigen::Matrix<
 /// Blocks of 16 matrices are first transposed into nine arrays (compilers do not vectorise
 /// loads with the matrices' stride of nine), then converted in one vectorisable loop.
 template <typename T>
-void from_rotation_matrix(const Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT R, Quaternion<T>* HAMILTON_RESTRICT out,
-                          std::size_t n) {
+void from_rotation_matrix(const Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT R, std::size_t n,
+                          Quaternion<T>* HAMILTON_RESTRICT out) {
   detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
     const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) HAMILTON_LAMBDA_INLINE {
       constexpr std::size_t block = 16;
@@ -146,12 +146,12 @@ void from_rotation_matrix(const Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT R, Qua
 /// out[i] = slerp(a[i], b[i], t[i]).
 template <typename T>
 void slerp(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILTON_RESTRICT b,
-           const T* HAMILTON_RESTRICT t, Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
-#if HAMILTON_AVX512_SLERP
-  // Float on AVX-512: sixteen at a time by the chord polynomial (detail/slerp_avx512.hpp),
+           const T* HAMILTON_RESTRICT t, std::size_t n, Quaternion<T>* HAMILTON_RESTRICT out) {
+#if HAMILTON_AVX512_KERNELS
+  // Float on AVX-512: sixteen at a time by the chord polynomial (kernels/slerp_chord_avx512.hpp),
   // the same bits as slerp() in a baseline build.
   if constexpr (std::is_same_v<T, float>) {
-    if (detail::avx512_slerp::active()) {
+    if (detail::avx512_kernels_active()) {
       detail::avx512_slerp::slerp_batch(a, b, t, out, n);
       return;
     }
@@ -171,8 +171,8 @@ void slerp(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILT
 /// out[i] = slerp(a, b, t[i]): one pair of ends, many parameters; the great circle is set
 /// up once.
 template <typename T>
-void slerp(const Quaternion<T>& a, const Quaternion<T>& b, const T* HAMILTON_RESTRICT t,
-           Quaternion<T>* HAMILTON_RESTRICT out, std::size_t n) {
+void slerp(const Quaternion<T>& a, const Quaternion<T>& b, const T* HAMILTON_RESTRICT t, std::size_t n,
+           Quaternion<T>* HAMILTON_RESTRICT out) {
   // The circle as the scalar slerp builds it, so that the results are slerp(a, b, t[i])'s
   // (to within the 1 eps of a dispatched loop).
   const detail::GreatCircle<T, true> arc(a, b);
@@ -182,6 +182,51 @@ void slerp(const Quaternion<T>& a, const Quaternion<T>& b, const T* HAMILTON_RES
     };
     detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
   });
+}
+
+// The orders of the first release (output before count), kept one release.
+
+/// Deprecated: batch::multiply(a, b, n, out).
+template <typename T>
+[[deprecated("use batch::multiply(a, b, n, out): inputs, count, output")]] void multiply(
+    const Quaternion<T>* a, const Quaternion<T>* b, Quaternion<T>* out, std::size_t n) {
+  multiply(a, b, n, out);
+}
+/// Deprecated: batch::rotate(q, v, n, out).
+template <typename T>
+[[deprecated("use batch::rotate(q, v, n, out): inputs, count, output")]] void rotate(
+    const Quaternion<T>& q, const Eigen::Matrix<T, 3, 1>* v, Eigen::Matrix<T, 3, 1>* out, std::size_t n) {
+  rotate(q, v, n, out);
+}
+/// Deprecated: batch::rotate(q, v, n, out).
+template <typename T>
+[[deprecated("use batch::rotate(q, v, n, out): inputs, count, output")]] void rotate(
+    const Quaternion<T>* q, const Eigen::Matrix<T, 3, 1>* v, Eigen::Matrix<T, 3, 1>* out, std::size_t n) {
+  rotate(q, v, n, out);
+}
+/// Deprecated: batch::to_rotation_matrix(q, n, out).
+template <typename T>
+[[deprecated("use batch::to_rotation_matrix(q, n, out): inputs, count, output")]] void to_rotation_matrix(
+    const Quaternion<T>* q, Eigen::Matrix<T, 3, 3>* out, std::size_t n) {
+  to_rotation_matrix(q, n, out);
+}
+/// Deprecated: batch::from_rotation_matrix(R, n, out).
+template <typename T>
+[[deprecated("use batch::from_rotation_matrix(R, n, out): inputs, count, output")]] void from_rotation_matrix(
+    const Eigen::Matrix<T, 3, 3>* R, Quaternion<T>* out, std::size_t n) {
+  from_rotation_matrix(R, n, out);
+}
+/// Deprecated: batch::slerp(a, b, t, n, out).
+template <typename T>
+[[deprecated("use batch::slerp(a, b, t, n, out): inputs, count, output")]] void slerp(
+    const Quaternion<T>* a, const Quaternion<T>* b, const T* t, Quaternion<T>* out, std::size_t n) {
+  slerp(a, b, t, n, out);
+}
+/// Deprecated: batch::slerp(a, b, t, n, out).
+template <typename T>
+[[deprecated("use batch::slerp(a, b, t, n, out): inputs, count, output")]] void slerp(
+    const Quaternion<T>& a, const Quaternion<T>& b, const T* t, Quaternion<T>* out, std::size_t n) {
+  slerp(a, b, t, n, out);
 }
 
 }  // namespace batch

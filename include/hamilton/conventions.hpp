@@ -1,7 +1,7 @@
 // hamilton/conventions.hpp — the other conventions' quaternions, to and from hamilton's.
 //
 // hamilton: Hamilton's product (ij = k), scalar first in storage (w, x, y, z), active
-// rotations v' = q v q* = R(q) v (CONVENTIONS.md). What the others store, and the function
+// rotations v' = q v q* = R(q) v (docs/conventions.md). What the others store, and the function
 // that takes each here and back (each a named function: no macro, no global switch):
 //  - scalar last, (x, y, z, w), the same quaternion: scipy's `Rotation.from_quat` /
 //    `as_quat` (default), ROS `geometry_msgs/Quaternion` and tf2, Unity, three.js, GLM's

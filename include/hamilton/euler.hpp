@@ -1,6 +1,6 @@
 // hamilton/euler.hpp — Euler angles in all twelve sequences, and gimbal lock.
 //
-// Convention (../CONVENTIONS.md): EulerSequence::XYZ means intrinsic rotations,
+// Convention (docs/conventions.md): EulerSequence::XYZ means intrinsic rotations,
 //     R = R_X(a) · R_Y(b) · R_Z(c),
 // R_X(a) the active rotation by a about x (scipy's upper-case "XYZ"). The extrinsic
 // reading of the same letters is the reverse product (see from_euler_extrinsic).
@@ -11,7 +11,7 @@
 // the six proper Euler sequences (first axis = third axis).
 #pragma once
 
-#include <hamilton/detail/scalar.hpp>
+#include <hamilton/core/scalar.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation_matrix.hpp>
 
@@ -44,18 +44,35 @@ enum class EulerSequence {
   omega_phi_kappa = XYZ,
 };
 
-/// π/180 · degrees, for writing angles in degrees: from_euler(seq, degrees(90), …).
+/// Degrees to radians, π/180 · deg, for writing angles in degrees:
+/// from_euler(seq, deg_to_rad(90.0), …).
 template <typename T>
-T degrees(const T& deg) {
+T deg_to_rad(const T& deg) {
   return T(deg * detail::pi<T>() / T(180));
 }
-/// Angles given as double literals: degrees(90.0).
-inline double degrees(int deg) { return degrees(static_cast<double>(deg)); }
+/// Degrees given as an integer: deg_to_rad(90) is π/2 as a double.
+inline double deg_to_rad(int deg) { return deg_to_rad(static_cast<double>(deg)); }
 
-/// 180/π · radians.
+/// Radians to degrees, 180/π · rad.
 template <typename T>
-T to_degrees(const T& rad) {
+T rad_to_deg(const T& rad) {
   return T(rad * T(180) / detail::pi<T>());
+}
+
+/// Deprecated, and the opposite of glm::degrees and numpy.degrees: converts degrees to
+/// radians. Use deg_to_rad.
+template <typename T>
+[[deprecated("hamilton::degrees converts degrees to radians; use deg_to_rad")]] T degrees(const T& deg) {
+  return deg_to_rad(deg);
+}
+/// Deprecated: use deg_to_rad.
+[[deprecated("hamilton::degrees converts degrees to radians; use deg_to_rad")]] inline double degrees(int deg) {
+  return deg_to_rad(deg);
+}
+/// Deprecated: use rad_to_deg.
+template <typename T>
+[[deprecated("use rad_to_deg")]] T to_degrees(const T& rad) {
+  return rad_to_deg(rad);
 }
 
 /// Three Euler angles in sequence order, with what extraction found about gimbal lock.

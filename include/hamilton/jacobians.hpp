@@ -20,7 +20,7 @@
 // of these: Log, SLERP and ⊖ take the shorter arc).
 #pragma once
 
-#include <hamilton/detail/scalar.hpp>
+#include <hamilton/core/scalar.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
 #include <hamilton/rotation_matrix.hpp>

@@ -11,8 +11,8 @@
 #pragma once
 
 #include <hamilton/attitude_spline.hpp>
-#include <hamilton/detail/scalar.hpp>
-#include <hamilton/detail/sorted_queries.hpp>
+#include <hamilton/core/scalar.hpp>
+#include <hamilton/impl/sorted_queries.hpp>
 #include <hamilton/dispatch.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
@@ -190,14 +190,14 @@ class PoseTrajectory {
 
   /// The check of sample(), by the attitude interpolator's rules: one scan of the n times,
   /// the first refused one thrown; what it found, for sample_checked().
-  detail::QueryScan checked_queries(const Time* query_times, std::size_t n) const {
+  QueryScan checked_queries(const Time* query_times, std::size_t n) const {
     return std::visit([&](const auto& a) { return a.checked_queries(query_times, n); }, attitude_);
   }
 
   /// sample() for times that checked_queries() has passed (georeferencing checks its own
   /// way, naming points), given what the scan found.
   void sample_checked(const Time* query_times, std::size_t n, Quaternion<T>* attitudes, Position* positions,
-                      const detail::QueryScan& scan) const {
+                      const QueryScan& scan) const {
     std::visit([&](const auto& a) { a.sample_checked(query_times, n, attitudes, scan); }, attitude_);
     if (!scan.sorted) {
       for (std::size_t i = 0; i < n; ++i) positions[i] = position(query_times[i]);

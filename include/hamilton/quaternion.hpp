@@ -1,18 +1,18 @@
 // hamilton/quaternion.hpp — the quaternion type and its algebra.
 //
-// Convention (../CONVENTIONS.md, the seed's slides "Quaternions" and
+// Convention (docs/conventions.md, the seed's slides "Quaternions" and
 // "Quaternion Multiplication"): Hamilton's rules i² = j² = k² = ijk = −1,
 // ij = k, jk = i, ki = j; q = w + x i + y j + z k with the scalar first in
 // construction, in storage and in coeffs() = (w, x, y, z). The seed writes
 // q = q0 + qx i + qy j + qz k, so w = q0. Not the JPL convention.
 #pragma once
 
-#include <hamilton/detail/scalar.hpp>
+#include <hamilton/core/scalar.hpp>
+#include <hamilton/kernels/product_sse2.hpp>
 
 #include <Eigen/Core>
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -23,20 +23,6 @@
 #include <string>
 #include <type_traits>
 
-// The Hamilton product in SSE2 registers where the target has SSE2 and not AVX (baseline
-// x86-64, as distributions and CMake's Release build): the written-out formula compiles
-// there to scalar code, 1.2x Eigen's SSE product in double and 2.2x in float at -O2. With
-// AVX and above the compiler vectorises loops of products across elements, better than a
-// fixed lane layout. The two forms sum the same products in different orders (within 2 ulp
-// of each other). Define HAMILTON_DISABLE_SSE_PRODUCT to keep the written-out formula
-// everywhere.
-#if defined(__SSE2__) && !defined(__AVX__) && !defined(HAMILTON_DISABLE_SSE_PRODUCT) && \
-    (defined(__GNUC__) || defined(__clang__))
-#include <emmintrin.h>
-#define HAMILTON_SSE_PRODUCT 1
-#else
-#define HAMILTON_SSE_PRODUCT 0
-#endif
 
 namespace hamilton {
 
@@ -155,7 +141,7 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
   /// coefficients). Use checked_normalized() for data that may be zero.
   Quaternion normalized() const {
     const T n = norm();
-    assert(n > T(0) && "hamilton::Quaternion::normalized: the zero quaternion has no direction");
+    HAMILTON_ASSERT(n > T(0), "hamilton::Quaternion::normalized: the zero quaternion has no direction");
     return *this / n;
   }
 
@@ -175,7 +161,7 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
   /// For a unit quaternion prefer conjugate(): it is exact and cheaper.
   Quaternion inverse() const {
     const T n2 = squared_norm();
-    assert(n2 > T(0) && "hamilton::Quaternion::inverse: the zero quaternion has no inverse");
+    HAMILTON_ASSERT(n2 > T(0), "hamilton::Quaternion::inverse: the zero quaternion has no inverse");
     return conjugate() / n2;
   }
 
@@ -329,58 +315,14 @@ HAMILTON_ALWAYS_INLINE constexpr Quaternion<T> product_by_components(const Quate
                        T(a.w() * b.z() + a.x() * b.y() - a.y() * b.x() + a.z() * b.w()));
 }
 
-#if HAMILTON_SSE_PRODUCT
-/// operator* in SSE2 registers, with the four products of each component summed in pairs
-/// (as Eigen's SSE product does; 7 shuffles in float, 6 in double, and one sign flip per
-/// register): the same products as product_by_components, rounded in a different order
-/// (each component within 2 ulp of its largest product's magnitude of it).
-///  float,  lanes (w, x, y, z): (a0 b − a(1,3,1,2) b(1,2,3,1)) + ±(a(2,1,2,3) b(2,0,0,0) + a(3,2,3,1) b(3,3,1,2)),
-///          the sign − in w only;
-///  double, lanes (w, x): (a0 (b0, b1) − a3 (b3, b2)) + ±(a1 (b1, b0) + a2 (b2, b3)), − in w;
-///          lanes (y, z): (a0 (b2, b3) + a3 (b1, b0)) + ±(a2 (b0, b1) − a1 (b3, b2)), − in z.
-template <int Lanes>
-HAMILTON_ALWAYS_INLINE __m128 float_lanes(__m128 v) {
-  return _mm_castsi128_ps(_mm_shuffle_epi32(_mm_castps_si128(v), Lanes));
-}
 
+#if HAMILTON_SSE_PRODUCT
+/// operator* in SSE2 registers (kernels/product_sse2.hpp): the same products as
+/// product_by_components, rounded in a different order (within 2 ulp of each other).
 template <typename T>
 HAMILTON_ALWAYS_INLINE Quaternion<T> product_sse2(const Quaternion<T>& a, const Quaternion<T>& b) {
   Quaternion<T> r;
-  if constexpr (std::is_same_v<T, float>) {
-    // pshufd (one instruction, no register copy) for the shuffles, as Eigen's: 15 % faster
-    // than shufps here.
-    const __m128 va = _mm_load_ps(a.data());
-    const __m128 vb = _mm_load_ps(b.data());
-    const __m128 first = _mm_mul_ps(float_lanes<0x00>(va), vb);
-    const __m128 second = _mm_mul_ps(float_lanes<_MM_SHUFFLE(2, 1, 3, 1)>(va),
-                                     float_lanes<_MM_SHUFFLE(1, 3, 2, 1)>(vb));
-    const __m128 third = _mm_mul_ps(float_lanes<_MM_SHUFFLE(3, 2, 1, 2)>(va),
-                                    float_lanes<_MM_SHUFFLE(0, 0, 0, 2)>(vb));
-    const __m128 fourth = _mm_mul_ps(float_lanes<_MM_SHUFFLE(1, 3, 2, 3)>(va),
-                                     float_lanes<_MM_SHUFFLE(2, 1, 3, 3)>(vb));
-    const __m128 minus_w = _mm_castsi128_ps(_mm_set_epi32(0, 0, 0, INT32_MIN));
-    _mm_store_ps(r.data(), _mm_add_ps(_mm_sub_ps(first, second), _mm_xor_ps(_mm_add_ps(third, fourth), minus_w)));
-  } else {
-    const __m128d b01 = _mm_load_pd(b.data());
-    const __m128d b23 = _mm_load_pd(b.data() + 2);
-    const __m128d b10 = _mm_shuffle_pd(b01, b01, 1);
-    const __m128d b32 = _mm_shuffle_pd(b23, b23, 1);
-    const __m128d a0 = _mm_set1_pd(a.w());
-    const __m128d a1 = _mm_set1_pd(a.x());
-    const __m128d a2 = _mm_set1_pd(a.y());
-    const __m128d a3 = _mm_set1_pd(a.z());
-    const __m128d minus_low = _mm_castsi128_pd(_mm_set_epi64x(0, INT64_MIN));
-    const __m128d minus_high = _mm_castsi128_pd(_mm_set_epi64x(INT64_MIN, 0));
-    const __m128d wx1 = _mm_sub_pd(_mm_mul_pd(a0, b01), _mm_mul_pd(a3, b32));
-    const __m128d wx2 = _mm_add_pd(_mm_mul_pd(a1, b10), _mm_mul_pd(a2, b23));
-    const __m128d yz1 = _mm_add_pd(_mm_mul_pd(a0, b23), _mm_mul_pd(a3, b10));
-    const __m128d yz2 = _mm_sub_pd(_mm_mul_pd(a2, b01), _mm_mul_pd(a1, b32));
-    // Copied, not stored through r.data(): GCC then keeps no dead stores of r in callers' loops.
-    const struct alignas(32) { __m128d wx, yz; } lanes{_mm_add_pd(wx1, _mm_xor_pd(wx2, minus_low)),
-                                                       _mm_add_pd(yz1, _mm_xor_pd(yz2, minus_high))};
-    static_assert(sizeof lanes == sizeof r, "two lanes of two doubles");
-    std::memcpy(static_cast<void*>(&r), &lanes, sizeof r);
-  }
+  product_sse2(a.data(), b.data(), r.data());
   return r;
 }
 #endif
@@ -439,8 +381,8 @@ constexpr T dot(const Quaternion<T>& a, const Quaternion<T>& b) {
 /// angular_distance(2q, q) would be 1.9 rad).
 template <typename T>
 T angular_distance(const Quaternion<T>& a, const Quaternion<T>& b) {
-  assert(detail::is_unit_squared_norm(a.squared_norm()) && detail::is_unit_squared_norm(b.squared_norm()) &&
-         "hamilton::angular_distance: a and b must be unit quaternions");
+  HAMILTON_ASSERT(detail::is_unit_squared_norm(a.squared_norm()) && detail::is_unit_squared_norm(b.squared_norm()),
+                  "hamilton::angular_distance: a and b must be unit quaternions");
   const Quaternion<T> bb = dot(a, b) < T(0) ? -b : b;
   const T d = (a - bb).norm();
   const T s = (a + bb).norm();

@@ -19,7 +19,7 @@
 
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
-#include <hamilton/detail/scalar.hpp>
+#include <hamilton/core/scalar.hpp>
 
 #include <Eigen/Core>
 

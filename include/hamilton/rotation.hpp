@@ -6,12 +6,11 @@
 // q = cos(θ/2) + sin(θ/2) u; q and −q are the same rotation; q1 q2 rotates by q2 first.
 #pragma once
 
-#include <hamilton/detail/fast_trig.hpp>
+#include <hamilton/core/fast_trig.hpp>
 #include <hamilton/quaternion.hpp>
 
 #include <Eigen/Core>
 
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <type_traits>
@@ -34,7 +33,7 @@ Quaternion<typename Derived::Scalar> from_axis_angle(const Eigen::MatrixBase<Der
   EIGEN_STATIC_ASSERT_VECTOR_SPECIFIC_SIZE(Derived, 3)
   using T = typename Derived::Scalar;
   const T m = axis.cwiseAbs().maxCoeff();
-  assert(m > T(0) && "hamilton::from_axis_angle: the axis must not be the zero vector");
+  HAMILTON_ASSERT(m > T(0), "hamilton::from_axis_angle: the axis must not be the zero vector");
   Eigen::Matrix<T, 3, 1> u = axis;
   if constexpr (std::is_floating_point_v<T>) {
     // Where the squares would over- or underflow: the axis scaled by its largest component.
@@ -217,7 +216,7 @@ HAMILTON_ALWAYS_INLINE Quaternion<typename Derived::Scalar> from_rotation_vector
 template <typename T>
 HAMILTON_ALWAYS_INLINE Eigen::Matrix<T, 3, 1> rotate(const Quaternion<T>& q,
                                                      const detail::type_identity_t<Eigen::Matrix<T, 3, 1>>& v) {
-  assert(detail::is_unit_squared_norm(q.squared_norm()) && "hamilton::rotate: q must be a unit quaternion");
+  HAMILTON_ASSERT(detail::is_unit_squared_norm(q.squared_norm()), "hamilton::rotate: q must be a unit quaternion");
   const T& w = q.w();
   const T& ux = q.x();
   const T& uy = q.y();

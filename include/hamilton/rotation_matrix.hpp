@@ -3,19 +3,19 @@
 // Convention: active rotations; to_rotation_matrix(q) is the R with R v = q v q*,
 // so R(q1 q2) = R(q1) R(q2). Matrices are Eigen::Matrix<T, 3, 3>. The seed's
 // "Rotation to Quaternion Transformation" options 1–4 are used in their corrected
-// form (../CONVENTIONS.md, errata): q_i = ½·√(1 + t_i), the option chosen by the
+// form (docs/conventions.md, errata): q_i = ½·√(1 + t_i), the option chosen by the
 // largest t_i of t0 = r11+r22+r33, t1 = r11−r22−r33, t2 = r22−r11−r33, t3 = r33−r11−r22.
 #pragma once
 
-#include <hamilton/detail/avx2_kernels.hpp>
-#include <hamilton/detail/avx512_kernels.hpp>
-#include <hamilton/detail/symmetric_eigen.hpp>
+#include <hamilton/kernels/from_rotation_matrix_avx2.hpp>
+#include <hamilton/kernels/from_rotation_matrix_avx512.hpp>
+#include <hamilton/impl/symmetric_eigen.hpp>
+#include <hamilton/kernels/rotation_matrix_sse2.hpp>
 #include <hamilton/quaternion.hpp>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross
 
-#include <cassert>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -54,38 +54,11 @@ HAMILTON_ALWAYS_INLINE Eigen::Matrix<T, 3, 3> scaled_rotation_matrix(const Quate
 }
 
 #if HAMILTON_SSE_PRODUCT
-/// scaled_rotation_matrix for one double quaternion in baseline x86-64 builds (SSE2, no
-/// AVX), in pairs of lanes: the same operations on the same operands, so bit for bit the same
-/// matrix, in 15 two-lane operations and 13 shuffles where the scalar form takes 26 operations
-/// and 4 shuffles (GCC pairs the scalars for the stores). For per-element calls only: loops
-/// over many quaternions (batch.hpp) vectorise the scalar form across elements.
+/// scaled_rotation_matrix for one double quaternion in baseline x86-64 builds, in pairs of
+/// lanes (kernels/rotation_matrix_sse2.hpp): bit for bit the same matrix.
 HAMILTON_ALWAYS_INLINE Eigen::Matrix<double, 3, 3> scaled_rotation_matrix_sse2(const Quaternion<double>& q) {
-  const __m128d q01 = _mm_load_pd(q.data()), q23 = _mm_load_pd(q.data() + 2);  // (w, x), (y, z)
-  const __m128d s01 = _mm_mul_pd(q01, q01), s23 = _mm_mul_pd(q23, q23);          // (ww, xx), (yy, zz)
-  const __m128d h1 = _mm_unpacklo_pd(s01, s23), h2 = _mm_unpackhi_pd(s01, s23);  // (ww, yy), (xx, zz)
-  const __m128d ab = _mm_add_pd(h1, h2), cd = _mm_sub_pd(h1, h2);  // (a, b), (c, d) as in the scalar form
-  const __m128d ac = _mm_unpacklo_pd(ab, cd), bd = _mm_unpackhi_pd(ab, cd);
-  const __m128d diag_minus = _mm_sub_pd(ac, bd);  // (a − b, c − d) = (r00, r22)
-  const __m128d diag_plus = _mm_add_pd(ac, bd);   // lane 1: c + d = r11
-  const __m128d d01 = _mm_add_pd(q01, q01), d23 = _mm_add_pd(q23, q23);  // (2w, 2x), (2y, 2z)
-  // 2xz, 2xy; 2wy, 2wz; 2yz, 2wx (a product with one factor doubled is the same bits
-  // whichever factor it is).
-  const __m128d m1 = _mm_mul_pd(_mm_unpackhi_pd(d01, d01), _mm_shuffle_pd(q23, q23, 1));
-  const __m128d m2 = _mm_mul_pd(_mm_unpacklo_pd(d01, d01), q23);
-  const __m128d m3 = _mm_mul_pd(_mm_unpacklo_pd(d23, d01), _mm_unpackhi_pd(q23, q01));
-  const __m128d sum = _mm_add_pd(m1, m2);  // (xz + wy, xy + wz) = (r02, r10)
-  const __m128d dif = _mm_sub_pd(m1, m2);  // (xz − wy, xy − wz) = (r20, r01)
-  const __m128d m3s = _mm_shuffle_pd(m3, m3, 1);
-  const __m128d e = _mm_add_pd(m3, m3s);  // lane 0: yz + wx = r21
-  const __m128d f = _mm_sub_pd(m3, m3s);  // lane 0: yz − wx = r12
-  // Column-major: r00 r10 r20 | r01 r11 r21 | r02 r12 r22.
   Eigen::Matrix<double, 3, 3> r;
-  double* HAMILTON_RESTRICT m = r.data();
-  _mm_storeu_pd(m, _mm_shuffle_pd(diag_minus, sum, 2));
-  _mm_storeu_pd(m + 2, dif);
-  _mm_storeu_pd(m + 4, _mm_shuffle_pd(diag_plus, e, 1));
-  _mm_storeu_pd(m + 6, _mm_unpacklo_pd(sum, f));
-  _mm_storeh_pd(m + 8, diag_minus);
+  scaled_rotation_matrix_sse2(q.data(), r.data());
   return r;
 }
 #endif
@@ -97,8 +70,8 @@ HAMILTON_ALWAYS_INLINE Eigen::Matrix<double, 3, 3> scaled_rotation_matrix_sse2(c
 /// to_rotation_matrix_nonunit(). q and −q give the same matrix.
 template <typename T>
 HAMILTON_ALWAYS_INLINE Eigen::Matrix<T, 3, 3> to_rotation_matrix(const Quaternion<T>& q) {
-  assert(detail::is_unit_squared_norm(q.squared_norm()) &&
-         "hamilton::to_rotation_matrix: q must be a unit quaternion");
+  HAMILTON_ASSERT(detail::is_unit_squared_norm(q.squared_norm()),
+                  "hamilton::to_rotation_matrix: q must be a unit quaternion");
 #if HAMILTON_SSE_PRODUCT
   if constexpr (std::is_same_v<T, double>) return detail::scaled_rotation_matrix_sse2(q);
 #endif
@@ -110,7 +83,7 @@ HAMILTON_ALWAYS_INLINE Eigen::Matrix<T, 3, 3> to_rotation_matrix(const Quaternio
 template <typename T>
 Eigen::Matrix<T, 3, 3> to_rotation_matrix_nonunit(const Quaternion<T>& q) {
   const T n2 = q.squared_norm();
-  assert(n2 > T(0) && "hamilton::to_rotation_matrix_nonunit: q must not be zero");
+  HAMILTON_ASSERT(n2 > T(0), "hamilton::to_rotation_matrix_nonunit: q must not be zero");
   const T s = T(T(1) / n2);
   return detail::scaled_rotation_matrix(q) * s;
 }
@@ -196,7 +169,7 @@ HAMILTON_ALWAYS_INLINE Quaternion<typename Derived::Scalar> from_rotation_matrix
   Quaternion<T> q;
 #if HAMILTON_HAVE_AVX512VL_KERNELS || HAMILTON_HAVE_AVX2_KERNELS
   // A plain column-major 3×3 of double or float: the branch-free kernel
-  // (detail/avx512_kernels.hpp, or detail/avx2_kernels.hpp without AVX-512VL). GCC compiles
+  // (kernels/from_rotation_matrix_avx512.hpp, or kernels/from_rotation_matrix_avx2.hpp without AVX-512VL). GCC compiles
   // the selects below into branches, which mispredict on rotations in no particular order.
   constexpr bool contiguous = (int(Derived::Flags) & Eigen::DirectAccessBit) &&
                               !(int(Derived::Flags) & Eigen::RowMajorBit) && Derived::InnerStrideAtCompileTime == 1 &&

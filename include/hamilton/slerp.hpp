@@ -1,15 +1,15 @@
 // hamilton/slerp.hpp — spherical linear interpolation of unit quaternions.
 //
 // The seed's "Spherical Linear Interpolation" slides, with the erratum corrected
-// (../CONVENTIONS.md): for q1·q2 = cos θ,
+// (docs/conventions.md): for q1·q2 = cos θ,
 //     q(t) = sin((1 − t)θ)/sin θ · q1 + sin(tθ)/sin θ · q2,
 // along the shorter arc (q2 negated when q1·q2 < 0), so θ ∈ [0, π/2] is half the
 // rotation angle between the two attitudes and the rotation turns at constant rate.
 #pragma once
 
-#include <hamilton/detail/fast_trig.hpp>
-#include <hamilton/detail/scalar.hpp>
-#include <hamilton/detail/slerp_sse2.hpp>
+#include <hamilton/core/fast_trig.hpp>
+#include <hamilton/core/scalar.hpp>
+#include <hamilton/kernels/slerp_sse2.hpp>
 #include <hamilton/quaternion.hpp>
 
 #include <cmath>
@@ -41,7 +41,7 @@ HAMILTON_ALWAYS_INLINE T angle_at(const T& t, const T& theta) {
   const T x = T(t * theta);
   if constexpr (std::is_floating_point_v<T>) {
     // (is_finite reads the bits under -ffinite-math-only.) ±0 from x's sign rather than the
-    // constant 0 (see detail/fast_trig.hpp on selects).
+    // constant 0 (see core/fast_trig.hpp on selects).
     return (!is_finite(x) && is_finite(t)) ? T(std::copysign(T(0), x)) : x;
   } else {
     return x;
@@ -92,7 +92,7 @@ struct GreatCircle {
   HAMILTON_ALWAYS_INLINE GreatCircle(const Quaternion<T>& q1, const Quaternion<T>& q2) : start(q1) {
     // Written with selects rather than branches, so that loops over slerp vectorise; each
     // select chooses between values computed anyway, never a constant that folds what
-    // follows (see detail/fast_trig.hpp: that would put arithmetic under a branch).
+    // follows (see core/fast_trig.hpp: that would put arithmetic under a branch).
     const Quaternion<T> r0 = product_by_components(q1.conjugate(), q2);  // scalar part: q1·q2
     const bool flip = r0.w() < T(0);
     // (Written out, not as loops over the four components: GCC's -O2 does not unroll those,
@@ -178,8 +178,8 @@ struct GreatCircle {
 };
 
 /// slerp on a great circle: exactly ±q2 at t = 1 (t = 0 needs no select: sin 0 = 0 and
-/// cos 0 = 1 exactly, so q = q1 exactly). Float computes in float since issue 14 (before, in
-/// double: 0.5 eps instead of 1.4, at half the vector width and twice the time).
+/// cos 0 = 1 exactly, so q = q1 exactly). Float computes in float (in double it would be 0.5 eps
+/// instead of 1.4, at half the vector width and twice the time).
 template <typename T, bool V>
 HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_on(const GreatCircle<T, V>& arc, const T& t) {
   const Quaternion<T> q = arc.at(t);
@@ -206,7 +206,7 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_vectorisable(const Quaternion<T>& q1,
 /// - For t outside [0, 1] the result continues along the same great circle at the same
 ///   angular rate (extrapolation).
 /// - Baseline x86-64 builds (SSE2 without AVX) take a shorter form for t ∈ [0, 1] and
-///   attitudes within 90° of each other (detail/slerp_sse2.hpp), within the same bounds.
+///   attitudes within 90° of each other (kernels/slerp_sse2.hpp), within the same bounds.
 /// Precondition: q1 and q2 are unit (the result is then unit to rounding).
 template <typename T>
 HAMILTON_ALWAYS_INLINE Quaternion<T> slerp(const Quaternion<T>& q1, const Quaternion<T>& q2, const detail::type_identity_t<T>& t) {
@@ -215,7 +215,7 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> slerp(const Quaternion<T>& q1, const Quater
     // One result object for both forms: with two returns GCC splits the quaternion into its
     // scalars and packs the kernel's register again (9 shuffles a call; double 6% faster).
     Quaternion<T> r;
-    if (!detail::slerp_sse2(q1, q2, t, r)) r = detail::slerp_on(detail::GreatCircle<T>(q1, q2), t);
+    if (!detail::slerp_sse2(q1.data(), q2.data(), t, r.data())) r = detail::slerp_on(detail::GreatCircle<T>(q1, q2), t);
     return r;
   }
 #endif

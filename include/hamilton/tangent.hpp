@@ -22,15 +22,14 @@
 // cot(φ/2)/(2φ), finite up to and at π; J_r⁻¹ is singular at φ = 2π, beyond every Log).
 #pragma once
 
-#include <hamilton/detail/fast_trig.hpp>
-#include <hamilton/detail/scalar.hpp>
+#include <hamilton/core/fast_trig.hpp>
+#include <hamilton/core/scalar.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
 #include <hamilton/rotation_matrix.hpp>
 
 #include <Eigen/Core>
 
-#include <cassert>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -340,7 +339,7 @@ Quaternion<T> log(const Quaternion<T>& q) {
 /// axis is x, as log's. Precondition: q is unit (assert, |‖q‖² − 1| ≤ √eps).
 template <typename T>
 Quaternion<T> pow(const Quaternion<T>& q, const detail::type_identity_t<T>& t) {
-  assert(detail::is_unit_squared_norm(q.squared_norm()) && "hamilton::pow: q must be a unit quaternion");
+  HAMILTON_ASSERT(detail::is_unit_squared_norm(q.squared_norm()), "hamilton::pow: q must be a unit quaternion");
   Eigen::Matrix<T, 3, 1> u;
   T n;
   detail::direction_and_norm(Eigen::Matrix<T, 3, 1>(q.vec()), u, n);

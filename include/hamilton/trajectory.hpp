@@ -7,9 +7,9 @@
 // forward pass.
 #pragma once
 
-#include <hamilton/detail/fast_trig.hpp>
-#include <hamilton/detail/scalar.hpp>
-#include <hamilton/detail/sorted_queries.hpp>
+#include <hamilton/core/fast_trig.hpp>
+#include <hamilton/core/scalar.hpp>
+#include <hamilton/impl/sorted_queries.hpp>
 #include <hamilton/dispatch.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
@@ -162,8 +162,8 @@ class AttitudeTrajectory {
   AttitudeTrajectory(std::vector<Time> times, std::vector<Quaternion<T>> attitudes, Extrapolation extrapolation)
       : AttitudeTrajectory(std::move(times), std::move(attitudes), options_with(extrapolation)) {}
 
-  /// Times given in the attitudes' scalar where Time is another type (before issue 10 the
-  /// two were one): converted to Time, exactly when Time is the wider type. (A template, so
+  /// Times given in the attitudes' scalar where Time is another type (as when the two were
+  /// one type): converted to Time, exactly when Time is the wider type. (A template, so
   /// that a braced list of times picks the constructors above.)
   template <typename U, std::enable_if_t<std::is_same_v<U, T> && !std::is_same_v<U, Time>, int> = 0>
   AttitudeTrajectory(const std::vector<U>& times, std::vector<Quaternion<T>> attitudes,
@@ -212,7 +212,7 @@ class AttitudeTrajectory {
 
   /// The check of sample(): scans the n times once (span, NaN, order) and throws as at()
   /// does for the first time it refuses; what it found, for sample_checked().
-  detail::QueryScan checked_queries(const Time* query_times, std::size_t n) const {
+  QueryScan checked_queries(const Time* query_times, std::size_t n) const {
     return detail::checked_queries(
         query_times, n, start_time(), end_time(), [&] { fail("query time is NaN"); },
         [&](const Time& t) { (void)outside(t); });
@@ -220,7 +220,7 @@ class AttitudeTrajectory {
 
   /// sample() for times that checked_queries() has passed, given what it found (so that
   /// PoseTrajectory and georeferencing scan a batch once).
-  void sample_checked(const Time* query_times, std::size_t n, Quaternion<T>* out, const detail::QueryScan& scan) const {
+  void sample_checked(const Time* query_times, std::size_t n, Quaternion<T>* out, const QueryScan& scan) const {
     if (!scan.sorted) {
       for (std::size_t i = 0; i < n; ++i) out[i] = at(query_times[i]);
       return;
@@ -263,17 +263,30 @@ class AttitudeTrajectory {
   /// last segment outside the span); a time equal to t_i uses segment i (i < size − 1).
   std::size_t segment_index(const Time& t) const { return detail::segment_of(times_, t); }
 
-  /// The constant angular velocity (rad per unit of time) of segment i, in the world
-  /// frame: q_{i+1} q_i* is the rotation by |ω|·Δt about ω/|ω|.
-  Vector3 angular_velocity_world(std::size_t i) const {
+  /// The constant angular velocity (rad per unit of time) of segment i (the segment's index,
+  /// not a time: segment_index(t) gives it), in the world frame: q_{i+1} q_i* is the rotation
+  /// by |ω|·Δt about ω/|ω|.
+  Vector3 segment_angular_velocity_world(std::size_t i) const {
     check_segment(i);
     return per_time(to_rotation_vector(attitudes_[i + 1] * attitudes_[i].conjugate()), i);
   }
 
-  /// The same angular velocity in the body frame of the segment: q_i* q_{i+1}.
-  Vector3 angular_velocity_body(std::size_t i) const {
+  /// The same angular velocity of segment i in the body frame of the segment: q_i* q_{i+1}.
+  Vector3 segment_angular_velocity_body(std::size_t i) const {
     check_segment(i);
     return per_time(to_rotation_vector(attitudes_[i].conjugate() * attitudes_[i + 1]), i);
+  }
+
+  /// Deprecated: takes a segment index, where AttitudeSpline::angular_velocity_world takes a
+  /// time. Use segment_angular_velocity_world.
+  [[deprecated("takes a segment index; use segment_angular_velocity_world(i)")]] Vector3 angular_velocity_world(
+      std::size_t i) const {
+    return segment_angular_velocity_world(i);
+  }
+  /// Deprecated: use segment_angular_velocity_body.
+  [[deprecated("takes a segment index; use segment_angular_velocity_body(i)")]] Vector3 angular_velocity_body(
+      std::size_t i) const {
+    return segment_angular_velocity_body(i);
   }
 
  private:

@@ -8,7 +8,7 @@
 set(HAMILTON_FUZZ_HARNESSES quaternion rotation_matrix euler slerp trajectory batch georeference estimation)
 
 foreach(name IN LISTS HAMILTON_FUZZ_HARNESSES)
-  add_executable(fuzz_${name}_replay fuzz_${name}.cpp replay_main.cpp)
+  add_executable(fuzz_${name}_replay fuzz_${name}.cpp fuzz_main.cpp replay_main.cpp)
   target_link_libraries(fuzz_${name}_replay PRIVATE hamilton::hamilton)
   hamilton_set_warnings(fuzz_${name}_replay)
   add_test(NAME "fuzz corpus: ${name}"
@@ -23,7 +23,7 @@ if(HAMILTON_BUILD_FUZZERS)
   foreach(name IN LISTS HAMILTON_FUZZ_HARNESSES)
     foreach(variant IN ITEMS "" "_native")
       set(target fuzz_${name}${variant})
-      add_executable(${target} fuzz_${name}.cpp)
+      add_executable(${target} fuzz_${name}.cpp fuzz_main.cpp)
       target_link_libraries(${target} PRIVATE hamilton::hamilton)
       target_compile_options(${target} PRIVATE -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
                                                -UNDEBUG)

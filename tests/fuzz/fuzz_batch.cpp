@@ -73,23 +73,23 @@ void run(hamilton_fuzz::Input& in) {
     t[i] = in.value<T>(T(2));
     if (!hamilton::detail::is_finite(t[i])) t[i] = T(0.5);  // NaN in, NaN out: nothing to compare
   }
-  hamilton::batch::multiply(a.data(), b.data(), qo.data(), n);
+  hamilton::batch::multiply(a.data(), b.data(), n, qo.data());
   for (std::size_t i = 0; i < n; ++i) HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], a[i] * b[i], T(hamilton_fuzz::batch_eps) * eps));
-  hamilton::batch::rotate(a.data(), v.data(), vo.data(), n);
+  hamilton::batch::rotate(a.data(), v.data(), n, vo.data());
   for (std::size_t i = 0; i < n; ++i) {
     HAMILTON_FUZZ_CHECK((vo[i] - hamilton::rotate(a[i], v[i])).cwiseAbs().maxCoeff() <= T(4) * eps * (T(1) + v[i].norm()));
   }
   if (n > 0) {
-    hamilton::batch::rotate(a[0], v.data(), vo.data(), n);
+    hamilton::batch::rotate(a[0], v.data(), n, vo.data());
     for (std::size_t i = 0; i < n; ++i) {
       HAMILTON_FUZZ_CHECK((vo[i] - hamilton::rotate(a[0], v[i])).cwiseAbs().maxCoeff() <= T(8) * eps * (T(1) + v[i].norm()));
     }
   }
-  hamilton::batch::to_rotation_matrix(a.data(), mo.data(), n);
+  hamilton::batch::to_rotation_matrix(a.data(), n, mo.data());
   for (std::size_t i = 0; i < n; ++i) {
     HAMILTON_FUZZ_CHECK((mo[i] - hamilton::to_rotation_matrix(a[i])).cwiseAbs().maxCoeff() <= T(hamilton_fuzz::batch_eps) * eps);
   }
-  hamilton::batch::from_rotation_matrix(m.data(), qo.data(), n);
+  hamilton::batch::from_rotation_matrix(m.data(), n, qo.data());
   for (std::size_t i = 0; i < n; ++i) {
     const Q s = hamilton::from_rotation_matrix(m[i]);
     HAMILTON_FUZZ_CHECK(std::memcmp(qo[i].data(), s.data(), sizeof(Q)) == 0);  // one answer on every path
@@ -98,21 +98,21 @@ void run(hamilton_fuzz::Input& in) {
   const auto slerp_tol = [&](T x) { return T(hamilton_fuzz::batch_eps) * eps * T(std::abs(x) > T(1) ? 2 * std::abs(x) : 1); };
   // Ends a half turn apart: which of the two arcs is a rounding decision (see fuzz_slerp.cpp).
   const auto ambiguous = [&](const Q& p, const Q& q) { return std::abs(hamilton::dot(p, q)) <= T(8) * eps; };
-  hamilton::batch::slerp(a.data(), b.data(), t.data(), qo.data(), n);
+  hamilton::batch::slerp(a.data(), b.data(), t.data(), n, qo.data());
   for (std::size_t i = 0; i < n; ++i) {
     if (ambiguous(a[i], b[i])) continue;
-    // Float on AVX-512 takes the chord polynomial where it applies (detail/slerp_avx512.hpp),
+    // Float on AVX-512 takes the chord polynomial where it applies (kernels/slerp_chord_avx512.hpp),
     // slerp_by_chord's formula; slerp() takes the general form in AVX builds.
     Q expected = hamilton::slerp(a[i], b[i], t[i]);
-#if HAMILTON_AVX512_SLERP
+#if HAMILTON_AVX512_KERNELS
     if constexpr (std::is_same_v<T, float>) {
-      if (hamilton::detail::avx512_slerp::active()) hamilton::detail::slerp_by_chord(a[i], b[i], t[i], expected);
+      if (hamilton::detail::avx512_kernels_active()) hamilton::detail::slerp_by_chord(a[i].data(), b[i].data(), t[i], expected.data());
     }
 #endif
     HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], expected, slerp_tol(t[i])));
   }
   if (n > 0 && !ambiguous(a[0], b[0])) {
-    hamilton::batch::slerp(a[0], b[0], t.data(), qo.data(), n);
+    hamilton::batch::slerp(a[0], b[0], t.data(), n, qo.data());
     for (std::size_t i = 0; i < n; ++i) {
       HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], hamilton::slerp(a[0], b[0], t[i]), slerp_tol(t[i])));
     }
@@ -121,12 +121,7 @@ void run(hamilton_fuzz::Input& in) {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  hamilton_fuzz::Input in(data, size);
-  if (in.raw<std::uint8_t>() % 2 == 0) {
-    run<double>(in);
-  } else {
-    run<float>(in);
-  }
-  return 0;
+void hamilton_fuzz::harness(const std::uint8_t* data, std::size_t size) {
+  Input in(data, size);
+  double_or_float(in, run<double>, run<float>);
 }

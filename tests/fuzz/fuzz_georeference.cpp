@@ -112,8 +112,8 @@ void frames(hamilton_fuzz::Input& in) {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  hamilton_fuzz::Input in(data, size);
+void hamilton_fuzz::harness(const std::uint8_t* data, std::size_t size) {
+  Input in(data, size);
   switch (in.index(3)) {
     case 0:
       run<double>(in);
@@ -124,5 +124,4 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     default:
       frames(in);
   }
-  return 0;
 }

@@ -98,12 +98,7 @@ void run(hamilton_fuzz::Input& in) {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  hamilton_fuzz::Input in(data, size);
-  if (in.raw<std::uint8_t>() % 2 == 0) {
-    run<double>(in);
-  } else {
-    run<float>(in);
-  }
-  return 0;
+void hamilton_fuzz::harness(const std::uint8_t* data, std::size_t size) {
+  Input in(data, size);
+  double_or_float(in, run<double>, run<float>);
 }

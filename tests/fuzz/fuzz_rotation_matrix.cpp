@@ -83,7 +83,7 @@ void run(hamilton_fuzz::Input& in) {
     const std::size_t n = 1 + in.index(40), offset = in.index(8);
     const std::vector<M> ms(n, m);
     std::vector<Q> out(n + offset);
-    hamilton::batch::from_rotation_matrix(ms.data(), out.data() + offset, n);
+    hamilton::batch::from_rotation_matrix(ms.data(), n, out.data() + offset);
     for (std::size_t i = 0; i < n; ++i) {
       HAMILTON_FUZZ_CHECK(std::memcmp(out[offset + i].data(), plain.data(), sizeof(Q)) == 0);
     }
@@ -92,12 +92,7 @@ void run(hamilton_fuzz::Input& in) {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  hamilton_fuzz::Input in(data, size);
-  if (in.raw<std::uint8_t>() % 2 == 0) {
-    run<double>(in);
-  } else {
-    run<float>(in);
-  }
-  return 0;
+void hamilton_fuzz::harness(const std::uint8_t* data, std::size_t size) {
+  Input in(data, size);
+  double_or_float(in, run<double>, run<float>);
 }

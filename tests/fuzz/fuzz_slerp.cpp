@@ -41,8 +41,8 @@ void run(hamilton_fuzz::Input& in) {
     if (t[i] == T(1)) HAMILTON_FUZZ_CHECK(q == b || q == Q(-b));
   }
   const std::vector<Q> as(n, a), bs(n, b);
-  hamilton::batch::slerp(as.data(), bs.data(), t.data(), out.data(), n);
-  hamilton::batch::slerp(a, b, t.data(), out1.data(), n);
+  hamilton::batch::slerp(as.data(), bs.data(), t.data(), n, out.data());
+  hamilton::batch::slerp(a, b, t.data(), n, out1.data());
   // Ends a half turn apart (q1·q2 within rounding of 0) have two shortest arcs, and which
   // one a path takes is the sign of a rounded q1·q2, which FMA contraction can flip: the
   // paths are compared only where the choice is not a rounding decision.
@@ -61,12 +61,7 @@ void run(hamilton_fuzz::Input& in) {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  hamilton_fuzz::Input in(data, size);
-  if (in.raw<std::uint8_t>() % 2 == 0) {
-    run<double>(in);
-  } else {
-    run<float>(in);
-  }
-  return 0;
+void hamilton_fuzz::harness(const std::uint8_t* data, std::size_t size) {
+  Input in(data, size);
+  double_or_float(in, run<double>, run<float>);
 }

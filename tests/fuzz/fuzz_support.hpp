@@ -118,6 +118,20 @@ bool unit(const hamilton::Quaternion<T>& q, T tolerance_eps = T(8)) {
   return std::abs(q.squared_norm() - T(1)) <= tolerance_eps * std::numeric_limits<T>::epsilon();
 }
 
+/// The harness of one fuzz target, defined in its fuzz_<name>.cpp: reads its case from the
+/// fuzzer's bytes and checks its invariants. fuzz_main.cpp, the one libFuzzer entry point,
+/// calls it.
+void harness(const std::uint8_t* data, std::size_t size);
+
+/// The common harness shape: one byte picks double or float, then that instantiation runs.
+inline void double_or_float(Input& in, void (*for_double)(Input&), void (*for_float)(Input&)) {
+  if (in.raw<std::uint8_t>() % 2 == 0) {
+    for_double(in);
+  } else {
+    for_float(in);
+  }
+}
+
 }  // namespace hamilton_fuzz
 
 /// Checks an invariant; aborts with the condition's text when it fails.

@@ -30,13 +30,13 @@ T use_everything(std::size_t n) {
   std::vector<T> t(n, T(0.5));
   std::vector<V> vi(n, v), vo(n);
   std::vector<M> mo(n);
-  hamilton::batch::multiply(qa.data(), qb.data(), qo.data(), n);
-  hamilton::batch::rotate(a, vi.data(), vo.data(), n);
-  hamilton::batch::rotate(qa.data(), vi.data(), vo.data(), n);
-  hamilton::batch::to_rotation_matrix(qa.data(), mo.data(), n);
-  hamilton::batch::from_rotation_matrix(mo.data(), qo.data(), n);
-  hamilton::batch::slerp(qa.data(), qb.data(), t.data(), qo.data(), n);
-  hamilton::batch::slerp(a, b, t.data(), qo.data(), n);
+  hamilton::batch::multiply(qa.data(), qb.data(), n, qo.data());
+  hamilton::batch::rotate(a, vi.data(), n, vo.data());
+  hamilton::batch::rotate(qa.data(), vi.data(), n, vo.data());
+  hamilton::batch::to_rotation_matrix(qa.data(), n, mo.data());
+  hamilton::batch::from_rotation_matrix(mo.data(), n, qo.data());
+  hamilton::batch::slerp(qa.data(), qb.data(), t.data(), n, qo.data());
+  hamilton::batch::slerp(a, b, t.data(), n, qo.data());
 
   const hamilton::AttitudeTrajectory<T> trajectory(std::vector<T>{T(0), T(1), T(2)}, std::vector<Q>{a, b, a});
   trajectory.sample(t.data(), n, qo.data());

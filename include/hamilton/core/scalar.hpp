@@ -1,4 +1,4 @@
-// hamilton/detail/scalar.hpp — scalar helpers shared by the headers.
+// hamilton/core/scalar.hpp — scalar helpers shared by the headers.
 //
 // Everything here works for float, double, long double and for non-builtin
 // scalars (Boost.Multiprecision, autodiff types) whose math functions are
@@ -6,30 +6,13 @@
 // constants are built from integers or from functions of T.
 #pragma once
 
+#include <hamilton/core/config.hpp>
+
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <type_traits>
-
-/// Forces inlining of the small hot-path functions, so that loops over them vectorise
-/// (GCC otherwise stops inlining slerp's ~100 operations into a caller's loop).
-#if defined(__GNUC__) || defined(__clang__)
-#define HAMILTON_ALWAYS_INLINE inline __attribute__((always_inline))
-#elif defined(_MSC_VER)
-#define HAMILTON_ALWAYS_INLINE __forceinline
-#else
-#define HAMILTON_ALWAYS_INLINE inline
-#endif
-
-/// Marks the arrays of hamilton's batch loops as not overlapping.
-#if defined(__GNUC__) || defined(__clang__)
-#define HAMILTON_RESTRICT __restrict__
-#elif defined(_MSC_VER)
-#define HAMILTON_RESTRICT __restrict
-#else
-#define HAMILTON_RESTRICT
-#endif
 
 namespace hamilton {
 namespace detail {
@@ -90,15 +73,6 @@ inline unsigned x87_exponent(const long double& x) {
   std::memcpy(bytes, &x, sizeof x);
   return (static_cast<unsigned>(bytes[9] & 0x7F) << 8) | bytes[8];
 }
-
-/// HAMILTON_FINITE_MATH_ONLY: 1 where the compiler may assume that no value is NaN or
-/// infinite (-ffinite-math-only, part of -ffast-math; GCC and Clang define
-/// __FINITE_MATH_ONLY__ to 1 then) and folds isfinite(x), isnan(x) and x != x to constants.
-#if defined(__FINITE_MATH_ONLY__) && __FINITE_MATH_ONLY__
-#define HAMILTON_FINITE_MATH_ONLY 1
-#else
-#define HAMILTON_FINITE_MATH_ONLY 0
-#endif
 
 /// True when x is neither infinite nor NaN. For float and double a floating-point compare
 /// (which vectorises on every x86-64, SSE2 included) where the build honours NaN, the bits
@@ -165,16 +139,6 @@ HAMILTON_ALWAYS_INLINE T square_root(const T& x) {
   using std::sqrt;
   return T(sqrt(x));
 }
-
-/// HAMILTON_SQRT_SETS_ERRNO: 1 where std::sqrt of a negative number must set errno (GCC's
-/// and Clang's default -fmath-errno; they define __NO_MATH_ERRNO__ under -fno-math-errno
-/// and -ffast-math). There the compilers keep a call to sqrt behind a branch and do not
-/// vectorise a loop containing one.
-#if defined(__NO_MATH_ERRNO__)
-#define HAMILTON_SQRT_SETS_ERRNO 0
-#else
-#define HAMILTON_SQRT_SETS_ERRNO 1
-#endif
 
 /// √x for x = 0 or a normal double x ≥ 0, without touching errno, so that loops containing it
 /// vectorise whatever the math flags: std::sqrt where it cannot set errno, otherwise

@@ -1,4 +1,4 @@
-// hamilton/detail/georeference_avx512.hpp — georeference.hpp's fused loop (sorted double
+// hamilton/kernels/georeference_avx512.hpp — georeference.hpp's fused loop (sorted double
 // times, float or double points and outputs, segments within its series) sixteen points at
 // a time in AVX-512 registers, in double. The plain loop's formula (fused_forward_run) with
 // its products and sums contracted into FMA where one feeds the other: 68 operations per
@@ -16,12 +16,12 @@
 //  - the points' finiteness by vfpclasspd into a mask.
 //
 // Compiled where the build targets AVX-512 (F, VL, DQ, BW), or, with runtime dispatch
-// (hamilton/dispatch.hpp), as a clone for CPUs that have it (set_simd_limit below
-// SimdLevel::avx512 or HAMILTON_DISABLE_DISPATCH leave it out). GCC and Clang.
+// (hamilton/dispatch.hpp), as a clone for CPUs that have it (HAMILTON_AVX512_KERNELS,
+// core/config.hpp). GCC and Clang.
 #pragma once
 
-#include <hamilton/detail/fused_segment.hpp>
-#include <hamilton/dispatch.hpp>
+#include <hamilton/core/config.hpp>
+#include <hamilton/kernels/fused_segment.hpp>
 
 #include <algorithm>
 #include <cstddef>
@@ -29,35 +29,12 @@
 #include <limits>
 #include <type_traits>
 
-#if (defined(__GNUC__) || defined(__clang__)) && \
-    ((defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__) && defined(__AVX512BW__)) || \
-     HAMILTON_DISPATCH_AVX512)
-#define HAMILTON_AVX512_GEOREFERENCE 1
+#if HAMILTON_AVX512_KERNELS
 #include <immintrin.h>
-#if defined(__AVX512F__)
-#define HAMILTON_GEOREFERENCE_AVX512_TARGET inline
-#else
-#define HAMILTON_GEOREFERENCE_AVX512_TARGET HAMILTON_TARGET_AVX512 inline
-#endif
-#else
-#define HAMILTON_AVX512_GEOREFERENCE 0
-#endif
-
-#if HAMILTON_AVX512_GEOREFERENCE
 
 namespace hamilton {
 namespace detail {
 namespace avx512_georeference {
-
-/// Whether the fused loop runs this kernel now: always in an AVX-512 build, where the
-/// dispatch picks AVX-512 otherwise.
-inline bool active() {
-#if defined(__AVX512F__)
-  return true;
-#else
-  return simd_level() == SimdLevel::avx512;
-#endif
-}
 
 /// G registers of eight doubles: G groups of eight points, each operation applied to every
 /// group before the next operation.
@@ -68,10 +45,10 @@ struct Lanes {
 
 /// Lane group i of an operand: a register of x, or the scalar x broadcast.
 template <std::size_t G>
-HAMILTON_GEOREFERENCE_AVX512_TARGET __attribute__((always_inline)) __m512d lane(const Lanes<G>& x, std::size_t i) {
+HAMILTON_AVX512_KERNEL __attribute__((always_inline)) __m512d lane(const Lanes<G>& x, std::size_t i) {
   return x.v[i];
 }
-HAMILTON_GEOREFERENCE_AVX512_TARGET __attribute__((always_inline)) __m512d lane(double x, std::size_t) {
+HAMILTON_AVX512_KERNEL __attribute__((always_inline)) __m512d lane(double x, std::size_t) {
   return _mm512_set1_pd(x);
 }
 template <typename X>
@@ -89,14 +66,14 @@ inline constexpr std::size_t width = std::max({width_of<X>::value...});
 /// a b − c rounded once.
 #define HAMILTON_GEOREFERENCE_BINARY(name, intrinsic)                                             \
   template <typename A, typename B, std::size_t G = width<A, B>>                                          \
-  HAMILTON_GEOREFERENCE_AVX512_TARGET __attribute__((always_inline)) Lanes<G> name(A a, B b) {    \
+  HAMILTON_AVX512_KERNEL __attribute__((always_inline)) Lanes<G> name(A a, B b) {    \
     Lanes<G> r;                                                                                   \
     for (std::size_t i = 0; i < G; ++i) r.v[i] = intrinsic(lane(a, i), lane(b, i));                       \
     return r;                                                                                     \
   }
 #define HAMILTON_GEOREFERENCE_TERNARY(name, intrinsic)                                            \
   template <typename A, typename B, typename C, std::size_t G = width<A, B, C>>                           \
-  HAMILTON_GEOREFERENCE_AVX512_TARGET __attribute__((always_inline)) Lanes<G> name(A a, B b, C c) { \
+  HAMILTON_AVX512_KERNEL __attribute__((always_inline)) Lanes<G> name(A a, B b, C c) { \
     Lanes<G> r;                                                                                   \
     for (std::size_t i = 0; i < G; ++i) r.v[i] = intrinsic(lane(a, i), lane(b, i), lane(c, i));           \
     return r;                                                                                     \
@@ -111,7 +88,7 @@ HAMILTON_GEOREFERENCE_TERNARY(fms, _mm512_fmsub_pd)
 
 /// Eight doubles from p: loaded, or eight floats widened (exactly).
 template <typename S>
-HAMILTON_GEOREFERENCE_AVX512_TARGET __attribute__((always_inline)) __m512d load8(const S* p) {
+HAMILTON_AVX512_KERNEL __attribute__((always_inline)) __m512d load8(const S* p) {
   if constexpr (std::is_same_v<S, double>) {
     return _mm512_loadu_pd(p);
   } else {
@@ -122,7 +99,7 @@ HAMILTON_GEOREFERENCE_AVX512_TARGET __attribute__((always_inline)) __m512d load8
 /// Eight doubles into o: stored, or narrowed to float as narrow_to does (rounded to nearest;
 /// beyond ±FLT_MAX, ±∞).
 template <typename Q>
-HAMILTON_GEOREFERENCE_AVX512_TARGET __attribute__((always_inline)) void store8(Q* o, __m512d x) {
+HAMILTON_AVX512_KERNEL __attribute__((always_inline)) void store8(Q* o, __m512d x) {
   if constexpr (std::is_same_v<Q, double>) {
     _mm512_storeu_pd(o, x);
   } else {
@@ -142,7 +119,7 @@ HAMILTON_GEOREFERENCE_AVX512_TARGET __attribute__((always_inline)) void store8(Q
 /// alias them as far as the compiler knows), so that they are broadcast operands rather than
 /// registers spilled to the stack.
 template <bool tiny, std::size_t G, typename S, typename Q>
-HAMILTON_GEOREFERENCE_AVX512_TARGET __attribute__((always_inline)) void points8(const FusedSegment& k, const double* t,
+HAMILTON_AVX512_KERNEL __attribute__((always_inline)) void points8(const FusedSegment& k, const double* t,
                                                                                  const S* p, Q* o, __mmask8& bad) {
   Lanes<G> tv, px, py, pz;
   for (std::size_t i = 0; i < G; ++i) {
@@ -214,7 +191,7 @@ inline constexpr std::size_t prefetch_distance = 256;
 /// component. `ahead`: how many points the arrays hold from p and o on (≥ m), the bound of
 /// the prefetches.
 template <bool tiny, typename S, typename Q>
-HAMILTON_GEOREFERENCE_AVX512_TARGET __attribute__((noinline)) bool run(const FusedSegment& k, const double* t,
+HAMILTON_AVX512_KERNEL __attribute__((noinline)) bool run(const FusedSegment& k, const double* t,
                                                                         const S* p, Q* o, std::size_t m,
                                                                         std::size_t ahead) {
   __mmask8 bad = 0;
@@ -236,4 +213,4 @@ HAMILTON_GEOREFERENCE_AVX512_TARGET __attribute__((noinline)) bool run(const Fus
 }  // namespace detail
 }  // namespace hamilton
 
-#endif  // HAMILTON_AVX512_GEOREFERENCE
+#endif  // HAMILTON_AVX512_KERNELS

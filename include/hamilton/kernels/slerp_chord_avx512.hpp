@@ -1,54 +1,27 @@
-// hamilton/detail/slerp_avx512.hpp — batch::slerp for float, sixteen elements at a time in
-// AVX-512 registers: the chord polynomial of detail/slerp_chord.hpp (no square root, no
+// hamilton/kernels/slerp_chord_avx512.hpp — float SLERP sixteen elements at a time in
+// AVX-512 registers: the chord polynomial of kernels/slerp_chord.hpp (no square root, no
 // division, no inverse trigonometric function), the operations of slerp_by_chord in its order
 // and without FMA, so bit for bit the same as slerp_by_chord and as slerp() in baseline x86-64
-// builds (detail/slerp_sse2.hpp). Elements outside its range (t ∉ [0, 1], attitudes more than
-// 90° apart, non-finite input) take the general form (slerp_vectorisable), the one every
-// element takes on the other paths.
+// builds (kernels/slerp_sse2.hpp). It reports the elements outside its range; the caller
+// (impl/batch_slerp_avx512.hpp) computes those by the general form.
 //
 // Compiled where the build targets AVX-512 (F, VL, DQ, BW), or, with runtime dispatch
-// (hamilton/dispatch.hpp), as a clone for CPUs that have it (set_simd_limit below
-// SimdLevel::avx512 or HAMILTON_DISABLE_DISPATCH leave it out). GCC and Clang.
+// (hamilton/dispatch.hpp), as a clone for CPUs that have it (HAMILTON_AVX512_KERNELS,
+// core/config.hpp). GCC and Clang.
 #pragma once
 
-#include <hamilton/detail/batch_loop.hpp>
-#include <hamilton/detail/slerp_chord.hpp>
-#include <hamilton/dispatch.hpp>
-#include <hamilton/quaternion.hpp>
-#include <hamilton/slerp.hpp>
+#include <hamilton/core/config.hpp>
+#include <hamilton/kernels/slerp_chord.hpp>
 
 #include <cstddef>
 #include <cstdint>
 
-#if (defined(__GNUC__) || defined(__clang__)) && \
-    ((defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512DQ__) && defined(__AVX512BW__)) || \
-     HAMILTON_DISPATCH_AVX512)
-#define HAMILTON_AVX512_SLERP 1
+#if HAMILTON_AVX512_KERNELS
 #include <immintrin.h>
-#if defined(__AVX512F__)
-#define HAMILTON_SLERP_AVX512_TARGET inline
-#else
-#define HAMILTON_SLERP_AVX512_TARGET HAMILTON_TARGET_AVX512 inline
-#endif
-#else
-#define HAMILTON_AVX512_SLERP 0
-#endif
-
-#if HAMILTON_AVX512_SLERP
 
 namespace hamilton {
 namespace detail {
 namespace avx512_slerp {
-
-/// Whether batch::slerp<float> runs this kernel now: always in an AVX-512 build, where the
-/// dispatch picks AVX-512 otherwise.
-inline bool active() {
-#if defined(__AVX512F__)
-  return true;
-#else
-  return simd_level() == SimdLevel::avx512;
-#endif
-}
 
 /// (The zero-masked forms below with a full mask compile to the plain instructions; GCC 12's
 /// unmasked _mm512_unpack*, _mm512_min_ps and _mm512_permutexvar_ps trip -Wuninitialized in
@@ -67,7 +40,7 @@ inline bool active() {
     o3 = _mm512_castpd_ps(_mm512_maskz_unpackhi_pd(0xFF, _mm512_castps_pd(t1_), _mm512_castps_pd(t3_)));   \
   } while (false)
 
-/// slerp_chord_coefficient for sixteen A and w (see detail/slerp_chord.hpp).
+/// slerp_chord_coefficient for sixteen A and w (see kernels/slerp_chord.hpp).
 #define HAMILTON_SLERP_CHORD_COEFFICIENT(A, A2, A4, w, w_or_ends, k)                                        \
   do {                                                                                                   \
     using C_ = SlerpChordFloat;                                                                          \
@@ -91,7 +64,7 @@ inline bool active() {
 /// out. Returns the mask of the elements outside the chord polynomial's range (bit j:
 /// element j), whose outputs the caller computes; where that is all sixteen, out is not
 /// written.
-HAMILTON_SLERP_AVX512_TARGET __attribute__((always_inline)) std::uint32_t slerp16(const float* a, const float* b, const float* t, float* out) {
+HAMILTON_AVX512_KERNEL __attribute__((always_inline)) std::uint32_t slerp16(const float* a, const float* b, const float* t, float* out) {
   __m512 aw, ax, ay, az, bw, bx, by, bz;
   HAMILTON_SLERP_TRANSPOSE4(_mm512_loadu_ps(a), _mm512_loadu_ps(a + 16), _mm512_loadu_ps(a + 32),
                             _mm512_loadu_ps(a + 48), aw, ax, ay, az);
@@ -149,55 +122,8 @@ HAMILTON_SLERP_AVX512_TARGET __attribute__((always_inline)) std::uint32_t slerp1
 #undef HAMILTON_SLERP_TRANSPOSE4
 #undef HAMILTON_SLERP_CHORD_COEFFICIENT
 
-/// Up to sixteen elements through slerp16 by way of padded copies (identity quaternions, t = 0),
-/// then the ones outside its range by the general form.
-HAMILTON_SLERP_AVX512_TARGET void slerp_partial(const Quaternion<float>* a, const Quaternion<float>* b, const float* t,
-                                                Quaternion<float>* out, std::size_t count) {
-  alignas(64) Quaternion<float> qa[16], qb[16], qr[16];
-  alignas(64) float tt[16];
-  for (std::size_t j = 0; j < 16; ++j) {
-    qa[j] = j < count ? a[j] : Quaternion<float>::identity();
-    qb[j] = j < count ? b[j] : Quaternion<float>::identity();
-    tt[j] = j < count ? t[j] : 0.0f;
-  }
-  const std::uint32_t outside = slerp16(qa[0].data(), qb[0].data(), tt, qr[0].data());
-  for (std::size_t j = 0; j < count; ++j) {
-    out[j] = ((outside >> j) & 1u) ? slerp_vectorisable(a[j], b[j], t[j]) : qr[j];
-  }
-}
-
-/// batch::slerp<float>: the elements before the output's first 64-byte boundary, blocks of
-/// sixteen (stores on whole cache lines), the rest.
-HAMILTON_SLERP_AVX512_TARGET __attribute__((noinline)) void slerp_batch(const Quaternion<float>* a,
-                                                                        const Quaternion<float>* b, const float* t,
-                                                                        Quaternion<float>* out, std::size_t n) {
-  const std::size_t head = elements_before_cache_line(out, n);
-  if (head > 0) slerp_partial(a, b, t, out, head);
-  std::size_t i = head;
-  for (; i + 16 <= n; i += 16) {
-    const std::uint32_t outside = slerp16(a[i].data(), b[i].data(), t + i, out[i].data());
-    if (outside == 0) continue;
-    if (__builtin_popcount(outside) <= 2) {
-      for (std::uint32_t rest = outside; rest != 0; rest &= rest - 1) {
-        const std::size_t j = i + static_cast<std::size_t>(__builtin_ctz(rest));
-        out[j] = slerp_vectorisable(a[j], b[j], t[j]);
-      }
-    } else if (outside == 0xFFFFu) {
-      for (std::size_t j = 0; j < 16; ++j) out[i + j] = slerp_vectorisable(a[i + j], b[i + j], t[i + j]);
-    } else {
-      // Many: the general form for all sixteen in one vectorised loop, then kept where needed.
-      alignas(64) Quaternion<float> general[16];
-      for (std::size_t j = 0; j < 16; ++j) general[j] = slerp_vectorisable(a[i + j], b[i + j], t[i + j]);
-      for (std::size_t j = 0; j < 16; ++j) {
-        if ((outside >> j) & 1u) out[i + j] = general[j];
-      }
-    }
-  }
-  if (i < n) slerp_partial(a + i, b + i, t + i, out + i, n - i);
-}
-
 }  // namespace avx512_slerp
 }  // namespace detail
 }  // namespace hamilton
 
-#endif  // HAMILTON_AVX512_SLERP
+#endif  // HAMILTON_AVX512_KERNELS

@@ -1,4 +1,4 @@
-// hamilton/detail/fast_trig.hpp — branch-free sin/cos and first-quadrant atan2 for
+// hamilton/core/fast_trig.hpp — branch-free sin/cos and first-quadrant atan2 for
 // float and double, written so that loops over them vectorise (no calls, no branches:
 // only arithmetic, division, float-to-int32 conversions and selects). Other scalars
 // use their own functions. No step relies on the order of floating-point operations, so
@@ -20,7 +20,7 @@
 // float arguments are evaluated in double and rounded once.
 #pragma once
 
-#include <hamilton/detail/scalar.hpp>
+#include <hamilton/core/scalar.hpp>
 
 #include <cmath>
 #include <cstdint>

@@ -1,10 +1,10 @@
-// hamilton/detail/sorted_queries.hpp — the batch sampling shared by the trajectories:
+// hamilton/impl/sorted_queries.hpp — the batch sampling shared by the trajectories:
 // which segment a time falls in, one pass that checks a batch of query times, and the
 // walk that splits sorted queries into runs inside one segment.
 #pragma once
 
-#include <hamilton/detail/scalar.hpp>
-#include <hamilton/dispatch.hpp>
+#include <hamilton/core/scalar.hpp>
+#include <hamilton/core/dispatch.hpp>
 
 #include <algorithm>
 #include <cstddef>
@@ -13,6 +13,15 @@
 #include <vector>
 
 namespace hamilton {
+
+/// What one pass over a batch of query times found: the result of a trajectory's
+/// checked_queries(), which its sample_checked() takes so that a caller that has already
+/// checked a batch does not check it again.
+struct QueryScan {
+  bool inside;  ///< every time lies in the trajectory's span (NaN does not)
+  bool sorted;  ///< the times never decrease
+};
+
 namespace detail {
 
 /// The index i of the segment [t_i, t_{i+1}] of `knots` used for time t: the last i with
@@ -25,11 +34,7 @@ std::size_t segment_of(const std::vector<Time>& knots, const Time& t) {
   return std::min(i, knots.size() - 2);
 }
 
-/// What one pass over a batch of query times found.
-struct QueryScan {
-  bool inside;  ///< every time lies in [lo, hi] (NaN does not)
-  bool sorted;  ///< the times never decrease
-};
+using hamilton::QueryScan;
 
 /// Scans n query times against the span [lo, hi] without a branch per time, vectorised
 /// on the instructions simd_level() picks for float and double (a branch or a flag kept in

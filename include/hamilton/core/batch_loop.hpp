@@ -1,4 +1,4 @@
-// hamilton/detail/batch_loop.hpp — the loop under every function of hamilton/batch.hpp.
+// hamilton/core/batch_loop.hpp — the loop under every function of hamilton/batch.hpp.
 //
 // batch_loop<Streaming>(out, n, fill) has fill(dst, first, count) write the results of
 // elements [first, first + count) to dst[0 .. count), in three parts:
@@ -15,24 +15,17 @@
 //     from memory, measured A/B); not for the matrix conversions, whose loops are bound by
 //     their stores already and lose 1.2-1.6x to the extra pass through the buffer;
 //  3. otherwise, and for the tail, straight into out.
-// Define HAMILTON_BATCH_STREAMING_BYTES before including hamilton to move the threshold
-// (a very large value turns streaming off).
+// HAMILTON_BATCH_STREAMING_BYTES (core/config.hpp) moves the threshold (a very large value
+// turns streaming off).
 #pragma once
 
-#include <hamilton/detail/scalar.hpp>
+#include <hamilton/core/scalar.hpp>
 
 #include <cstddef>
 #include <cstdint>
 
-#if defined(__SSE2__) || defined(_M_X64)
+#if HAMILTON_HAVE_STREAMING_STORES
 #include <immintrin.h>
-#define HAMILTON_HAVE_STREAMING_STORES 1
-#else
-#define HAMILTON_HAVE_STREAMING_STORES 0
-#endif
-
-#ifndef HAMILTON_BATCH_STREAMING_BYTES
-#define HAMILTON_BATCH_STREAMING_BYTES (std::size_t(8) << 20)
 #endif
 
 namespace hamilton {

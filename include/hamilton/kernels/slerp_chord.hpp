@@ -1,6 +1,6 @@
-// hamilton/detail/slerp_chord.hpp — float slerp as a polynomial in the chord A = |q1 − q2|²:
-// the formula of the SSE2 kernel of slerp() (detail/slerp_sse2.hpp) and of batch::slerp's
-// AVX-512 kernel (detail/slerp_avx512.hpp), written out here once in plain C++ with the
+// hamilton/kernels/slerp_chord.hpp — float slerp as a polynomial in the chord A = |q1 − q2|²:
+// the formula of the SSE2 kernel of slerp() (kernels/slerp_sse2.hpp) and of batch::slerp's
+// AVX-512 kernel (kernels/slerp_chord_avx512.hpp), written out here once in plain C++ with the
 // kernels' operations in the kernels' order, as their reference (tests/test_batch.cpp).
 //
 // With q2 on q1's hemisphere (A ≤ B = |q1 + q2|²) and unit ends, A = 4 sin²(θ/2), and for
@@ -17,8 +17,7 @@
 // 1.3 eps measured.
 #pragma once
 
-#include <hamilton/detail/scalar.hpp>
-#include <hamilton/quaternion.hpp>
+#include <hamilton/core/scalar.hpp>
 
 namespace hamilton {
 namespace detail {
@@ -53,12 +52,11 @@ HAMILTON_ALWAYS_INLINE float slerp_chord_coefficient(float A, float w, float w_o
 
 /// slerp(q1, q2, t) into r by the chord polynomial for t ∈ [0, 1] and attitudes within 90°,
 /// returning true; false (r untouched) otherwise. The reference of the kernels (above).
-/// Precondition: q1 and q2 unit.
-HAMILTON_ALWAYS_INLINE bool slerp_by_chord(const Quaternion<float>& q1, const Quaternion<float>& q2, float t,
-                                           Quaternion<float>& r) {
+/// Precondition: q1 and q2 unit, four floats (w, x, y, z) each; r has room for four.
+HAMILTON_ALWAYS_INLINE bool slerp_by_chord(const float* q1, const float* q2, float t, float* r) {
   if (!(t >= 0.0f && t <= 1.0f)) return false;
-  const float mw = q1.w() - q2.w(), mx = q1.x() - q2.x(), my = q1.y() - q2.y(), mz = q1.z() - q2.z();
-  const float sw = q1.w() + q2.w(), sx = q1.x() + q2.x(), sy = q1.y() + q2.y(), sz = q1.z() + q2.z();
+  const float mw = q1[0] - q2[0], mx = q1[1] - q2[1], my = q1[2] - q2[2], mz = q1[3] - q2[3];
+  const float sw = q1[0] + q2[0], sx = q1[1] + q2[1], sy = q1[2] + q2[2], sz = q1[3] + q2[3];
   const float minus = (mw * mw + my * my) + (mx * mx + mz * mz);
   const float plus = (sw * sw + sy * sy) + (sx * sx + sz * sz);
   const float A = minus < plus ? minus : plus;
@@ -69,8 +67,7 @@ HAMILTON_ALWAYS_INLINE bool slerp_by_chord(const Quaternion<float>& q1, const Qu
   const float k0 = slerp_chord_coefficient(A, w0, equal_ends ? 1.0f : w0);
   const float k1 = slerp_chord_coefficient(A, t, equal_ends ? 0.0f : t);
   const float k1s = flip ? -k1 : k1;
-  r = Quaternion<float>(k0 * q1.w() + k1s * q2.w(), k0 * q1.x() + k1s * q2.x(), k0 * q1.y() + k1s * q2.y(),
-                        k0 * q1.z() + k1s * q2.z());
+  for (int i = 0; i < 4; ++i) r[i] = k0 * q1[i] + k1s * q2[i];
   return true;
 }
 

@@ -1,4 +1,4 @@
-// hamilton/detail/fused_segment.hpp — the constants of georeference.hpp's fused loop for one
+// hamilton/kernels/fused_segment.hpp — the constants of georeference.hpp's fused loop for one
 // segment of a trajectory, shared by the plain loop and the AVX-512 kernel.
 #pragma once
 

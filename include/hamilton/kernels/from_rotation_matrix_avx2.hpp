@@ -1,19 +1,20 @@
-// hamilton/detail/avx2_kernels.hpp — the branch-free from_rotation_matrix kernel of
-// detail/avx512_kernels.hpp for AVX2 + FMA targets without AVX-512VL (-march=native on
+// hamilton/kernels/from_rotation_matrix_avx2.hpp — the branch-free from_rotation_matrix kernel of
+// kernels/from_rotation_matrix_avx512.hpp for AVX2 + FMA targets without AVX-512VL (-march=native on
 // Haswell … Zen 3, or -mavx2 -mfma). The same method and results; AVX2 has no two-source
 // permute, so each lane choice takes two one-source permutes and a blend instead of one
 // vpermt2pd. GCC and Clang only.
 #pragma once
 
-#if defined(__AVX2__) && defined(__FMA__) && (defined(__GNUC__) || defined(__clang__))
-#include <hamilton/detail/scalar.hpp>
+#include <hamilton/core/config.hpp>
+
+#if HAMILTON_HAVE_AVX2_KERNELS
+#include <hamilton/core/scalar.hpp>
 
 #include <immintrin.h>
 
 #include <cstdint>
 #include <limits>
 
-#define HAMILTON_HAVE_AVX2_KERNELS 1
 
 namespace hamilton {
 namespace detail {
@@ -136,6 +137,4 @@ inline void quaternion_from_matrix(const float* m, float* out) {
 }  // namespace detail
 }  // namespace hamilton
 
-#else
-#define HAMILTON_HAVE_AVX2_KERNELS 0
-#endif
+#endif  // HAMILTON_HAVE_AVX2_KERNELS

@@ -1,4 +1,4 @@
-// hamilton/detail/symmetric_eigen.hpp — the dominant eigenvector of a small
+// hamilton/impl/symmetric_eigen.hpp — the dominant eigenvector of a small
 // symmetric matrix by the cyclic Jacobi method.
 //
 // Written here rather than taken from Eigen's SelfAdjointEigenSolver so that it
@@ -7,7 +7,7 @@
 // eigenvectors come out orthonormal to rounding, which Jacobi guarantees.
 #pragma once
 
-#include <hamilton/detail/scalar.hpp>
+#include <hamilton/core/scalar.hpp>
 
 #include <Eigen/Core>
 

@@ -1,4 +1,4 @@
-// hamilton/detail/slerp_sse2.hpp — slerp() for baseline x86-64 builds (SSE2, no AVX: what
+// hamilton/kernels/slerp_sse2.hpp — slerp() for baseline x86-64 builds (SSE2, no AVX: what
 // distributions and CMake's Release build target), where a loop of slerp() calls does not
 // vectorise across elements and the time is the length of one element's dependency chain.
 //
@@ -23,17 +23,13 @@
 // and for equal ends, exactly ±q2 at t = 1.
 #pragma once
 
-#include <hamilton/detail/fast_trig.hpp>
-#include <hamilton/detail/slerp_chord.hpp>
-#include <hamilton/quaternion.hpp>
-
-#if HAMILTON_SSE_PRODUCT
-#define HAMILTON_SSE_SLERP 1
-#else
-#define HAMILTON_SSE_SLERP 0
-#endif
+#include <hamilton/core/config.hpp>
+#include <hamilton/core/fast_trig.hpp>
+#include <hamilton/kernels/product_sse2.hpp>
+#include <hamilton/kernels/slerp_chord.hpp>
 
 #if HAMILTON_SSE_SLERP
+#include <emmintrin.h>
 
 namespace hamilton {
 namespace detail {
@@ -65,12 +61,11 @@ HAMILTON_ALWAYS_INLINE __m128d sinc_tail(__m128d x2) {
 /// file), returning true; false (r untouched) otherwise. Double: A and B in parallel, z = A/B =
 /// tan²(θ/2), θ/2 = √z g(z) with g from the atan polynomial of fast_trig.hpp (so θ² = 4z g²),
 /// and θ/sin θ = g (1 + z) since sin θ = 2√z/(1 + z).
-/// Precondition: q1 and q2 unit.
-HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<double>& q1, const Quaternion<double>& q2, double t,
-                                       Quaternion<double>& r) {
+/// Precondition: q1 and q2 unit, each four doubles (w, x, y, z) 16-byte aligned, as is r.
+HAMILTON_ALWAYS_INLINE bool slerp_sse2(const double* q1, const double* q2, double t, double* r) {
   if (!(t >= 0.0 && t <= 1.0)) return false;
-  const __m128d a01 = _mm_load_pd(q1.data()), a23 = _mm_load_pd(q1.data() + 2);
-  const __m128d b01 = _mm_load_pd(q2.data()), b23 = _mm_load_pd(q2.data() + 2);
+  const __m128d a01 = _mm_load_pd(q1), a23 = _mm_load_pd(q1 + 2);
+  const __m128d b01 = _mm_load_pd(q2), b23 = _mm_load_pd(q2 + 2);
   // |q1 ∓ q2|² side by side rather than the sign of q1·q2 first: one step shorter.
   const __m128d m01 = _mm_sub_pd(a01, b01), m23 = _mm_sub_pd(a23, b23);
   const __m128d s01 = _mm_add_pd(a01, b01), s23 = _mm_add_pd(a23, b23);
@@ -106,19 +101,18 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<double>& q1, const Quate
   // sin(wθ)/sin θ = w (θ/sin θ) S(w²θ²) = wk + (wk x²) P(x²)
   const __m128d c = _mm_add_pd(wk, _mm_mul_pd(_mm_mul_pd(wk, x2), sinc_tail(x2)));
   const __m128d c0 = _mm_unpacklo_pd(c, c), c1 = _mm_unpackhi_pd(c, c);
-  _mm_store_pd(r.data(), _mm_add_pd(_mm_mul_pd(c0, a01), _mm_mul_pd(c1, e01)));
-  _mm_store_pd(r.data() + 2, _mm_add_pd(_mm_mul_pd(c0, a23), _mm_mul_pd(c1, e23)));
+  _mm_store_pd(r, _mm_add_pd(_mm_mul_pd(c0, a01), _mm_mul_pd(c1, e01)));
+  _mm_store_pd(r + 2, _mm_add_pd(_mm_mul_pd(c0, a23), _mm_mul_pd(c1, e23)));
   return true;
 }
 
-/// The float kernel: the chord polynomial of detail/slerp_chord.hpp (no division, and after A a
+/// The float kernel: the chord polynomial of kernels/slerp_chord.hpp (no division, and after A a
 /// single short polynomial), slerp_by_chord's operations in its order, both coefficients in
 /// two lanes. The h_k depend on t alone, so they are formed while A is computed; after A only
 /// H's Estrin form and one multiply-add remain (a chain of θ²(A) into sin x / x at x² = w²θ²
 /// is twice as long: 0.64× Eigen's time against 0.51×).
-/// Precondition: q1 and q2 unit.
-HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<float>& q1, const Quaternion<float>& q2, float t,
-                                       Quaternion<float>& r) {
+/// Precondition: q1 and q2 unit, each four floats (w, x, y, z) 16-byte aligned, as is r.
+HAMILTON_ALWAYS_INLINE bool slerp_sse2(const float* q1, const float* q2, float t, float* r) {
   if (!(t >= 0.0f && t <= 1.0f)) return false;
   // The constants in lanes (w = 1 − t, w = t, w = 1 − t, w = t): lanes 0 and 1 carry h_0, h_1
   // and h_4, lanes 2 and 3 h_2 and h_3, so that one multiply-add by A gives both h_0 + A h_1
@@ -139,8 +133,8 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<float>& q1, const Quater
   const __m128 one = c(1.0f, 0.0f);  // (lanes 0 and 1 are the ones used below)
   const __m128 w1u = _mm_mul_ps(w, _mm_sub_ps(one, u));
   // A = min(|q1 − q2|², |q1 + q2|²), in all four lanes.
-  const __m128 a = _mm_load_ps(q1.data());
-  const __m128 b = _mm_load_ps(q2.data());
+  const __m128 a = _mm_load_ps(q1);
+  const __m128 b = _mm_load_ps(q2);
   const __m128 m = _mm_sub_ps(a, b), s = _mm_add_ps(a, b);
   const __m128 mm = _mm_mul_ps(m, m), ss = _mm_mul_ps(s, s);
   const __m128 h = _mm_add_ps(_mm_unpacklo_ps(mm, ss), _mm_unpackhi_ps(mm, ss));
@@ -158,7 +152,7 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const Quaternion<float>& q1, const Quater
   const __m128 p = _mm_add_ps(h02, _mm_mul_ps(Av, h13));  // h_0 + A h_1, h_2 + A h_3
   const __m128 H = _mm_add_ps(_mm_add_ps(p, _mm_mul_ps(_mm_mul_ps(A2, A2), h4)), _mm_mul_ps(A2, _mm_movehl_ps(p, p)));
   const __m128 k = _mm_add_ps(w_or_ends, _mm_mul_ps(_mm_mul_ps(w1u, Av), H));
-  _mm_store_ps(r.data(), _mm_add_ps(_mm_mul_ps(float_lanes<0x00>(k), a), _mm_mul_ps(float_lanes<0x55>(k), e)));
+  _mm_store_ps(r, _mm_add_ps(_mm_mul_ps(float_lanes<0x00>(k), a), _mm_mul_ps(float_lanes<0x55>(k), e)));
   return true;
 }
 
