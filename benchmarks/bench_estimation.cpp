@@ -1,4 +1,4 @@
-// Rotations from data (issue 13): the chordal mean of 2²⁰ quaternions (memory-resident, 32 MB)
+// Rotations from data: the chordal mean of 2²⁰ quaternions (memory-resident, 32 MB)
 // beside the copy bandwidth in the same binary and an Eigen-written loop (Σ q qᵀ into a
 // Matrix4d, SelfAdjointEigenSolver); align_vectors for 100 pairs beside an Eigen JacobiSVD
 // Kabsch on the same data; from_two_vectors beside Eigen's setFromTwoVectors (1024 in L1).

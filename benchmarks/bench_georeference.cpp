@@ -1,4 +1,4 @@
-// Direct georeferencing (issue 11): 10⁶ LiDAR points in sorted scan lines (5000 points per
+// Direct georeferencing: 10⁶ LiDAR points in sorted scan lines (5000 points per
 // line, 100 lines/s) from a 200 Hz INS trajectory, hamilton::to_mapping_frame on the spline
 // and on the SLERP trajectory, beside the same job written plainly with Eigen (per point a
 // binary search, Eigen's slerp, linear position, Matrix3d · vector), and beside the memory

@@ -109,7 +109,7 @@ void to_euler_eigen(benchmark::State& state) {
 }
 
 // A 200 Hz INS trajectory over 5 s (smooth random motion) and 10^6 sorted LiDAR times,
-// times in double whatever T (as the trajectory keeps them since issue 10).
+// times in double whatever T (as the trajectory keeps them).
 template <typename T>
 struct LidarJob {
   using Time = hamilton::default_time_t<T>;

@@ -1,4 +1,4 @@
-// The C² attitude spline (issue 10) on the seed's LiDAR job: 10^6 sorted query times on a
+// The C² attitude spline on the seed's LiDAR job: 10^6 sorted query times on a
 // 200 Hz INS trajectory over 5 s. AttitudeSpline::sample beside AttitudeTrajectory::sample
 // (SLERP) on the same times, and beside the same spline evaluated plainly with Eigen
 // (binary search for the segment, the cubic, Eigen's AngleAxis → Quaternion, the product);

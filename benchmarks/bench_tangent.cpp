@@ -1,4 +1,4 @@
-// Tangent-space calculus (issue 12), per element over 1024 rotations in L1: SO(3) Exp and Log
+// Tangent-space calculus, per element over 1024 rotations in L1: SO(3) Exp and Log
 // (from_rotation_vector / to_rotation_vector) beside Eigen's AngleAxis round trip
 // (Quaternion(AngleAxis(|θ|, θ/|θ|)) and AngleAxis(q)), the quaternion exp and log of any
 // quaternion, and the right Jacobian and its inverse. Ratios: benchmarks/compare.py.

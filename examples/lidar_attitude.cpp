@@ -1,5 +1,5 @@
 // The seed's use of SLERP: GNSS/INS attitude at 200 Hz interpolated to the timestamps
-// of a LiDAR (10^6 points over five seconds), and since issue 10 the C² attitude spline
+// of a LiDAR (10^6 points over five seconds), and the C² attitude spline
 // and the position beside it.
 //
 // A smooth motion is simulated; its attitude is sampled at 200 Hz as an INS reports it:

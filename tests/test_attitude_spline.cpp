@@ -1,4 +1,4 @@
-// Tests of hamilton/attitude_spline.hpp (issue 10): agreement with scipy's RotationSpline
+// Tests of hamilton/attitude_spline.hpp: agreement with scipy's RotationSpline
 // (reference values committed as data, tests/data/make_spline_reference.py), C² continuity
 // at the keys, derivatives against central differences of at() in long double, two keys
 // equal to SLERP, sampling, extrapolation and validation.

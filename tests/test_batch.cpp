@@ -103,7 +103,7 @@ void check_batches(const Data<T>& d, std::size_t n, std::size_t in_offset, std::
   for (std::size_t i = 0; i < n; ++i) {
     // The batch takes |v| from the errno-free root, as slerp_vectorisable does; slerp() in a
     // scalar build from std::sqrt, up to 1 ulp apart, which moves the result by up to 2.25
-    // eps (tests/test_edge_cases.cpp, issue 15.10). Float on AVX-512 takes the chord
+    // eps (tests/test_edge_cases.cpp, "batch::slerp with one pair gives the scalar slerp's results"). Float on AVX-512 takes the chord
     // polynomial where it applies (kernels/slerp_chord_avx512.hpp): slerp_by_chord's result there,
     // bit for bit where the build does not contract multiplies and adds (test_batch_native_streaming does).
     hamilton::Quaternion<T> expected = hamilton::detail::slerp_vectorisable(a[i], b[i], t[i]);

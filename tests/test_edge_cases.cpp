@@ -1,4 +1,4 @@
-// Regression tests for the defects found by fuzzing and by the peers' test cases (issue 15),
+// Regression tests for the defects found by fuzzing and by the peers' test cases,
 // each with the reproducer that found it. Built twice: as test_edge_cases, and with
 // -march=native as test_edge_cases_native (FMA contraction and the AVX kernels).
 #include <hamilton/hamilton.hpp>
@@ -73,7 +73,7 @@ void check_exact_lock_grid() {
 }
 }  // namespace
 
-TEST_CASE("issue 15.1: gimbal lock is reported at an exact lock", "[edge][euler]") {
+TEST_CASE("gimbal lock is reported at an exact lock", "[edge][euler]") {
   using hamilton::deg_to_rad;
   // The reproducer: XYZ (−180°, 90°, −90°) came back (−180°, 89.99999999999999°, −90°), no lock.
   const hamilton::EulerAngles<double> r =
@@ -159,7 +159,7 @@ void check_one_answer() {
 }
 }  // namespace
 
-TEST_CASE("issue 15.2: equal matrices give bit-identical quaternions on every path", "[edge][rotation_matrix]") {
+TEST_CASE("equal matrices give bit-identical quaternions on every path", "[edge][rotation_matrix]") {
   SECTION("double") { check_one_answer<double>(); }
   SECTION("float") { check_one_answer<float>(); }
   // The stated tie rule: the first of w, x, y, z among the largest t_i.
@@ -173,7 +173,7 @@ TEST_CASE("issue 15.2: equal matrices give bit-identical quaternions on every pa
   CHECK(!std::signbit(h.w()));
 }
 
-TEST_CASE("issue 15.3: checked_from_rotation_matrix returns a unit quaternion", "[edge][rotation_matrix]") {
+TEST_CASE("checked_from_rotation_matrix returns a unit quaternion", "[edge][rotation_matrix]") {
   // A rotation off orthonormal by just under the default tolerance √eps.
   std::mt19937_64 g(1503);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -195,7 +195,7 @@ TEST_CASE("issue 15.3: checked_from_rotation_matrix returns a unit quaternion", 
   CHECK(worst <= 4 * eps);
 }
 
-TEST_CASE("issue 15.4: nearest_rotation is scale invariant", "[edge][rotation_matrix]") {
+TEST_CASE("nearest_rotation is scale invariant", "[edge][rotation_matrix]") {
   std::mt19937_64 g(1504);
   std::normal_distribution<double> noise(0, 0.05);
   for (int n = 0; n < 200; ++n) {
@@ -218,7 +218,7 @@ TEST_CASE("issue 15.4: nearest_rotation is scale invariant", "[edge][rotation_ma
   CHECK(hamilton::nearest_rotation(Eigen::Matrix3d::Zero()) == Quaterniond::identity());
 }
 
-TEST_CASE("issue 15.5: slerp of (nearly) equal ends stays unit", "[edge][slerp]") {
+TEST_CASE("slerp of (nearly) equal ends stays unit", "[edge][slerp]") {
   std::mt19937_64 g(1505);
   std::uniform_real_distribution<double> u(-1, 1);
   float worst_f = 0;
@@ -252,7 +252,7 @@ TEST_CASE("issue 15.5: slerp of (nearly) equal ends stays unit", "[edge][slerp]"
   }
 }
 
-TEST_CASE("issue 15.6: slerp and sin/cos for unbounded arguments", "[edge][slerp][fast_trig]") {
+TEST_CASE("slerp and sin/cos for unbounded arguments", "[edge][slerp][fast_trig]") {
   const Quaterniond a = to<double>(QuatL(0.9L, 0.1L, -0.3L, 0.2L).normalized());
   const Quaterniond b = to<double>(QuatL(0.8L, 0.3L, -0.2L, 0.4L).normalized());
   // t = 1e18 returned |q| = 1.7e12.
@@ -294,7 +294,7 @@ TEST_CASE("issue 15.6: slerp and sin/cos for unbounded arguments", "[edge][slerp
   }
 }
 
-TEST_CASE("issue 15.7: trajectories reject times that would give NaN", "[edge][trajectory]") {
+TEST_CASE("trajectories reject times that would give NaN", "[edge][trajectory]") {
   const Quaterniond q = Quaterniond::identity();
   const double tiny = std::numeric_limits<double>::denorm_min();
   // Closer than 1/DBL_MAX: 1/(t1 − t0) = ∞, and at(t0) was NaN.
@@ -320,7 +320,7 @@ TEST_CASE("issue 15.7: trajectories reject times that would give NaN", "[edge][t
   CHECK_THROWS_AS(clamp.at(std::nan("")), std::invalid_argument);
 }
 
-TEST_CASE("issue 15.8: checked_inverse scales before dividing", "[edge][quaternion]") {
+TEST_CASE("checked_inverse scales before dividing", "[edge][quaternion]") {
   const Quaterniond unit = to<double>(QuatL(0.5L, -0.1L, 0.7L, 0.3L).normalized());
   for (const double s : {2.2e-162, 1e-200, 1e-300, 1e-305, 1.3e154, 1e200, 1e300}) {
     INFO("|q| = " << s);
@@ -330,12 +330,12 @@ TEST_CASE("issue 15.8: checked_inverse scales before dividing", "[edge][quaterni
     REQUIRE(std::abs(p.x()) + std::abs(p.y()) + std::abs(p.z()) <= 8 * eps);
   }
   // 1/|q| overflows: rejected, not infinite (under -ffast-math the denormal reads as 0).
-  CHECK_THROWS_AS((unit * 1e-320).checked_inverse(), std::domain_error);
-  CHECK_THROWS_AS(Quaterniond(0, 0, 0, 0).checked_inverse(), std::domain_error);
-  CHECK_THROWS_AS(Quaterniond(1, std::nan(""), 0, 0).checked_inverse(), std::domain_error);
+  CHECK_THROWS_AS((unit * 1e-320).checked_inverse(), std::invalid_argument);
+  CHECK_THROWS_AS(Quaterniond(0, 0, 0, 0).checked_inverse(), std::invalid_argument);
+  CHECK_THROWS_AS(Quaterniond(1, std::nan(""), 0, 0).checked_inverse(), std::invalid_argument);
 }
 
-TEST_CASE("issue 15.9: to_euler on quaternions far from unit", "[edge][euler]") {
+TEST_CASE("to_euler on quaternions far from unit", "[edge][euler]") {
   std::mt19937_64 g(1509);
   for (int n = 0; n < 200; ++n) {
     const Quaterniond q = to<double>(haar_quaternion(g));
@@ -362,7 +362,7 @@ TEST_CASE("issue 15.9: to_euler on quaternions far from unit", "[edge][euler]") 
   }
 }
 
-TEST_CASE("issue 15.10: batch::slerp with one pair gives the scalar slerp's results", "[edge][batch]") {
+TEST_CASE("batch::slerp with one pair gives the scalar slerp's results", "[edge][batch]") {
   std::mt19937_64 g(1510);
   std::uniform_real_distribution<double> u(-0.5, 1.5);
   for (int n = 0; n < 200; ++n) {
@@ -374,7 +374,7 @@ TEST_CASE("issue 15.10: batch::slerp with one pair gives the scalar slerp's resu
     std::vector<Quaternionf> out(t.size());
     hamilton::batch::slerp(a, b, t.data(), t.size(), out.data());
     for (std::size_t i = 0; i < t.size(); ++i) {
-      // The same circle in the same type (float since issue 14; double and rounded once
+      // The same circle in the same type (float; double and rounded once
       // before): within the 1 eps (3 under Clang, 4 under -ffast-math) of a dispatched loop
       // of the scalar code with the batch's errno-free root...
       REQUIRE(hamilton::is_approx(out[i], hamilton::detail::slerp_vectorisable(a, b, t[i]),
@@ -442,7 +442,7 @@ TEST_CASE("fuzzing (fuzz_estimation_native): from_two_vectors of exactly antipod
 
 // Beyond 2^1022 (4.5e307 in double) 1/m is denormal: a division by such an m, which
 // -ffast-math compiles as a multiplication by 1/m under flush-to-zero, gave 0 and then NaN or
-// a zero vector in the scaled paths (found in review after issue 13; they scale by ldexp now).
+// a zero vector in the scaled paths (found in review; they scale by ldexp now).
 // Each value here is checked against the same call on the input with the scale taken out,
 // whose squares are safe, or against a closed form, in every build, -ffast-math included.
 TEST_CASE("coefficients near the largest double: the scaled paths hold under -ffast-math too", "[edge]") {

@@ -140,9 +140,9 @@ TEST_CASE("the seed's example: (90, 90, 90) and (180, 90, 0) omega-phi-kappa are
         hamilton::from_euler(EulerSequence::XYZ, 0.1, 0.2, 0.3));
   const hamilton::EulerAngles<double> r = hamilton::to_omega_phi_kappa(a);
   CHECK(r.gimbal_lock);
-  CHECK(r[1] == Approx(pi / 2).margin(2 * eps));
+  CHECK(r[1] == Approx(pi / 2).margin(2 * eps).epsilon(0));
   CHECK(r[2] == 0);             // the split rule: κ = 0
-  CHECK(r[0] == Approx(pi).margin(4 * eps));  // ω carries ω + κ = 180°
+  CHECK(r[0] == Approx(pi).margin(4 * eps).epsilon(0));  // ω carries ω + κ = 180°
   CHECK(hamilton::is_same_rotation(hamilton::from_omega_phi_kappa(r[0], r[1], r[2]), a, 4 * eps));
   // At φ = 90°, changing ω and κ by opposite amounts changes nothing.
   const Quaterniond c = hamilton::from_omega_phi_kappa(deg_to_rad(90.0) + 0.3, deg_to_rad(90.0), deg_to_rad(90.0) - 0.3);
@@ -150,7 +150,7 @@ TEST_CASE("the seed's example: (90, 90, 90) and (180, 90, 0) omega-phi-kappa are
   // Away from lock, no lock is reported.
   CHECK_FALSE(hamilton::to_omega_phi_kappa(hamilton::from_omega_phi_kappa(0.1, 0.2, 0.3)).gimbal_lock);
   CHECK(hamilton::to_omega_phi_kappa(hamilton::from_omega_phi_kappa(0.1, 0.2, 0.3)).lock_distance ==
-        Approx(pi / 2 - 0.2).margin(1e-15));
+        Approx(pi / 2 - 0.2).margin(1e-15).epsilon(0));
 }
 
 TEST_CASE("extrinsic reading: XYZ extrinsic = R_Z(c) R_Y(b) R_X(a)", "[euler]") {
@@ -164,9 +164,9 @@ TEST_CASE("extrinsic reading: XYZ extrinsic = R_Z(c) R_Y(b) R_X(a)", "[euler]") 
       const Mat3L ref = elementary(l[2], c) * elementary(l[1], b) * elementary(l[0], a);
       REQUIRE(max_abs_diff(hamilton::to_rotation_matrix(q), ref) <= 8 * eps);
       const hamilton::EulerAngles<double> r = hamilton::to_euler_extrinsic(s, q);
-      REQUIRE(r[0] == Approx(a).margin(1e-12));
-      REQUIRE(r[1] == Approx(b).margin(1e-12));
-      REQUIRE(r[2] == Approx(c).margin(1e-12));
+      REQUIRE(r[0] == Approx(a).margin(1e-12).epsilon(0));
+      REQUIRE(r[1] == Approx(b).margin(1e-12).epsilon(0));
+      REQUIRE(r[2] == Approx(c).margin(1e-12).epsilon(0));
     }
   }
 }

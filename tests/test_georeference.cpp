@@ -1,4 +1,4 @@
-// Tests of hamilton/georeference.hpp (issue 11): a synthetic survey whose ground truth is
+// Tests of hamilton/georeference.hpp: a synthetic survey whose ground truth is
 // computed here in long double from the true motion (explicit matrices, no hamilton
 // rotation code) and georeferenced back through a 200 Hz SBET; the equation against a
 // long-double evaluation of the same trajectory; inverse ∘ forward; time offset, float

@@ -54,24 +54,24 @@ TEST_CASE("policy: norm and squared_norm over- and underflow beyond sqrt(max) an
 }
 
 TEST_CASE("policy: checked_normalized throws for zero, NaN, infinity; any finite scale works", "[policy]") {
-  CHECK_THROWS_AS(Quaterniond(0, 0, 0, 0).checked_normalized(), std::domain_error);
-  CHECK_THROWS_AS(Quaterniond(nan_, 1, 0, 0).checked_normalized(), std::domain_error);
-  CHECK_THROWS_AS(Quaterniond(1, 0, inf_, 0).checked_normalized(), std::domain_error);
+  CHECK_THROWS_AS(Quaterniond(0, 0, 0, 0).checked_normalized(), std::invalid_argument);
+  CHECK_THROWS_AS(Quaterniond(nan_, 1, 0, 0).checked_normalized(), std::invalid_argument);
+  CHECK_THROWS_AS(Quaterniond(1, 0, inf_, 0).checked_normalized(), std::invalid_argument);
   CHECK(hamilton::is_approx((unit_q * huge).checked_normalized(), unit_q, 2 * eps));
   CHECK(hamilton::is_approx((unit_q * 1e-300).checked_normalized(), unit_q, 2 * eps));
   if (denormals_work()) {
     CHECK(hamilton::is_approx(Quaterniond(denormal, denormal, 0, 0).checked_normalized(),
                               Quaterniond(std::sqrt(0.5), std::sqrt(0.5), 0, 0), 2 * eps));
   } else {  // -ffast-math: denormals read as 0
-    CHECK_THROWS_AS(Quaterniond(denormal, denormal, 0, 0).checked_normalized(), std::domain_error);
+    CHECK_THROWS_AS(Quaterniond(denormal, denormal, 0, 0).checked_normalized(), std::invalid_argument);
   }
 }
 
 TEST_CASE("policy: checked_inverse throws for zero, NaN, infinity and where 1/|q| overflows", "[policy]") {
-  CHECK_THROWS_AS(Quaterniond(0, 0, 0, 0).checked_inverse(), std::domain_error);
-  CHECK_THROWS_AS(Quaterniond(nan_, 0, 0, 0).checked_inverse(), std::domain_error);
-  CHECK_THROWS_AS(Quaterniond(inf_, 0, 0, 0).checked_inverse(), std::domain_error);
-  CHECK_THROWS_AS(Quaterniond(denormal, 0, 0, 0).checked_inverse(), std::domain_error);
+  CHECK_THROWS_AS(Quaterniond(0, 0, 0, 0).checked_inverse(), std::invalid_argument);
+  CHECK_THROWS_AS(Quaterniond(nan_, 0, 0, 0).checked_inverse(), std::invalid_argument);
+  CHECK_THROWS_AS(Quaterniond(inf_, 0, 0, 0).checked_inverse(), std::invalid_argument);
+  CHECK_THROWS_AS(Quaterniond(denormal, 0, 0, 0).checked_inverse(), std::invalid_argument);
   const Quaterniond p = (unit_q * huge) * (unit_q * huge).checked_inverse();
   CHECK(std::abs(p.w() - 1) <= 4 * eps);
 }

@@ -1,4 +1,4 @@
-// Tests of hamilton/navigation_frames.hpp (issue 11): roll-pitch-heading against rotation
+// Tests of hamilton/navigation_frames.hpp: roll-pitch-heading against rotation
 // matrices written out by hand from the SBET definition (R = R_z(h) R_y(p) R_x(r), long
 // double), hand-worked attitudes (level heading east, pitch up 10°, roll right, a nadir
 // camera, grid convergence 1.2°), NED ↔ ENU, and the round trips roll-pitch-heading ↔
@@ -67,9 +67,9 @@ TEST_CASE("roll-pitch-heading: hand-worked attitudes of a NED body", "[frames]")
   // And back: the angles come out as put in.
   const RollPitchHeading<double> a = hamilton::to_roll_pitch_heading(
       hamilton::from_roll_pitch_heading(5 * deg, -3 * deg, -170 * deg));
-  CHECK(a.roll == Approx(5 * deg).margin(1e-15));
-  CHECK(a.pitch == Approx(-3 * deg).margin(1e-15));
-  CHECK(a.heading == Approx(-170 * deg).margin(1e-15));
+  CHECK(a.roll == Approx(5 * deg).margin(1e-15).epsilon(0));
+  CHECK(a.pitch == Approx(-3 * deg).margin(1e-15).epsilon(0));
+  CHECK(a.heading == Approx(-170 * deg).margin(1e-15).epsilon(0));
   CHECK(!a.gimbal_lock);
 }
 
@@ -94,7 +94,7 @@ TEST_CASE("NED and ENU: the swap, twice the identity, for vectors and attitudes"
 TEST_CASE("omega-phi-kappa of a nadir camera: hand-worked cases and grid convergence", "[frames]") {
   const double tol = 1e-14;
   const auto opk = [](double r, double p, double h, double gamma) {
-    return hamilton::omega_phi_kappa_from_ins(RollPitchHeading<double>{r, p, h, false}, gamma);
+    return hamilton::ins_to_omega_phi_kappa(RollPitchHeading<double>{r, p, h, false}, gamma);
   };
   // Level, heading east: camera x east, y north (the left wing), z up — the grid axes.
   auto e = opk(0, 0, 90 * deg, 0);
@@ -105,16 +105,16 @@ TEST_CASE("omega-phi-kappa of a nadir camera: hand-worked cases and grid converg
   e = opk(0, 0, 0, 0);
   CHECK(std::abs(e[0]) <= tol);
   CHECK(std::abs(e[1]) <= tol);
-  CHECK(e[2] == Approx(90 * deg).margin(tol));
+  CHECK(e[2] == Approx(90 * deg).margin(tol).epsilon(0));
   // Heading east, pitch up 10°: the camera's x (forward) rises, a turn of −10° about north.
   e = opk(0, 10 * deg, 90 * deg, 0);
   CHECK(std::abs(e[0]) <= tol);
-  CHECK(e[1] == Approx(-10 * deg).margin(tol));
+  CHECK(e[1] == Approx(-10 * deg).margin(tol).epsilon(0));
   CHECK(std::abs(e[2]) <= tol);
   // Heading east, right wing down 5°: a turn of +5° about east, so the left wing (camera y,
   // north) rises: R_X(ω) y has the up component sin ω > 0, ω = +5°.
   e = opk(5 * deg, 0, 90 * deg, 0);
-  CHECK(e[0] == Approx(5 * deg).margin(tol));
+  CHECK(e[0] == Approx(5 * deg).margin(tol).epsilon(0));
   CHECK(std::abs(e[1]) <= tol);
   CHECK(std::abs(e[2]) <= tol);
   // Grid convergence 1.2°: grid north is 1.2° east of true north, so true east has grid
@@ -122,7 +122,7 @@ TEST_CASE("omega-phi-kappa of a nadir camera: hand-worked cases and grid converg
   e = opk(0, 0, 90 * deg, 1.2 * deg);
   CHECK(std::abs(e[0]) <= tol);
   CHECK(std::abs(e[1]) <= tol);
-  CHECK(e[2] == Approx(1.2 * deg).margin(tol));
+  CHECK(e[2] == Approx(1.2 * deg).margin(tol).epsilon(0));
   // The same as an explicit grid azimuth: heading 90° true is 88.8° grid.
   const Vector3d x_grid = rot(hamilton::ned_to_grid_enu(1.2 * deg), Vector3d(0, 1, 0));  // true east, NED
   CHECK((x_grid - Vector3d(std::cos(1.2 * deg), std::sin(1.2 * deg), 0)).norm() <= tol);
@@ -145,8 +145,8 @@ TEST_CASE("round trips: roll-pitch-heading ↔ quaternion ↔ omega-phi-kappa, r
       worst_angles = std::max(worst_angles, d);
     }
     const double gamma = conv(g);
-    const auto e = hamilton::omega_phi_kappa_from_ins(in, gamma, mount);
-    const RollPitchHeading<double> ins = hamilton::ins_from_omega_phi_kappa(e[0], e[1], e[2], gamma, mount);
+    const auto e = hamilton::ins_to_omega_phi_kappa(in, gamma, mount);
+    const RollPitchHeading<double> ins = hamilton::omega_phi_kappa_to_ins(e[0], e[1], e[2], gamma, mount);
     worst_opk = std::max(worst_opk, between(hamilton::from_roll_pitch_heading(ins.roll, ins.pitch, ins.heading), q));
   }
   CHECK(worst_q <= 1e-15);
@@ -160,8 +160,8 @@ TEST_CASE("round trips: roll-pitch-heading ↔ quaternion ↔ omega-phi-kappa, r
       CHECK(back.gimbal_lock);
       CHECK(back.roll == 0);
       CHECK(between(hamilton::from_roll_pitch_heading(back.roll, back.pitch, back.heading), q) <= 1e-15);
-      const auto e = hamilton::omega_phi_kappa_from_ins(RollPitchHeading<double>{r, p, 40 * deg, false}, 0.01);
-      const RollPitchHeading<double> ins = hamilton::ins_from_omega_phi_kappa(e[0], e[1], e[2], 0.01);
+      const auto e = hamilton::ins_to_omega_phi_kappa(RollPitchHeading<double>{r, p, 40 * deg, false}, 0.01);
+      const RollPitchHeading<double> ins = hamilton::omega_phi_kappa_to_ins(e[0], e[1], e[2], 0.01);
       CHECK(between(hamilton::from_roll_pitch_heading(ins.roll, ins.pitch, ins.heading), q) <= 4e-15);
     }
   }

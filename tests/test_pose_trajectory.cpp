@@ -1,4 +1,4 @@
-// Tests of hamilton/pose_trajectory.hpp (issue 10): positions by scipy's natural cubic
+// Tests of hamilton/pose_trajectory.hpp: positions by scipy's natural cubic
 // spline (data from tests/data/make_spline_reference.py), cubic Hermite on a cubic motion,
 // linear; attitude by SLERP or the spline; extrapolation and validation.
 #include <hamilton/pose_trajectory.hpp>

@@ -274,25 +274,25 @@ TEST_CASE("constexpr: everything without a square root", "[quaternion]") {
 
 TEST_CASE("bad input: the zero quaternion has no inverse and no direction", "[quaternion]") {
   const Quaterniond zero(0, 0, 0, 0);
-  CHECK_THROWS_AS(zero.checked_inverse(), std::domain_error);
-  CHECK_THROWS_AS(zero.checked_normalized(), std::domain_error);
+  CHECK_THROWS_AS(zero.checked_inverse(), std::invalid_argument);
+  CHECK_THROWS_AS(zero.checked_normalized(), std::invalid_argument);
   CHECK_THROWS_WITH(zero.checked_inverse(), Catch::Contains("no inverse"));
   CHECK_THROWS_WITH(zero.checked_normalized(), Catch::Contains("zero or non-finite"));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  CHECK_THROWS_AS(Quaterniond(nan, 0, 0, 0).checked_normalized(), std::domain_error);
-  CHECK_THROWS_AS(Quaterniond(inf, 1, 0, 0).checked_inverse(), std::domain_error);
+  CHECK_THROWS_AS(Quaterniond(nan, 0, 0, 0).checked_normalized(), std::invalid_argument);
+  CHECK_THROWS_AS(Quaterniond(inf, 1, 0, 0).checked_inverse(), std::invalid_argument);
   CHECK_NOTHROW(Quaterniond(1, 0, 0, 0).checked_inverse());
   CHECK(equal_or_within_ulps4(Quaterniond(3, 0, 4, 0).checked_normalized(), Quaterniond(0.6, 0, 0.8, 0)));
   // A quaternion whose squared norm underflows still has a direction.
   const Quaterniond tiny = Quaterniond(1e-200, 0, 0, -1e-200).checked_normalized();
   CHECK(hamilton::is_approx(tiny, Quaterniond(std::sqrt(0.5), 0, 0, -std::sqrt(0.5)), 2 * eps));
   const double denormal = std::numeric_limits<double>::denorm_min();
-  if (denormals_work()) {  // -ffast-math reads denormals as 0 (then: std::domain_error)
+  if (denormals_work()) {  // -ffast-math reads denormals as 0 (then: std::invalid_argument)
     CHECK(Quaterniond(0, denormal, 0, 0).checked_normalized() == Quaterniond(0, 1, 0, 0));
   }
   // ... but no inverse that double can hold.
-  CHECK_THROWS_AS(Quaterniond(0, denormal, 0, 0).checked_inverse(), std::domain_error);
+  CHECK_THROWS_AS(Quaterniond(0, denormal, 0, 0).checked_inverse(), std::invalid_argument);
 }
 
 TEST_CASE("orientations: q and -q are the same rotation", "[quaternion]") {

@@ -75,8 +75,8 @@ TEST_CASE("slerp: exact endpoints, shorter arc", "[slerp]") {
     REQUIRE(hamilton::dot(a, end) >= 0);  // the end on a's hemisphere
     // The midpoint lies on the shorter arc: half the angle from each end.
     const Quaterniond m = hamilton::slerp(a, b, 0.5);
-    REQUIRE(hamilton::angular_distance(a, m) == Approx(hamilton::angular_distance(a, b) / 2).margin(1e-14));
-    REQUIRE(hamilton::angular_distance(m, b) == Approx(hamilton::angular_distance(a, b) / 2).margin(1e-14));
+    REQUIRE(hamilton::angular_distance(a, m) == Approx(hamilton::angular_distance(a, b) / 2).margin(1e-14).epsilon(0));
+    REQUIRE(hamilton::angular_distance(m, b) == Approx(hamilton::angular_distance(a, b) / 2).margin(1e-14).epsilon(0));
   }
 }
 
@@ -88,9 +88,9 @@ TEST_CASE("slerp: constant angular velocity, equal steps give equal angles", "[s
   Quaterniond prev = a;
   for (int k = 1; k <= steps; ++k) {
     const Quaterniond q = hamilton::slerp(a, b, static_cast<double>(k) / steps);
-    REQUIRE(hamilton::angular_distance(prev, q) == Approx(total / steps).margin(1e-14));
+    REQUIRE(hamilton::angular_distance(prev, q) == Approx(total / steps).margin(1e-14).epsilon(0));
     // Equal cosines: q(t_k)·q(t_{k+1}) is the same for every step.
-    REQUIRE(hamilton::dot(prev, q) == Approx(std::cos(total / steps / 2)).margin(1e-15));
+    REQUIRE(hamilton::dot(prev, q) == Approx(std::cos(total / steps / 2)).margin(1e-15).epsilon(0));
     prev = q;
   }
 }
@@ -103,7 +103,7 @@ TEST_CASE("slerp: the double-angle relation q(2t).q1 = 2 (q(t).q1)^2 - 1", "[sle
     const double t = U(g);
     const double c1 = hamilton::dot(hamilton::slerp(a, b, t), a);
     const double c2 = hamilton::dot(hamilton::slerp(a, b, 2 * t), a);
-    REQUIRE(c2 == Approx(2 * c1 * c1 - 1).margin(1e-14));
+    REQUIRE(c2 == Approx(2 * c1 * c1 - 1).margin(1e-14).epsilon(0));
   }
 }
 

@@ -264,7 +264,7 @@ TEST_CASE("SO(3) Exp and Log beside Sophus's formulas on the same inputs, agains
   CHECK(ours_exp <= 2);
   CHECK(ours_log <= 2);
   // Exp's sine and cosine are the inline polynomial kernel (≤ 1 ulp) rather than libm's, for
-  // speed (issue 12: 1.10x Eigen's time before, with libm): within a quarter eps of Sophus's
+  // speed (1.10x Eigen's time with libm): within a quarter eps of Sophus's
   // libm-based formulas on the same inputs, not below them.
   CHECK(ours_exp <= theirs_exp + 0.25);
   CHECK(ours_log <= theirs_log);

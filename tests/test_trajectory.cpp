@@ -67,7 +67,7 @@ TEST_CASE("trajectory: equal cosines between equal time steps within a segment",
   const AttitudeTrajectory<double> traj(t, q);
   const double c0 = hamilton::dot(traj.at(0.0), traj.at(0.001));
   for (int k = 1; k < 9; ++k) {
-    REQUIRE(hamilton::dot(traj.at(0.001 * k), traj.at(0.001 * (k + 1))) == Approx(c0).margin(4 * eps));
+    REQUIRE(hamilton::dot(traj.at(0.001 * k), traj.at(0.001 * (k + 1))) == Approx(c0).margin(4 * eps).epsilon(0));
   }
 }
 
@@ -203,7 +203,7 @@ TEST_CASE("trajectory: float and long double", "[trajectory]") {
                                    1e-18L));
 }
 
-// Issue 10, item 1: time has a type of its own. Loggers keep attitudes in float and time in
+// Time has a type of its own. Loggers keep attitudes in float and time in
 // double (GPS seconds of week ~3.5·10^5 s, Unix time ~1.7·10^9 s), where float times are
 // 0.03 s and 128 s apart and a 200 Hz stream cannot even be stored strictly increasing.
 static_assert(std::is_same_v<AttitudeTrajectory<float>::TimeType, double>);
@@ -233,7 +233,7 @@ struct Epoch200Hz {
 };
 }  // namespace
 
-TEST_CASE("issue 10: float attitudes on double GPS and Unix time interpolate as at epoch 0", "[trajectory][time]") {
+TEST_CASE("float attitudes on double GPS and Unix time interpolate as at epoch 0", "[trajectory][time]") {
   const float feps = std::numeric_limits<float>::epsilon();
   for (const double epoch : {345600.0, 1.7e9}) {
     INFO("epoch " << epoch);
@@ -257,15 +257,15 @@ TEST_CASE("issue 10: float attitudes on double GPS and Unix time interpolate as 
     CHECK(worst <= 2 * feps);
     CHECK(traj.at(epoch + 2.0) == traj.attitudes().back());
     // Float time cannot hold this stream: consecutive keys round to the same float (the
-    // failure that issue 10 reports), and the trajectory says so.
+    // failure this guards against), and the trajectory says so.
     const std::vector<float> times_in_float(at_epoch.key_t.begin(), at_epoch.key_t.end());
     CHECK_THROWS_WITH((AttitudeTrajectory<float, float>(times_in_float, at_epoch.key_q)),
                       Catch::Contains("times must be strictly increasing"));
   }
 }
 
-TEST_CASE("issue 10: times in the attitudes' scalar still construct and sample", "[trajectory][time]") {
-  // Before issue 10 AttitudeTrajectory<float> took float times; they convert to double
+TEST_CASE("times in the attitudes' scalar still construct and sample", "[trajectory][time]") {
+  // AttitudeTrajectory<float> once took float times; they convert to double
   // exactly, so the results are the same as with the double times.
   const std::vector<float> tf = {0.f, 0.005f, 0.01f};
   const std::vector<double> td(tf.begin(), tf.end());

@@ -30,6 +30,7 @@
 #include <hamilton/core/fast_trig.hpp>
 #include <hamilton/core/scalar.hpp>
 #include <hamilton/impl/sorted_queries.hpp>
+#include <hamilton/impl/trajectory_core.hpp>
 #include <hamilton/dispatch.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
@@ -42,6 +43,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -248,7 +250,7 @@ class AttitudeSpline {
   /// accelerate beyond the arithmetic's range) and solves for the key rates, O(n).
   AttitudeSpline(std::vector<Time> times, std::vector<Quaternion<T>> attitudes,
                  SplineOptions<T> options = SplineOptions<T>())
-      : times_(std::move(times)), attitudes_(std::move(attitudes)), options_(options), ends_(options.ends) {
+      : times_(std::move(times)), attitudes_(std::move(attitudes)), options_(options) {
     detail::validate_and_normalise_samples("hamilton::AttitudeSpline", times_, attitudes_, options_);
     solve();
   }
@@ -380,8 +382,7 @@ class AttitudeSpline {
 
   static SplineOptions<T> spline_options(const TrajectoryOptions<T>& t) {
     SplineOptions<T> o;
-    o.extrapolation = t.extrapolation;
-    o.norm_tolerance = t.norm_tolerance;
+    static_cast<TrajectoryOptions<T>&>(o) = t;
     return o;
   }
 
@@ -495,36 +496,27 @@ class AttitudeSpline {
   // Outside the span: attitude and rates by the extrapolation policy (throws for none).
   Kinematics outside(const Time& t) const {
     if (detail::is_nan(t)) fail("query time is NaN");
-    const bool before = t < start_time();
-    Kinematics out;
-    out.a = Vec3W::Zero();
-    switch (options_.extrapolation) {
-      case Extrapolation::clamp:
-        out.q = before ? attitudes_.front() : attitudes_.back();
-        out.w = Vec3W::Zero();
-        return out;
-      case Extrapolation::constant_velocity: {
-        const Vector3& w = before ? key_rates_.front() : key_rates_.back();
-        const Time dt = Time(t - (before ? start_time() : end_time()));
-        const bool fits = detail::is_finite(dt) && detail::abs_value(dt) <= Time(std::numeric_limits<T>::max());
-        const Vector3 rv = fits ? Vector3(w * T(dt)) : Vector3::Zero();
-        if (!fits || !detail::is_finite(rv.norm())) {
-          std::ostringstream os;
-          os << "hamilton::AttitudeSpline::at: time " << t << " is too far outside the span [" << start_time()
-             << ", " << end_time() << "] to extrapolate at constant velocity";
-          throw std::out_of_range(os.str());
-        }
-        out.q = (before ? attitudes_.front() : attitudes_.back()) * from_rotation_vector(rv);
-        out.w = wide(w);
-        return out;
-      }
-      case Extrapolation::none:
-        break;
-    }
-    std::ostringstream os;
-    os << "hamilton::AttitudeSpline::at: time " << t << " is outside the span [" << start_time() << ", "
-       << end_time() << "] and no extrapolation was chosen";
-    throw std::out_of_range(os.str());
+    const auto clamp = [&](bool before) {
+      Kinematics out;
+      out.q = before ? attitudes_.front() : attitudes_.back();
+      out.w = Vec3W::Zero();
+      out.a = Vec3W::Zero();
+      return out;
+    };
+    const auto extend = [&](bool before) -> std::optional<Kinematics> {
+      const Vector3& w = before ? key_rates_.front() : key_rates_.back();
+      const Time dt = Time(t - (before ? start_time() : end_time()));
+      const bool fits = detail::is_finite(dt) && detail::abs_value(dt) <= Time(std::numeric_limits<T>::max());
+      const Vector3 rv = fits ? Vector3(w * T(dt)) : Vector3::Zero();
+      if (!fits || !detail::is_finite(rv.norm())) return std::nullopt;
+      Kinematics out;
+      out.q = (before ? attitudes_.front() : attitudes_.back()) * from_rotation_vector(rv);
+      out.w = wide(w);
+      out.a = Vec3W::Zero();
+      return out;
+    };
+    return detail::extrapolate<Kinematics>(options_.extrapolation, "hamilton::AttitudeSpline::at", t, start_time(),
+                                           end_time(), clamp, extend);
   }
 
   // The key rates ω_0 … ω_{n−1} (body frame), then each segment's cubic.
@@ -576,7 +568,7 @@ class AttitudeSpline {
     std::vector<Vec3W> w(n, Vec3W::Zero());
     w[0] = c.rho[0] / c.dt[0];
     w[n - 1] = c.rho[m - 1] / c.dt[m - 1];
-    if (ends_ == SplineEnds::parabolic && n > 2) {
+    if (options_.ends == SplineEnds::parabolic && n > 2) {
       w[0] = parabolic_end_rate(true);
       w[n - 1] = parabolic_end_rate(false);
     }
@@ -746,8 +738,7 @@ class AttitudeSpline {
 
   std::vector<Time> times_;
   std::vector<Quaternion<T>> attitudes_;
-  TrajectoryOptions<T> options_;
-  SplineEnds ends_;
+  SplineOptions<T> options_;
   std::vector<Segment> segments_;
   std::vector<Vector3> key_rates_;
   std::vector<unsigned char> beyond_half_turn_;  // per segment: |r(s)| may exceed half_turn_series_bound

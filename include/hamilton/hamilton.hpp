@@ -17,6 +17,7 @@
 #include <hamilton/random.hpp>
 #include <hamilton/conventions.hpp>
 #include <hamilton/euler.hpp>
+#include <hamilton/trajectory_options.hpp>
 #include <hamilton/trajectory.hpp>
 #include <hamilton/attitude_spline.hpp>
 #include <hamilton/pose_trajectory.hpp>

@@ -18,6 +18,11 @@
 // pitch raises it, roll lowers the right wing. heading ∈ (−π, π], pitch ∈ [−π/2, π/2],
 // roll ∈ (−π, π]; at pitch ±90° (gimbal lock) roll is set to 0 and heading carries the
 // turn (hamilton's split rule for Euler angles).
+//
+// Names: a conversion between a quaternion and another representation of the same attitude
+// is from_X / to_X (from_roll_pitch_heading, as from_euler); a change of frame, or of one
+// frame's angles into another's, is source_to_target (ned_to_enu, camera_to_mapping,
+// ins_to_omega_phi_kappa).
 #pragma once
 
 #include <hamilton/euler.hpp>
@@ -120,21 +125,37 @@ Quaternion<T> camera_to_mapping(const RollPitchHeading<T>& ins, const T& converg
 /// for R_c^m = camera_to_mapping(ins, convergence, camera_to_body). A level aircraft
 /// heading east with a nadir camera has (0, 0, 0); heading north, κ = 90°.
 template <typename T>
-EulerAngles<T> omega_phi_kappa_from_ins(const RollPitchHeading<T>& ins, const T& convergence,
-                                        const Quaternion<T>& camera_to_body = nadir_camera_to_body<T>()) {
+EulerAngles<T> ins_to_omega_phi_kappa(const RollPitchHeading<T>& ins, const T& convergence,
+                                      const Quaternion<T>& camera_to_body = nadir_camera_to_body<T>()) {
   return to_omega_phi_kappa(camera_to_mapping(ins, convergence, camera_to_body));
 }
 
 /// The INS attitude that gives a camera the mapping-frame (ω, φ, κ): the inverse of
-/// omega_phi_kappa_from_ins, R_b^n = R_n^mᵀ R_c^m R_c^bᵀ.
+/// ins_to_omega_phi_kappa, R_b^n = R_n^mᵀ R_c^m R_c^bᵀ.
 template <typename T>
-RollPitchHeading<T> ins_from_omega_phi_kappa(const T& omega, const detail::type_identity_t<T>& phi,
-                                             const detail::type_identity_t<T>& kappa,
-                                             const detail::type_identity_t<T>& convergence,
-                                             const Quaternion<T>& camera_to_body = nadir_camera_to_body<T>()) {
+RollPitchHeading<T> omega_phi_kappa_to_ins(const T& omega, const detail::type_identity_t<T>& phi,
+                                           const detail::type_identity_t<T>& kappa,
+                                           const detail::type_identity_t<T>& convergence,
+                                           const Quaternion<T>& camera_to_body = nadir_camera_to_body<T>()) {
   const Quaternion<T> q_mc = from_omega_phi_kappa(omega, phi, kappa);
   return to_roll_pitch_heading(Quaternion<T>(ned_to_grid_enu(convergence).conjugate() * q_mc *
                                              camera_to_body.conjugate()));
+}
+
+/// Deprecated: use ins_to_omega_phi_kappa.
+template <typename T>
+[[deprecated("use ins_to_omega_phi_kappa")]] EulerAngles<T> omega_phi_kappa_from_ins(
+    const RollPitchHeading<T>& ins, const T& convergence,
+    const Quaternion<T>& camera_to_body = nadir_camera_to_body<T>()) {
+  return ins_to_omega_phi_kappa(ins, convergence, camera_to_body);
+}
+
+/// Deprecated: use omega_phi_kappa_to_ins.
+template <typename T>
+[[deprecated("use omega_phi_kappa_to_ins")]] RollPitchHeading<T> ins_from_omega_phi_kappa(
+    const T& omega, const detail::type_identity_t<T>& phi, const detail::type_identity_t<T>& kappa,
+    const detail::type_identity_t<T>& convergence, const Quaternion<T>& camera_to_body = nadir_camera_to_body<T>()) {
+  return omega_phi_kappa_to_ins(omega, phi, kappa, convergence, camera_to_body);
 }
 
 }  // namespace hamilton

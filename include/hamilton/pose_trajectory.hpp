@@ -13,6 +13,7 @@
 #include <hamilton/attitude_spline.hpp>
 #include <hamilton/core/scalar.hpp>
 #include <hamilton/impl/sorted_queries.hpp>
+#include <hamilton/impl/trajectory_core.hpp>
 #include <hamilton/dispatch.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
@@ -26,6 +27,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <optional>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -56,6 +58,21 @@ struct PoseOptions {
   /// pose (velocity 0), constant_velocity continues at the end rates.
   Extrapolation extrapolation = Extrapolation::none;
   T norm_tolerance = T(1) / T(1000);  ///< as TrajectoryOptions::norm_tolerance
+
+  /// The options of the attitude interpolator, SLERP's: the extrapolation and the tolerance.
+  TrajectoryOptions<T> trajectory_options() const {
+    TrajectoryOptions<T> o;
+    o.extrapolation = extrapolation;
+    o.norm_tolerance = norm_tolerance;
+    return o;
+  }
+  /// The spline's: those and the end condition.
+  SplineOptions<T> spline_options() const {
+    SplineOptions<T> o;
+    static_cast<TrajectoryOptions<T>&>(o) = trajectory_options();
+    o.ends = spline_ends;
+    return o;
+  }
 };
 
 /// An attitude and a position.
@@ -256,16 +273,11 @@ class PoseTrajectory {
   // attitude interpolator (which checks them again, finding nothing).
   static std::variant<Slerp, Spline> make_attitude(const std::vector<Time>& times, std::vector<Quaternion<T>> attitudes,
                                                    const PoseOptions<T>& options) {
-    TrajectoryOptions<T> o;
-    o.extrapolation = options.extrapolation;
-    o.norm_tolerance = options.norm_tolerance;
-    detail::validate_and_normalise_samples("hamilton::PoseTrajectory", times, attitudes, o);
-    if (options.attitude == AttitudeInterpolation::slerp) return Slerp(times, std::move(attitudes), o);
-    SplineOptions<T> so;
-    so.extrapolation = o.extrapolation;
-    so.norm_tolerance = o.norm_tolerance;
-    so.ends = options.spline_ends;
-    return Spline(times, std::move(attitudes), so);
+    detail::validate_and_normalise_samples("hamilton::PoseTrajectory", times, attitudes, options.trajectory_options());
+    if (options.attitude == AttitudeInterpolation::slerp) {
+      return Slerp(times, std::move(attitudes), options.trajectory_options());
+    }
+    return Spline(times, std::move(attitudes), options.spline_options());
   }
 
   void validate(bool with_velocities) const {
@@ -400,32 +412,21 @@ class PoseTrajectory {
       if (t == times_[i + 1]) return {positions_[i + 1], inside(i, t).second};
       return inside(i, t);
     }
-    const bool before = t < start_time();
-    switch (extrapolation_) {
-      case Extrapolation::clamp:
-        return {before ? positions_.front() : positions_.back(), Position::Zero()};
-      case Extrapolation::constant_velocity: {
-        const Time& edge = before ? start_time() : end_time();
-        const Position v = before ? inside(0, times_.front()).second : inside(times_.size() - 2, times_.back()).second;
-        const P dt = P(Time(t - edge));
-        const Position p = (before ? positions_.front() : positions_.back()) + v * dt;
-        bool finite = detail::is_finite(dt);
-        for (int c = 0; c < 3; ++c) finite = finite && detail::is_finite(p(c));
-        if (!finite) {
-          std::ostringstream os;
-          os << "hamilton::PoseTrajectory::position: time " << t << " is too far outside the span [" << start_time()
-             << ", " << end_time() << "] to extrapolate at constant velocity";
-          throw std::out_of_range(os.str());
-        }
-        return {p, v};
-      }
-      case Extrapolation::none:
-        break;
-    }
-    std::ostringstream os;
-    os << "hamilton::PoseTrajectory::position: time " << t << " is outside the span [" << start_time() << ", "
-       << end_time() << "] and no extrapolation was chosen";
-    throw std::out_of_range(os.str());
+    const auto clamp = [&](bool before) {
+      return std::pair<Position, Position>(before ? positions_.front() : positions_.back(), Position::Zero());
+    };
+    const auto extend = [&](bool before) -> std::optional<std::pair<Position, Position>> {
+      const Time& edge = before ? start_time() : end_time();
+      const Position v = before ? inside(0, times_.front()).second : inside(times_.size() - 2, times_.back()).second;
+      const P dt = P(Time(t - edge));
+      const Position p = (before ? positions_.front() : positions_.back()) + v * dt;
+      bool finite = detail::is_finite(dt);
+      for (int c = 0; c < 3; ++c) finite = finite && detail::is_finite(p(c));
+      if (!finite) return std::nullopt;
+      return std::pair<Position, Position>(p, v);
+    };
+    return detail::extrapolate<std::pair<Position, Position>>(extrapolation_, "hamilton::PoseTrajectory::position", t,
+                                                              start_time(), end_time(), clamp, extend);
   }
 
   std::vector<Time> times_;

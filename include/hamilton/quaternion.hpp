@@ -145,7 +145,7 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
     return *this / n;
   }
 
-  /// q / |q|, or std::domain_error if q is zero or not finite. Scales by the largest
+  /// q / |q|, or std::invalid_argument if q is zero or not finite. Scales by the largest
   /// coefficient first, so a q whose |q|² underflows or overflows still normalises.
   Quaternion checked_normalized() const {
     const T m = largest_coefficient_or_throw(
@@ -165,7 +165,7 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
     return conjugate() / n2;
   }
 
-  /// q⁻¹, or std::domain_error if q is zero or not finite, or if 1/|q| overflows
+  /// q⁻¹, or std::invalid_argument if q is zero or not finite, or if 1/|q| overflows
   /// (|q| below about 1/max()). Scales by the largest coefficient m first,
   /// q⁻¹ = ((q/m)* / |q/m|²) / m, so that a q whose |q|² under- or overflows (denormal or
   /// beyond √max()) is inverted to rounding; for |q| above 1/min() the result is itself
@@ -179,7 +179,7 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
     const Quaternion r(k.down(si.c_[0]), k.down(si.c_[1]), k.down(si.c_[2]), k.down(si.c_[3]));
     for (int i = 0; i < 4; ++i) {
       if (!detail::is_finite(r.c_[i])) {
-        throw std::domain_error(
+        throw std::invalid_argument(
             "hamilton::Quaternion::checked_inverse: 1/|q| overflows (the quaternion is too close to zero)");
       }
     }
@@ -274,7 +274,7 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
   }
 
  private:
-  /// max |coefficient|, or std::domain_error(message) when it is 0 or a coefficient is not finite.
+  /// max |coefficient|, or std::invalid_argument(message) when it is 0 or a coefficient is not finite.
   T largest_coefficient_or_throw(const char* message) const {
     T m = T(0);
     bool finite = true;
@@ -283,7 +283,7 @@ class alignas(detail::quaternion_alignment<T>()) Quaternion {
       finite = finite && detail::is_finite(a);
       if (a > m) m = a;
     }
-    if (!finite || !(m > T(0))) throw std::domain_error(message);
+    if (!finite || !(m > T(0))) throw std::invalid_argument(message);
     return m;
   }
 

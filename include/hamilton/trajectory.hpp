@@ -10,6 +10,7 @@
 #include <hamilton/core/fast_trig.hpp>
 #include <hamilton/core/scalar.hpp>
 #include <hamilton/impl/sorted_queries.hpp>
+#include <hamilton/impl/trajectory_core.hpp>
 #include <hamilton/dispatch.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
@@ -20,6 +21,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -27,102 +29,6 @@
 #include <vector>
 
 namespace hamilton {
-
-/// What AttitudeTrajectory::at() does with a time outside [start_time(), end_time()].
-enum class Extrapolation {
-  none,               ///< throw std::out_of_range (the default)
-  clamp,              ///< hold the first or last attitude
-  constant_velocity,  ///< continue the first or last segment at its angular velocity
-};
-
-/// The default time type of a trajectory whose attitudes are T: double for float and
-/// double attitudes (GPS seconds of week, ~3.5·10^5 s, or Unix time, ~1.7·10^9 s, keep
-/// their sub-microsecond steps, which float's 0.03 s and 128 s spacing there do not), T
-/// itself for wider scalars (long double, multiprecision), which double would narrow.
-template <typename T>
-using default_time_t = std::conditional_t<std::is_floating_point_v<T> && sizeof(T) <= sizeof(double), double, T>;
-
-/// Options of an AttitudeTrajectory.
-template <typename T>
-struct TrajectoryOptions {
-  Extrapolation extrapolation = Extrapolation::none;  ///< The policy outside the samples' span.
-  /// Attitudes with |‖q‖ − 1| up to this are normalised; farther from unit they are
-  /// rejected as not attitudes. 1e-3 admits quaternions printed with a few digits.
-  T norm_tolerance = T(1) / T(1000);
-};
-
-namespace detail {
-
-/// The checks of a trajectory's samples, with its messages (`who` names the class): sizes,
-/// finite and strictly increasing times with representable intervals and reciprocals,
-/// finite non-zero attitudes within the norm tolerance; then normalises the attitudes and
-/// puts each on its predecessor's hemisphere. Throws std::invalid_argument.
-template <typename T, typename Time>
-void validate_and_normalise_samples(const char* who, const std::vector<Time>& times,
-                                    std::vector<Quaternion<T>>& attitudes, const TrajectoryOptions<T>& options) {
-  const auto fail = [who](const std::string& what) { throw std::invalid_argument(std::string(who) + ": " + what); };
-  if (times.size() != attitudes.size()) {
-    std::ostringstream os;
-    os << times.size() << " times but " << attitudes.size() << " attitudes: the sizes must match";
-    fail(os.str());
-  }
-  if (times.size() < 2) {
-    std::ostringstream os;
-    os << "needs at least 2 samples to interpolate, got " << times.size();
-    fail(os.str());
-  }
-  for (std::size_t i = 0; i < times.size(); ++i) {
-    if (!detail::is_finite(times[i])) {
-      std::ostringstream os;
-      os << "time " << i << " is not finite (" << times[i] << ")";
-      fail(os.str());
-    }
-    if (i > 0 && !(times[i] > times[i - 1])) {
-      std::ostringstream os;
-      os << "times must be strictly increasing, but time " << i << " (" << times[i] << ") follows "
-         << times[i - 1];
-      fail(os.str());
-    }
-    // τ = (t − t_i)·(1/Δt) needs a finite Δt and a finite 1/Δt: samples closer than
-    // 1/max() or farther apart than max() would turn every τ into NaN.
-    if (i > 0) {
-      const Time dt = Time(times[i] - times[i - 1]);
-      if (!detail::is_finite(dt) || !detail::is_finite(Time(Time(1) / dt))) {
-        std::ostringstream os;
-        os << "times " << i - 1 << " and " << i << " (" << times[i - 1] << ", " << times[i] << ") are " << dt
-           << " apart: the interval or its reciprocal is not representable";
-        fail(os.str());
-      }
-    }
-  }
-  if (detail::is_nan(options.norm_tolerance)) fail("the norm tolerance is NaN: no attitude would be accepted");
-  for (std::size_t i = 0; i < attitudes.size(); ++i) {
-    Quaternion<T>& q = attitudes[i];
-    bool finite = true;
-    for (int c = 0; c < 4; ++c) finite = finite && detail::is_finite(q[c]);
-    const T n = q.norm();
-    if (!finite) {
-      std::ostringstream os;
-      os << "attitude " << i << " " << q << " is not finite";
-      fail(os.str());
-    }
-    if (!(n > T(0))) {
-      std::ostringstream os;
-      os << "attitude " << i << " is the zero quaternion";
-      fail(os.str());
-    }
-    if (!(detail::abs_value(T(n - T(1))) <= options.norm_tolerance)) {
-      std::ostringstream os;
-      os << "attitude " << i << " " << q << " has norm " << n << ", farther from 1 than the tolerance "
-         << options.norm_tolerance << ": not a unit quaternion";
-      fail(os.str());
-    }
-    q = q / n;
-    if (i > 0 && dot(attitudes[i - 1], q) < T(0)) q = -q;
-  }
-}
-
-}  // namespace detail
 
 /// Attitudes q_i at strictly increasing times t_i (body → world, active: v_world = q v_body q*),
 /// interpolated by SLERP between the bracketing samples.
@@ -379,36 +285,24 @@ class AttitudeTrajectory {
 
   Quaternion<T> outside(const Time& t) const {
     if (detail::is_nan(t)) fail("query time is NaN");
-    switch (options_.extrapolation) {
-      case Extrapolation::clamp:
-        return t < start_time() ? attitudes_.front() : attitudes_.back();
-      case Extrapolation::constant_velocity: {
-        const Segment& s = t < start_time() ? segments_.front() : segments_.back();
-        // τ in Time, then in T: checked to fit before the conversion (converting a value
-        // beyond T's range is undefined behaviour).
-        const Time tau_wide = Time((t - s.t0) * s.inverse_duration);
-        const bool fits = detail::is_finite(tau_wide) &&
-                          detail::abs_value(tau_wide) <= Time(std::numeric_limits<T>::max());
-        const T tau = fits ? T(tau_wide) : T(0);
-        const T angle = T(tau * s.theta);
-        if (!fits || !detail::is_finite(angle)) {
-          std::ostringstream os;
-          os << "hamilton::AttitudeTrajectory::at: time " << t << " is too far outside the span ["
-             << start_time() << ", " << end_time() << "] to extrapolate at constant velocity";
-          throw std::out_of_range(os.str());
-        }
-        T sn;
-        T cs;
-        detail::sine_cosine(angle, sn, cs);
-        return cs * s.start + sn * s.unit_perp;
-      }
-      case Extrapolation::none:
-        break;
-    }
-    std::ostringstream os;
-    os << "hamilton::AttitudeTrajectory::at: time " << t << " is outside the span [" << start_time() << ", "
-       << end_time() << "] and no extrapolation was chosen";
-    throw std::out_of_range(os.str());
+    const auto clamp = [&](bool before) { return before ? attitudes_.front() : attitudes_.back(); };
+    const auto extend = [&](bool before) -> std::optional<Quaternion<T>> {
+      const Segment& s = before ? segments_.front() : segments_.back();
+      // τ in Time, then in T: checked to fit before the conversion (converting a value
+      // beyond T's range is undefined behaviour).
+      const Time tau_wide = Time((t - s.t0) * s.inverse_duration);
+      const bool fits =
+          detail::is_finite(tau_wide) && detail::abs_value(tau_wide) <= Time(std::numeric_limits<T>::max());
+      const T tau = fits ? T(tau_wide) : T(0);
+      const T angle = T(tau * s.theta);
+      if (!fits || !detail::is_finite(angle)) return std::nullopt;
+      T sn;
+      T cs;
+      detail::sine_cosine(angle, sn, cs);
+      return Quaternion<T>(cs * s.start + sn * s.unit_perp);
+    };
+    return detail::extrapolate<Quaternion<T>>(options_.extrapolation, "hamilton::AttitudeTrajectory::at", t,
+                                              start_time(), end_time(), clamp, extend);
   }
 
   std::vector<Time> times_;

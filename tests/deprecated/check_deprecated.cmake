@@ -14,7 +14,9 @@ set(old_calls
   "hamilton::batch::to_rotation_matrix(q.data(), m.data(), q.size())\;"
   "hamilton::batch::from_rotation_matrix(m.data(), out.data(), m.size())\;"
   "hamilton::batch::slerp(q.data(), q.data(), t.data(), out.data(), q.size())\;"
-  "hamilton::batch::slerp(q[0], q[1], t.data(), out.data(), t.size())\;")
+  "hamilton::batch::slerp(q[0], q[1], t.data(), out.data(), t.size())\;"
+  "(void)hamilton::omega_phi_kappa_from_ins(hamilton::RollPitchHeading<double>{0.1, 0.2, 0.3}, 0.01)\;"
+  "(void)hamilton::ins_from_omega_phi_kappa(0.1, 0.2, 0.3, 0.01)\;")
 set(new_calls
   "(void)hamilton::deg_to_rad(90.0)\;"
   "(void)hamilton::deg_to_rad(90)\;"
@@ -27,7 +29,9 @@ set(new_calls
   "hamilton::batch::to_rotation_matrix(q.data(), q.size(), m.data())\;"
   "hamilton::batch::from_rotation_matrix(m.data(), m.size(), out.data())\;"
   "hamilton::batch::slerp(q.data(), q.data(), t.data(), q.size(), out.data())\;"
-  "hamilton::batch::slerp(q[0], q[1], t.data(), t.size(), out.data())\;")
+  "hamilton::batch::slerp(q[0], q[1], t.data(), t.size(), out.data())\;"
+  "(void)hamilton::ins_to_omega_phi_kappa(hamilton::RollPitchHeading<double>{0.1, 0.2, 0.3}, 0.01)\;"
+  "(void)hamilton::omega_phi_kappa_to_ins(0.1, 0.2, 0.3, 0.01)\;")
 set(prologue "#include <hamilton/hamilton.hpp>\n#include <cstddef>\n#include <vector>\n\nint main() {\n"
              "  std::vector<hamilton::Quaterniond> q(2), out(2);\n  std::vector<Eigen::Vector3d> v(2), vout(2);\n"
              "  std::vector<Eigen::Matrix3d> m(2);\n  std::vector<double> t(2, 0.5);\n"

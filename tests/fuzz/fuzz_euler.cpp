@@ -72,7 +72,7 @@ void run(hamilton_fuzz::Input& in) {
         for (int i = 0; i < 3; ++i) HAMILTON_FUZZ_CHECK(hamilton::detail::is_finite(r.angles[static_cast<std::size_t>(i)]));
       }
       if (smallest >= std::numeric_limits<T>::min() * T(1e6)) check_angles(s, extrinsic, r, unit);
-    } catch (const std::domain_error&) {
+    } catch (const std::invalid_argument&) {
     }
   }
 }

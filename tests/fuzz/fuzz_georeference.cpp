@@ -1,4 +1,4 @@
-// Fuzz harness: georeference.hpp and navigation_frames.hpp (issue 11). Invariants: with a
+// Fuzz harness: georeference.hpp and navigation_frames.hpp. Invariants: with a
 // trajectory that constructs, to_mapping_frame either throws std::invalid_argument (bad
 // parameters, a NaN time, a non-finite point) or std::out_of_range (a time outside the span
 // without extrapolation), or writes n results and nothing past them; the results equal the
@@ -105,8 +105,8 @@ void frames(hamilton_fuzz::Input& in) {
   const hamilton::Quaterniond q = hamilton::from_roll_pitch_heading(r, p, h);
   const hamilton::RollPitchHeading<double> a = hamilton::to_roll_pitch_heading(q);
   HAMILTON_FUZZ_CHECK(hamilton::angular_distance(hamilton::from_roll_pitch_heading(a.roll, a.pitch, a.heading), q) <= 1e-12);
-  const hamilton::EulerAngles<double> e = hamilton::omega_phi_kappa_from_ins(hamilton::RollPitchHeading<double>{r, p, h, false}, gamma);
-  const hamilton::RollPitchHeading<double> b = hamilton::ins_from_omega_phi_kappa(e[0], e[1], e[2], gamma);
+  const hamilton::EulerAngles<double> e = hamilton::ins_to_omega_phi_kappa(hamilton::RollPitchHeading<double>{r, p, h, false}, gamma);
+  const hamilton::RollPitchHeading<double> b = hamilton::omega_phi_kappa_to_ins(e[0], e[1], e[2], gamma);
   HAMILTON_FUZZ_CHECK(hamilton::angular_distance(hamilton::from_roll_pitch_heading(b.roll, b.pitch, b.heading), q) <= 1e-12);
 }
 

@@ -1,5 +1,5 @@
 // Fuzz harness: quaternion.hpp, product_matrices.hpp, rotation.hpp. Invariants: the product
-// matrices agree with the product; the checked functions throw std::domain_error exactly for
+// matrices agree with the product; the checked functions throw std::invalid_argument exactly for
 // zero, non-finite or uninvertible input and otherwise return what they promise; rotations
 // preserve length and agree with the matrix; axis-angle and rotation vectors round-trip.
 #include <hamilton/product_matrices.hpp>
@@ -45,13 +45,13 @@ void run(hamilton_fuzz::Input& in) {
     HAMILTON_FUZZ_CHECK(a.conjugate().conjugate() == a);
   }
 
-  // checked_normalized / checked_inverse: std::domain_error or a valid result, nothing else.
+  // checked_normalized / checked_inverse: std::invalid_argument or a valid result, nothing else.
   const bool zero_or_bad = !finite(a) || largest(a) == T(0);
   try {
     const Q n = a.checked_normalized();
     HAMILTON_FUZZ_CHECK(!zero_or_bad);
     HAMILTON_FUZZ_CHECK(unit(n));
-  } catch (const std::domain_error&) {
+  } catch (const std::invalid_argument&) {
     HAMILTON_FUZZ_CHECK(zero_or_bad);
   }
   try {
@@ -64,7 +64,7 @@ void run(hamilton_fuzz::Input& in) {
       HAMILTON_FUZZ_CHECK(std::abs(one.w() - T(1)) <= T(8) * eps);
       HAMILTON_FUZZ_CHECK(std::abs(one.x()) + std::abs(one.y()) + std::abs(one.z()) <= T(16) * eps);
     }
-  } catch (const std::domain_error&) {
+  } catch (const std::invalid_argument&) {
     // Zero, non-finite, or 1/|a| beyond the largest finite value.
     HAMILTON_FUZZ_CHECK(zero_or_bad || largest(a) < T(1) / std::numeric_limits<T>::max() * T(4));
   }

@@ -80,7 +80,7 @@ class Input {
     const hamilton::Quaternion<T> q = quaternion<T>();
     try {
       return q.checked_normalized();
-    } catch (const std::domain_error&) {
+    } catch (const std::invalid_argument&) {
       return hamilton::Quaternion<T>::identity();
     }
   }

@@ -3,7 +3,7 @@
 // returns a finite unit quaternion, attitudes()[i] exactly at t_i, or throws
 // std::out_of_range / std::invalid_argument as documented; sample() agrees with at() element
 // by element and throws (before writing) exactly when some at() would. The same samples
-// make an AttitudeSpline (issue 10), with the same invariants, and finite rates.
+// make an AttitudeSpline, with the same invariants, and finite rates.
 #include <hamilton/attitude_spline.hpp>
 #include <hamilton/trajectory.hpp>
 

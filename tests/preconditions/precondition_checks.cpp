@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   volatile double sink = 0;
   const Quaterniond two(2, 0, 0, 0), one = Quaterniond::identity(), zero(0, 0, 0, 0);
   if (std::strcmp(c, "angular_distance") == 0) {
-    sink = hamilton::angular_distance(two, one);  // issue 15.11: was 1.939 rad, silently
+    sink = hamilton::angular_distance(two, one);  // was 1.939 rad, silently
   } else if (std::strcmp(c, "is_same_rotation") == 0) {
     sink = hamilton::is_same_rotation(one, two, 1e-9) ? 1 : 0;
   } else if (std::strcmp(c, "rotate") == 0) {
