@@ -39,6 +39,7 @@ hamilton_option(HAMILTON_BUILD_BENCHMARKS "Build hamilton's benchmarks (needs Go
 hamilton_option(HAMILTON_BUILD_FUZZERS "Build the libFuzzer harnesses of tests/fuzz (needs Clang)" OFF)
 hamilton_option(HAMILTON_TEST_FAST_MATH "Build and run the test suite a second time with -ffast-math" ${PROJECT_IS_TOP_LEVEL})
 hamilton_option(HAMILTON_TEST_NATIVE "Build the tests' -march=native and AVX2 variants too (where the machine runs them)" ${PROJECT_IS_TOP_LEVEL})
+hamilton_option(HAMILTON_TEST_DOCS "Build and run every C++ block of docs/*.md" ${PROJECT_IS_TOP_LEVEL})
 hamilton_option(HAMILTON_TEST_COMPILE_CHECKS "Test that each header compiles alone, that a consumer's build prints nothing (GCC and Clang, six flag sets) and that renamed names are deprecated" ${PROJECT_IS_TOP_LEVEL})
 hamilton_option(HAMILTON_WARNINGS_AS_ERRORS "Treat warnings as errors in hamilton's own targets" OFF)
 hamilton_option(HAMILTON_INSTALL "Generate hamilton's install rules" ${PROJECT_IS_TOP_LEVEL})

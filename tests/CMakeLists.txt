@@ -21,10 +21,11 @@ check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") && _
 unset(CMAKE_REQUIRED_FLAGS)
 
 # The flags of one variant token: plain (none); fast_math (-ffast-math, compiled and linked,
-# so that the start-up code sets flush-to-zero as in a user's fast-math program); native
-# (-march=native: the machine that builds is the one that runs); avx2 (AVX2 + FMA without
-# AVX-512; these two with HAMILTON_TEST_NATIVE); streaming (every batch output large enough for non-temporal stores). A variant
-# may join tokens with '+' (native+streaming). Sets <prefix>_compile, _link, _definitions and
+# so that the start-up code sets flush-to-zero as in a user's fast-math program; with
+# HAMILTON_TEST_FAST_MATH); native (-march=native: the machine that builds is the one that
+# runs) and avx2 (AVX2 + FMA without AVX-512), both with HAMILTON_TEST_NATIVE; streaming
+# (every batch output large enough for non-temporal stores). A variant may join tokens with
+# '+' (native+streaming). Sets <prefix>_compile, _link, _definitions and
 # <prefix>_ok (whether this build can make it).
 function(hamilton_test_variant variant prefix)
   set(compile "")
@@ -65,8 +66,7 @@ endfunction()
 # The test-support target of one compile-flag set: the tests' include directory, Catch2's
 # main, Boost, the data directory, and the precompiled header (Catch2 and Eigen: what every
 # test parses; hamilton itself is not in it, so that a test's own definitions still reach
-# hamilton's headers). A test reuses the header of the
-# support target of its flags.
+# hamilton's headers). A test reuses the header of the support target of its flags.
 function(hamilton_test_support_target variant out)
   hamilton_test_variant(${variant} v)
   string(MAKE_C_IDENTIFIER "${v_compile}" key)
@@ -206,7 +206,19 @@ add_subdirectory(packaging)
 add_subdirectory(fuzz)
 
 # The guides' code: every C++ block of docs/*.md is built and run.
-include(docs/DocSnippets.cmake)
+if(HAMILTON_TEST_DOCS)
+  include(docs/DocSnippets.cmake)
+endif()
+
+# Tolerances mean what they say: no Approx(...).margin(...) without .epsilon(...) in the
+# tests (Catch2's default epsilon would still accept 1.2e-5 relative), and the check is shown
+# to catch one.
+add_test(NAME "structure: no Approx margin without its epsilon in tests/"
+         COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/structure/check_approx.cmake)
+add_test(NAME "structure: a planted Approx margin without epsilon is caught"
+         COMMAND ${CMAKE_COMMAND} -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/structure/check_approx.cmake
+                 -DCOPY=${CMAKE_CURRENT_BINARY_DIR}/approx_planted
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/structure/planted_approx.cmake)
 
 # The documents speak of the library only (no development history) and cite only documents
 # that exist; the check is shown to catch both on a planted tree.
@@ -290,6 +302,8 @@ if(HAMILTON_TEST_COMPILE_CHECKS)
                        -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/silent_build/consumer.cpp
                        -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/silent_build_${stem}.o
                        -P ${CMAKE_CURRENT_SOURCE_DIR}/silent_build/check_silent.cmake)
+      # (Ten seconds or more each: started first, so that ctest -j fills its slots.)
+      set_tests_properties("silent build: ${compiler_name} ${flags_name}" PROPERTIES COST 1000)
     endforeach()
     # Renamed public names: the old ones deprecated (an error under
     # -Werror=deprecated-declarations), the new ones silent.

@@ -1,4 +1,4 @@
-# Every ```cpp block of docs/*.md is compiled and run (issue 16: a guide cannot rot).
+# Every ```cpp block of docs/*.md is compiled and run (a guide cannot rot).
 #
 # A block with its own main() is a whole program; any other block is the body of main(), its
 # #include lines hoisted above it, after <hamilton/hamilton.hpp> and a few standard headers.

@@ -1,7 +1,7 @@
 // The test programs' precompiled header: what nearly every test parses (Catch2, Eigen, the
-// standard library), and nothing of
-// hamilton's (so that a test's own definitions, HAMILTON_BATCH_STREAMING_BYTES say, still
-// reach hamilton's headers). Built once per compile-flag set (tests/CMakeLists.txt).
+// standard library), and nothing of hamilton's, so that a test's own definitions
+// (HAMILTON_BATCH_STREAMING_BYTES, say) still reach hamilton's headers. Built once per
+// compile-flag set (tests/CMakeLists.txt).
 #pragma once
 
 #include <algorithm>
