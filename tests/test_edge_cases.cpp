@@ -470,3 +470,56 @@ TEST_CASE("coefficients near the largest double: the scaled paths hold under -ff
     CHECK(std::abs(r.vec().cross(Vector3d(1, 0.5, -1)).norm()) <= 4 * eps);
   }
 }
+
+// A trajectory's attitudes are normalised by a scaled norm (as checked_normalized is): with
+// the plain |q| their squares overflowed or underflowed, and attitudes were stored as zero,
+// as the identity, or off unit by 3e-5, or a tolerance that admitted them refused them as
+// "norm inf". The references are the inputs normalised in long double.
+TEST_CASE("trajectories normalise huge and tiny attitudes by a scaled norm", "[edge][trajectory]") {
+  const auto reference = [](const auto& q) {
+    const long double w = q.w(), x = q.x(), y = q.y(), z = q.z();
+    const long double n = std::sqrt(w * w + x * x + y * y + z * z);
+    return hamilton::Quaternion<long double>(w / n, x / n, y / n, z / n);
+  };
+  const auto worst = [](const auto& q, const hamilton::Quaternion<long double>& r) {
+    long double e = 0;
+    for (int c = 0; c < 4; ++c) e = std::max(e, std::abs(static_cast<long double>(q[c]) - r[c]));
+    return e;
+  };
+  hamilton::TrajectoryOptions<float> loose;
+  loose.norm_tolerance = std::numeric_limits<float>::infinity();
+  const float feps = std::numeric_limits<float>::epsilon();
+  {
+    const Quaternionf huge(0.99998f, -0.2266f, 0.0f, 2.95e31f);  // |q|² overflows float
+    const hamilton::AttitudeTrajectory<float> t({0.0, 1.0}, {Quaternionf::identity(), huge}, loose);
+    INFO("stored " << t.attitudes()[1]);
+    CHECK(worst(t.attitudes()[1], reference(huge)) <= 2 * feps);
+    CHECK(t.at(1.0) == t.attitudes()[1]);
+    CHECK(std::abs(t.at(0.5).norm() - 1.0f) <= 4 * feps);  // halfway to the quarter turn, not the identity
+    CHECK(hamilton::angular_distance(t.at(0.5), Quaternionf::identity()) > 1.5f);
+  }
+  {
+    const Quaternionf tiny(0.0f, 0.0f, 3e-21f, 0.0f);  // |q|² is below float's normal range
+    const hamilton::AttitudeTrajectory<float> t({0.0, 1.0}, {Quaternionf::identity(), tiny}, loose);
+    INFO("stored " << t.attitudes()[1]);
+    CHECK(worst(t.attitudes()[1], reference(tiny)) <= feps);
+  }
+  {
+    hamilton::TrajectoryOptions<double> any;
+    any.norm_tolerance = std::numeric_limits<double>::infinity();
+    const Quaterniond tiny(0.0, 3e-160, 0.0, 0.0);  // |q|² is denormal
+    const hamilton::AttitudeTrajectory<double> t({0.0, 1.0}, {Quaterniond::identity(), tiny}, any);
+    INFO("stored " << t.attitudes()[1]);
+    CHECK(worst(t.attitudes()[1], reference(tiny)) <= eps);
+  }
+  {
+    hamilton::TrajectoryOptions<double> wide;
+    wide.norm_tolerance = 1e20;
+    const Quaterniond big(3e19, 0.0, 0.0, 0.0);  // |q| − 1 = 3e19 is within the tolerance
+    const hamilton::AttitudeTrajectory<double> t({0.0, 1.0}, {Quaterniond::identity(), big}, wide);
+    CHECK(equal_or_within_ulps4(t.attitudes()[1], Quaterniond::identity()));  // (exact but under -ffast-math)
+    wide.norm_tolerance = 1e19;  // and beyond it the norm named is the true one
+    CHECK_THROWS_WITH((hamilton::AttitudeTrajectory<double>({0.0, 1.0}, {Quaterniond::identity(), big}, wide)),
+                      Catch::Contains("has norm 3e+19"));
+  }
+}

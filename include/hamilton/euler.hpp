@@ -161,8 +161,8 @@ Quaternion<T> axis_rotation(int axis, const T& angle) {
 /// The unit quaternion of the intrinsic rotation sequence: for XYZ, q = q_X(a) q_Y(b) q_Z(c),
 /// so that R(q) = R_X(a) R_Y(b) R_Z(c). Any angles (radians).
 template <typename T>
-Quaternion<T> from_euler(EulerSequence seq, const T& a, const detail::type_identity_t<T>& b,
-                         const detail::type_identity_t<T>& c) {
+Quaternion<T> from_euler(EulerSequence seq, const T& a, const type_identity_t<T>& b,
+                         const type_identity_t<T>& c) {
   const detail::EulerAxes ax = detail::euler_axes(seq);
   const int third = ax.proper ? ax.i : ax.k;
   return detail::axis_rotation(ax.i, a) * detail::axis_rotation(ax.j, T(b)) * detail::axis_rotation(third, T(c));
@@ -170,8 +170,8 @@ Quaternion<T> from_euler(EulerSequence seq, const T& a, const detail::type_ident
 
 /// The rotation matrix of the intrinsic sequence: R_X(a) R_Y(b) R_Z(c) for XYZ.
 template <typename T>
-Eigen::Matrix<T, 3, 3> euler_to_rotation_matrix(EulerSequence seq, const T& a, const detail::type_identity_t<T>& b,
-                                                const detail::type_identity_t<T>& c) {
+Eigen::Matrix<T, 3, 3> euler_to_rotation_matrix(EulerSequence seq, const T& a, const type_identity_t<T>& b,
+                                                const type_identity_t<T>& c) {
   return to_rotation_matrix(from_euler(seq, a, b, c));
 }
 
@@ -267,8 +267,8 @@ EulerAngles<typename Derived::Scalar> to_euler(EulerSequence seq, const Eigen::M
 /// letter by a, then the second by b, then the third by c. For "XYZ" this is
 /// R = R_Z(c) R_Y(b) R_X(a), i.e. intrinsic ZYX with the angles reversed.
 template <typename T>
-Quaternion<T> from_euler_extrinsic(EulerSequence seq, const T& a, const detail::type_identity_t<T>& b,
-                                   const detail::type_identity_t<T>& c) {
+Quaternion<T> from_euler_extrinsic(EulerSequence seq, const T& a, const type_identity_t<T>& b,
+                                   const type_identity_t<T>& c) {
   return from_euler(detail::reversed(seq), T(c), T(b), a);
 }
 
@@ -286,8 +286,8 @@ EulerAngles<T> to_euler_extrinsic(EulerSequence seq, const Quaternion<T>& q) {
 
 /// Photogrammetry's omega-phi-kappa: R = R_X(ω) R_Y(φ) R_Z(κ).
 template <typename T>
-Quaternion<T> from_omega_phi_kappa(const T& omega, const detail::type_identity_t<T>& phi,
-                                   const detail::type_identity_t<T>& kappa) {
+Quaternion<T> from_omega_phi_kappa(const T& omega, const type_identity_t<T>& phi,
+                                   const type_identity_t<T>& kappa) {
   return from_euler(EulerSequence::omega_phi_kappa, omega, phi, kappa);
 }
 

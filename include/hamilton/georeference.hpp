@@ -70,7 +70,7 @@ void to_mapping_frame(const PoseTrajectory<T, Time>& trajectory, const Georefere
 template <typename T, typename Time>
 typename PoseTrajectory<T, Time>::Position to_mapping_frame(const PoseTrajectory<T, Time>& trajectory,
                                                             const GeoreferenceParameters<T, Time>& g,
-                                                            const detail::type_identity_t<Time>& t,
+                                                            const type_identity_t<Time>& t,
                                                             const typename PoseTrajectory<T, Time>::Position& point) {
   typename PoseTrajectory<T, Time>::Position out;
   detail::georeference_batch<false>("to_mapping_frame", trajectory, g, &t, &point, 1, &out);
@@ -91,7 +91,7 @@ void to_sensor_frame(const PoseTrajectory<T, Time>& trajectory, const Georeferen
 template <typename T, typename Time>
 typename PoseTrajectory<T, Time>::Position to_sensor_frame(const PoseTrajectory<T, Time>& trajectory,
                                                            const GeoreferenceParameters<T, Time>& g,
-                                                           const detail::type_identity_t<Time>& t,
+                                                           const type_identity_t<Time>& t,
                                                            const typename PoseTrajectory<T, Time>::Position& point) {
   typename PoseTrajectory<T, Time>::Position out;
   detail::georeference_batch<true>("to_sensor_frame", trajectory, g, &t, &point, 1, &out);

@@ -107,7 +107,7 @@ Eigen::Matrix<T, 3, 1> arc_rotation_vector(const Quaternion<T>& q1, const Quater
 /// ∂slerp(q1, q2, t)/∂t = τ = Log(q1* q2) (right tangent of the result, constant along the arc).
 template <typename T>
 Eigen::Matrix<T, 3, 1> jacobian_slerp_wrt_time(const Quaternion<T>& q1, const Quaternion<T>& q2,
-                                               const detail::type_identity_t<T>& /*t*/) {
+                                               const type_identity_t<T>& /*t*/) {
   return detail::arc_rotation_vector(q1, q2);
 }
 
@@ -116,7 +116,7 @@ Eigen::Matrix<T, 3, 1> jacobian_slerp_wrt_time(const Quaternion<T>& q1, const Qu
 /// is discontinuous).
 template <typename T>
 Eigen::Matrix<T, 3, 3> jacobian_slerp_wrt_second(const Quaternion<T>& q1, const Quaternion<T>& q2,
-                                                 const detail::type_identity_t<T>& t) {
+                                                 const type_identity_t<T>& t) {
   const Eigen::Matrix<T, 3, 1> tau = detail::arc_rotation_vector(q1, q2);
   return Eigen::Matrix<T, 3, 3>(t * (right_jacobian(Eigen::Matrix<T, 3, 1>(t * tau)) * right_jacobian_inverse(tau)));
 }
@@ -126,7 +126,7 @@ Eigen::Matrix<T, 3, 3> jacobian_slerp_wrt_second(const Quaternion<T>& q1, const 
 /// τ → 0; 0 at t = 1. Precondition: q1 and q2 not antipodal.
 template <typename T>
 Eigen::Matrix<T, 3, 3> jacobian_slerp_wrt_first(const Quaternion<T>& q1, const Quaternion<T>& q2,
-                                                const detail::type_identity_t<T>& t) {
+                                                const type_identity_t<T>& t) {
   const Eigen::Matrix<T, 3, 1> tau = detail::arc_rotation_vector(q1, q2);
   const Eigen::Matrix<T, 3, 1> t_tau = t * tau;
   return Eigen::Matrix<T, 3, 3>(to_rotation_matrix(from_rotation_vector(t_tau)).transpose() -

@@ -47,8 +47,8 @@ struct RollPitchHeading {
 
 /// q_b^n, body (FRD) → NED, of an INS's roll, pitch and heading (radians).
 template <typename T>
-Quaternion<T> from_roll_pitch_heading(const T& roll, const detail::type_identity_t<T>& pitch,
-                                      const detail::type_identity_t<T>& heading) {
+Quaternion<T> from_roll_pitch_heading(const T& roll, const type_identity_t<T>& pitch,
+                                      const type_identity_t<T>& heading) {
   return from_euler(EulerSequence::ZYX, heading, pitch, roll);
 }
 
@@ -133,9 +133,9 @@ EulerAngles<T> ins_to_omega_phi_kappa(const RollPitchHeading<T>& ins, const T& c
 /// The INS attitude that gives a camera the mapping-frame (ω, φ, κ): the inverse of
 /// ins_to_omega_phi_kappa, R_b^n = R_n^mᵀ R_c^m R_c^bᵀ.
 template <typename T>
-RollPitchHeading<T> omega_phi_kappa_to_ins(const T& omega, const detail::type_identity_t<T>& phi,
-                                           const detail::type_identity_t<T>& kappa,
-                                           const detail::type_identity_t<T>& convergence,
+RollPitchHeading<T> omega_phi_kappa_to_ins(const T& omega, const type_identity_t<T>& phi,
+                                           const type_identity_t<T>& kappa,
+                                           const type_identity_t<T>& convergence,
                                            const Quaternion<T>& camera_to_body = nadir_camera_to_body<T>()) {
   const Quaternion<T> q_mc = from_omega_phi_kappa(omega, phi, kappa);
   return to_roll_pitch_heading(Quaternion<T>(ned_to_grid_enu(convergence).conjugate() * q_mc *
@@ -153,8 +153,8 @@ template <typename T>
 /// Deprecated: use omega_phi_kappa_to_ins.
 template <typename T>
 [[deprecated("use omega_phi_kappa_to_ins")]] RollPitchHeading<T> ins_from_omega_phi_kappa(
-    const T& omega, const detail::type_identity_t<T>& phi, const detail::type_identity_t<T>& kappa,
-    const detail::type_identity_t<T>& convergence, const Quaternion<T>& camera_to_body = nadir_camera_to_body<T>()) {
+    const T& omega, const type_identity_t<T>& phi, const type_identity_t<T>& kappa,
+    const type_identity_t<T>& convergence, const Quaternion<T>& camera_to_body = nadir_camera_to_body<T>()) {
   return omega_phi_kappa_to_ins(omega, phi, kappa, convergence, camera_to_body);
 }
 

@@ -393,7 +393,7 @@ T angular_distance(const Quaternion<T>& a, const Quaternion<T>& b) {
 /// radians of rotation angle; q and −q count as equal. Precondition as angular_distance.
 template <typename T>
 bool is_same_rotation(const Quaternion<T>& a, const Quaternion<T>& b,
-                      const detail::type_identity_t<T>& tolerance) {
+                      const type_identity_t<T>& tolerance) {
   return angular_distance(a, b) <= tolerance;
 }
 
@@ -401,7 +401,7 @@ bool is_same_rotation(const Quaternion<T>& a, const Quaternion<T>& b,
 /// (no sign freedom: this compares quaternions, not rotations). False when a coefficient
 /// or the tolerance is NaN.
 template <typename T>
-bool is_approx(const Quaternion<T>& a, const Quaternion<T>& b, const detail::type_identity_t<T>& tolerance) {
+bool is_approx(const Quaternion<T>& a, const Quaternion<T>& b, const type_identity_t<T>& tolerance) {
   for (int i = 0; i < 4; ++i) {
     const T d = detail::abs_value(T(a[i] - b[i]));
     if (detail::is_nan(d) || !(d <= tolerance)) return false;  // NaN from the bits: -ffast-math too

@@ -104,7 +104,7 @@ Quaternion<T> random_rotation(URBG& g) {
 /// random_rotation's distribution about q0. Throws std::invalid_argument for a negative or NaN
 /// max_angle. Precondition: q0 is unit.
 template <typename T = double, typename URBG>
-Quaternion<T> random_rotation_near(const Quaternion<T>& q0, const detail::type_identity_t<T>& max_angle, URBG& g) {
+Quaternion<T> random_rotation_near(const Quaternion<T>& q0, const type_identity_t<T>& max_angle, URBG& g) {
   using std::cbrt;
   using std::cos;
   using std::sin;

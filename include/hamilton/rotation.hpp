@@ -215,7 +215,7 @@ HAMILTON_ALWAYS_INLINE Quaternion<typename Derived::Scalar> from_rotation_vector
 /// quaternion, to_rotation_matrix(q) once and R·v is cheaper (9 mul, 6 add each).
 template <typename T>
 HAMILTON_ALWAYS_INLINE Eigen::Matrix<T, 3, 1> rotate(const Quaternion<T>& q,
-                                                     const detail::type_identity_t<Eigen::Matrix<T, 3, 1>>& v) {
+                                                     const type_identity_t<Eigen::Matrix<T, 3, 1>>& v) {
   HAMILTON_ASSERT(detail::is_unit_squared_norm(q.squared_norm()), "hamilton::rotate: q must be a unit quaternion");
   const T& w = q.w();
   const T& ux = q.x();

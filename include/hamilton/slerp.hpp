@@ -209,7 +209,7 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_vectorisable(const Quaternion<T>& q1,
 ///   attitudes within 90° of each other (kernels/slerp_sse2.hpp), within the same bounds.
 /// Precondition: q1 and q2 are unit (the result is then unit to rounding).
 template <typename T>
-HAMILTON_ALWAYS_INLINE Quaternion<T> slerp(const Quaternion<T>& q1, const Quaternion<T>& q2, const detail::type_identity_t<T>& t) {
+HAMILTON_ALWAYS_INLINE Quaternion<T> slerp(const Quaternion<T>& q1, const Quaternion<T>& q2, const type_identity_t<T>& t) {
 #if HAMILTON_SSE_SLERP
   if constexpr (std::is_same_v<T, double> || std::is_same_v<T, float>) {
     // One result object for both forms: with two returns GCC splits the quaternion into its

@@ -338,7 +338,7 @@ Quaternion<T> log(const Quaternion<T>& q) {
 /// the shorter rotation, as slerp does). pow(q, 0) = 1, pow(q, 1) = q to rounding. At q = −1 the
 /// axis is x, as log's. Precondition: q is unit (assert, |‖q‖² − 1| ≤ √eps).
 template <typename T>
-Quaternion<T> pow(const Quaternion<T>& q, const detail::type_identity_t<T>& t) {
+Quaternion<T> pow(const Quaternion<T>& q, const type_identity_t<T>& t) {
   HAMILTON_ASSERT(detail::is_unit_squared_norm(q.squared_norm()), "hamilton::pow: q must be a unit quaternion");
   Eigen::Matrix<T, 3, 1> u;
   T n;
@@ -426,7 +426,7 @@ Eigen::Matrix<T, 3, 3> left_jacobian_inverse(const Eigen::Matrix<T, 3, 1>& theta
 /// q Exp(ω dt), exact for a constant rate (no series truncation, any angle).
 template <typename T>
 Quaternion<T> integrate(const Quaternion<T>& q, const Eigen::Matrix<T, 3, 1>& omega_body,
-                        const detail::type_identity_t<T>& dt) {
+                        const type_identity_t<T>& dt) {
   return q * from_rotation_vector(Eigen::Matrix<T, 3, 1>(omega_body * dt));
 }
 

@@ -15,15 +15,21 @@
 #include <type_traits>
 
 namespace hamilton {
-namespace detail {
 
-/// Makes a template parameter non-deduced, so that Eigen expressions convert.
+/// T itself, as a non-deduced context (C++20's std::type_identity): a parameter of type
+/// type_identity_t<T> takes its T from the other arguments, so that Eigen expressions and
+/// literals of another type convert (slerp(q1, q2, 0.5) for float quaternions).
 template <typename T>
 struct type_identity {
-  using type = T;
+  using type = T;  ///< T
 };
+/// typename type_identity<T>::type.
 template <typename T>
 using type_identity_t = typename type_identity<T>::type;
+
+namespace detail {
+
+using hamilton::type_identity_t;
 
 /// Machine epsilon of T (2^-52 for double).
 template <typename T>

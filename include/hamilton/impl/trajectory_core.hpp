@@ -13,6 +13,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace hamilton {
@@ -64,17 +65,35 @@ void validate_and_normalise_samples(const char* who, const std::vector<Time>& ti
   for (std::size_t i = 0; i < attitudes.size(); ++i) {
     Quaternion<T>& q = attitudes[i];
     bool finite = true;
-    for (int c = 0; c < 4; ++c) finite = finite && detail::is_finite(q[c]);
-    const T n = q.norm();
+    T m = T(0);  // the largest |coefficient|
+    for (int c = 0; c < 4; ++c) {
+      finite = finite && detail::is_finite(q[c]);
+      const T a = detail::abs_value(q[c]);
+      if (a > m) m = a;
+    }
     if (!finite) {
       std::ostringstream os;
       os << "attitude " << i << " " << q << " is not finite";
       fail(os.str());
     }
-    if (!(n > T(0))) {
+    if (!(m > T(0))) {
       std::ostringstream os;
       os << "attitude " << i << " is the zero quaternion";
       fail(os.str());
+    }
+    // For float, double and long double the norm of q scaled by the power of two of its
+    // largest coefficient (exact: the same quotient for ordinary q), so that neither |q|²
+    // nor the quotient under- or overflows, as checked_normalized() does; the norm itself
+    // scaled back (infinite only beyond T's range, where it is far from 1). Wider scalars'
+    // ranges need no scaling.
+    Quaternion<T> s = q;
+    T ns = q.norm();
+    T n = ns;
+    if constexpr (std::is_floating_point_v<T>) {
+      const detail::PowerOfTwoScale<T> k(m);
+      s = Quaternion<T>(k.down(q.w()), k.down(q.x()), k.down(q.y()), k.down(q.z()));
+      ns = s.norm();
+      n = k.up(ns);
     }
     if (!(detail::abs_value(T(n - T(1))) <= options.norm_tolerance)) {
       std::ostringstream os;
@@ -82,7 +101,7 @@ void validate_and_normalise_samples(const char* who, const std::vector<Time>& ti
          << options.norm_tolerance << ": not a unit quaternion";
       fail(os.str());
     }
-    q = q / n;
+    q = s / ns;
     if (i > 0 && dot(attitudes[i - 1], q) < T(0)) q = -q;
   }
 }
