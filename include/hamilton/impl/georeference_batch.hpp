@@ -10,9 +10,10 @@
 #include <hamilton/impl/sorted_queries.hpp>
 #include <hamilton/kernels/fused_segment.hpp>
 #include <hamilton/kernels/georeference_avx512.hpp>
-#include <hamilton/pose_trajectory.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation_matrix.hpp>
+#include <hamilton/tangent.hpp>  // scaled_norm
+#include <hamilton/trajectory_options.hpp>
 
 #include <Eigen/Core>
 
@@ -155,16 +156,20 @@ bool fused_forward_run(const FusedSegment& k, const double* HAMILTON_RESTRICT t,
 }
 
 // The batch of georeference.hpp, forward or inverse, on points of scalar S into outputs of
-// scalar Q, for parameters G (GeoreferenceParameters). Chunks of `chunk` points: times
+// scalar Q, on a pose trajectory (PoseTrajectory: its types, span, segments and sampling; the
+// batch does not include it, so that this body stays below the public headers) with
+// parameters G (GeoreferenceParameters). Chunks of `chunk` points: times
 // shifted (unless the offset is zero) and checked; then for sorted times inside the span
 // with double attitudes (forward) the fused loop per segment run, which checks the points as
 // it reads them; otherwise points checked, the trajectory sampled (one pass for sorted runs),
 // then the equation in a vectorised loop.
-template <bool inverse, typename T, typename Time, typename G, typename S, typename Q>
+template <bool inverse, typename Trajectory, typename G, typename S, typename Q>
 class GeoreferenceBatch {
  public:
-  using P = typename PoseTrajectory<T, Time>::PositionScalar;
-  using Position = typename PoseTrajectory<T, Time>::Position;
+  using T = typename Trajectory::Scalar;
+  using Time = typename Trajectory::TimeType;
+  using P = typename Trajectory::PositionScalar;
+  using Position = typename Trajectory::Position;
   using Point = Eigen::Matrix<S, 3, 1>;
   using Output = Eigen::Matrix<Q, 3, 1>;
   using Matrix3 = Eigen::Matrix<P, 3, 3>;
@@ -178,7 +183,7 @@ class GeoreferenceBatch {
       !inverse && std::is_same_v<T, double> && std::is_same_v<Time, double> && std::is_same_v<P, double>;
 
   // Checks the parameters: finite, rotations unit to within 10⁻³ (then normalised).
-  GeoreferenceBatch(const char* who, const PoseTrajectory<T, Time>& trajectory, const G& g, const Time* times,
+  GeoreferenceBatch(const char* who, const Trajectory& trajectory, const G& g, const Time* times,
                     const Point* points, std::size_t n, Output* out)
       : who_(who), trajectory_(trajectory), g_(g), times_(times), points_(points), n_(n), out_(out) {
     if (!finite3(g.lever_arm)) refuse("the lever arm is not finite");
@@ -352,7 +357,7 @@ class GeoreferenceBatch {
   void select_segment(std::size_t k) {
     if (k == fused_k_) return;
     fused_k_ = k;
-    const PoseSegment<double, double> seg = trajectory_.segment(k);
+    const auto seg = trajectory_.segment(k);
     const P bound = scaled_norm(seg.a) + scaled_norm(seg.b) + scaled_norm(seg.c);
     fused_class_ = !(bound <= P(0.3)) ? 0 : bound <= P(0.01) ? 2 : 1;
     if (fused_class_ == 0) return;
@@ -461,7 +466,7 @@ class GeoreferenceBatch {
   }
 
   const char* who_;
-  const PoseTrajectory<T, Time>& trajectory_;
+  const Trajectory& trajectory_;
   const G& g_;
   const Time* times_;
   const Point* points_;
@@ -478,10 +483,11 @@ class GeoreferenceBatch {
 };
 
 /// Runs the batch (see GeoreferenceBatch).
-template <bool inverse, typename T, typename Time, typename G, typename S, typename Q>
-void georeference_batch(const char* who, const PoseTrajectory<T, Time>& trajectory, const G& g, const Time* times,
-                        const Eigen::Matrix<S, 3, 1>* points, std::size_t n, Eigen::Matrix<Q, 3, 1>* out) {
-  GeoreferenceBatch<inverse, T, Time, G, S, Q>(who, trajectory, g, times, points, n, out).run();
+template <bool inverse, typename Trajectory, typename G, typename S, typename Q>
+void georeference_batch(const char* who, const Trajectory& trajectory, const G& g,
+                        const typename Trajectory::TimeType* times, const Eigen::Matrix<S, 3, 1>* points, std::size_t n,
+                        Eigen::Matrix<Q, 3, 1>* out) {
+  GeoreferenceBatch<inverse, Trajectory, G, S, Q>(who, trajectory, g, times, points, n, out).run();
 }
 
 }  // namespace detail
