@@ -16,7 +16,7 @@
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
 #include <hamilton/tangent.hpp>
-#include <hamilton/impl/symmetric_eigen.hpp>
+#include <hamilton/core/symmetric_eigen.hpp>
 #include <hamilton/dispatch.hpp>
 
 #include <Eigen/Core>

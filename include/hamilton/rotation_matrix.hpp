@@ -9,7 +9,7 @@
 
 #include <hamilton/kernels/from_rotation_matrix_avx2.hpp>
 #include <hamilton/kernels/from_rotation_matrix_avx512.hpp>
-#include <hamilton/impl/symmetric_eigen.hpp>
+#include <hamilton/core/symmetric_eigen.hpp>
 #include <hamilton/kernels/rotation_matrix_sse2.hpp>
 #include <hamilton/quaternion.hpp>
 

@@ -1,4 +1,4 @@
-// hamilton/impl/symmetric_eigen.hpp — the dominant eigenvector of a small
+// hamilton/core/symmetric_eigen.hpp — the dominant eigenvector of a small
 // symmetric matrix by the cyclic Jacobi method.
 //
 // Written here rather than taken from Eigen's SelfAdjointEigenSolver so that it
