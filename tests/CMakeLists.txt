@@ -46,11 +46,13 @@ function(hamilton_test_variant variant prefix)
         set(ok OFF)
       endif()
       list(APPEND compile -march=native)
+      list(APPEND definitions HAMILTON_TEST_MARCH_BUILD)
     elseif(token STREQUAL "avx2")
       if(NOT HAMILTON_CAN_RUN_AVX2 OR NOT HAMILTON_TEST_NATIVE)
         set(ok OFF)
       endif()
       list(APPEND compile -mavx2 -mfma -mno-avx512f)
+      list(APPEND definitions HAMILTON_TEST_MARCH_BUILD)
     elseif(token STREQUAL "streaming")
       list(APPEND definitions HAMILTON_BATCH_STREAMING_BYTES=0)
     else()
@@ -139,6 +141,7 @@ set(hamilton_unit_tests
   test_attitude_spline test_pose_trajectory test_sorted_queries test_navigation_frames
   test_tangent test_jacobians test_mean test_alignment test_random test_conventions
   test_euler test_input_policy)
+hamilton_add_test(test_tolerance)
 foreach(name IN LISTS hamilton_unit_tests)
   hamilton_add_test(${name} VARIANTS plain fast_math)
 endforeach()
@@ -159,9 +162,21 @@ else()
   message(STATUS "hamilton: {fmt} not found, test_fmt (<hamilton/fmt.hpp>) not built")
 endif()
 
-# Not a test: prints hamilton's and Eigen's worst errors on the tests' inputs (docs/accuracy.md's
-# table), for the build's target and for this machine's kernels.
+# hamilton's and Eigen's worst errors on the tests' inputs, as docs/accuracy.md's tables, for
+# the build's target and for this machine's kernels; ctest holds the document to them (every
+# row there, every figure within its bound, and in the build the document gives the figures
+# of, every figure as printed), and shows that the check catches a figure above its bound.
 hamilton_add_test(accuracy_report PROGRAM VARIANTS plain native)
+foreach(target IN ITEMS accuracy_report accuracy_report_native)
+  if(TARGET ${target})
+    add_test(NAME "accuracy: docs/accuracy.md holds for ${target}"
+             COMMAND ${target} --check ${PROJECT_SOURCE_DIR}/docs/accuracy.md)
+  endif()
+endforeach()
+add_test(NAME "accuracy: a documented bound below the measured figure is caught"
+         COMMAND ${CMAKE_COMMAND} -DREPORT=$<TARGET_FILE:accuracy_report> -DDOC=${PROJECT_SOURCE_DIR}/docs/accuracy.md
+                 -DCOPY=${CMAKE_CURRENT_BINARY_DIR}/accuracy_planted.md
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/accuracy_planted.cmake)
 
 # Preconditions checked by assert: each case must stop with its assert's message, so the
 # program is built with asserts on in every build type.
@@ -174,7 +189,9 @@ foreach(case_and_message IN ITEMS
     "normalized|the zero quaternion has no direction"
     "inverse|the zero quaternion has no inverse"
     "from_axis_angle|the axis must not be the zero vector"
-    "to_rotation_matrix_nonunit|q must not be zero")
+    "to_rotation_matrix_nonunit|q must not be zero"
+    "normalized_nan|the zero quaternion has no direction"
+    "pow|hamilton::pow: q must be a unit quaternion")
   string(REPLACE "|" ";" parts "${case_and_message}")
   list(GET parts 0 case)
   list(GET parts 1 message)
@@ -210,15 +227,26 @@ if(HAMILTON_TEST_DOCS)
   include(docs/DocSnippets.cmake)
 endif()
 
-# Tolerances mean what they say: no Approx(...).margin(...) without .epsilon(...) in the
-# tests (Catch2's default epsilon would still accept 1.2e-5 relative), and the check is shown
-# to catch one.
-add_test(NAME "structure: no Approx margin without its epsilon in tests/"
+# Tolerances mean what they say: the tests use tests/support/tolerance.hpp and no Approx (whose
+# margin without .epsilon(...) would still accept 1.2e-5 relative), and the check is shown to
+# catch one.
+add_test(NAME "structure: no Approx in tests/, so no margin without its epsilon"
          COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/structure/check_approx.cmake)
-add_test(NAME "structure: a planted Approx margin without epsilon is caught"
+add_test(NAME "structure: a planted Approx, with and without its epsilon, is caught"
          COMMAND ${CMAKE_COMMAND} -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/structure/check_approx.cmake
                  -DCOPY=${CMAKE_CURRENT_BINARY_DIR}/approx_planted
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/structure/planted_approx.cmake)
+
+# Every row of docs/input_policy.md has its TEST_CASE in test_input_policy.cpp, and the check
+# is shown to catch a row without one.
+add_test(NAME "docs: every input-policy row has its test"
+         COMMAND ${CMAKE_COMMAND} -DDOC=${PROJECT_SOURCE_DIR}/docs/input_policy.md
+                 -DTEST=${CMAKE_CURRENT_SOURCE_DIR}/test_input_policy.cpp -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_policy_rows.cmake)
+add_test(NAME "docs: an input-policy row without its test is caught"
+         COMMAND ${CMAKE_COMMAND} -DCHECK=${CMAKE_CURRENT_SOURCE_DIR}/docs/check_policy_rows.cmake
+                 -DDOC=${PROJECT_SOURCE_DIR}/docs/input_policy.md -DTEST=${CMAKE_CURRENT_SOURCE_DIR}/test_input_policy.cpp
+                 -DCOPY=${CMAKE_CURRENT_BINARY_DIR}/policy_planted.cpp
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_policy_rows_planted.cmake)
 
 # The documents speak of the library only (no development history) and cite only documents
 # that exist; the check is shown to catch both on a planted tree.

@@ -14,6 +14,7 @@
 #include <boost/multiprecision/cpp_bin_float.hpp>
 #include <boost/multiprecision/eigen.hpp>
 #include "support/random_double.hpp"
+#include "support/tolerance.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -28,6 +29,7 @@
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 using hamilton::Quaterniond;
+using hamilton_test::within_rel;
 
 namespace {
 
@@ -358,8 +360,8 @@ TEST_CASE("align_vectors: one pair, one infinite weight, the residuals and the c
   const auto off = hamilton::align_vectors(a, b, {1.0, 2.0, 3.0, 4.0});
   double sum = 0;
   for (std::size_t i = 0; i < a.size(); ++i) sum += (1.0 + static_cast<double>(i)) * (a[i] - hamilton::rotate(off.rotation, b[i])).squaredNorm();
-  CHECK(off.rssd == Approx(std::sqrt(sum)).epsilon(1e-14));
-  CHECK(off.rms == Approx(std::sqrt(sum / 10)).epsilon(1e-14));
+  CHECK_THAT(off.rssd, within_rel(std::sqrt(sum), 1e-14));
+  CHECK_THAT(off.rms, within_rel(std::sqrt(sum / 10), 1e-14));
 }
 
 TEST_CASE("align_vectors and align_points refuse bad input with a message", "[alignment]") {

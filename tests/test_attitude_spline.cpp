@@ -8,6 +8,7 @@
 
 #include "support/build_flags.hpp"
 #include "support/reference.hpp"
+#include "support/tolerance.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -102,9 +103,12 @@ TEST_CASE("attitude spline: agrees with scipy's RotationSpline", "[spline]") {
     }
     INFO("worst angle " << worst_angle << " rad, rate " << worst_rate << ", acceleration " << worst_acc
                         << " relative; " << spline.solver_iterations() << " iterations");
-    CHECK(worst_angle <= 1e-8);
-    CHECK(worst_rate <= 1e-7);
-    CHECK(worst_acc <= 1e-7);
+    // docs/trajectories.md: within 2·10⁻¹⁵ rad of scipy's converged answer (1.05·10⁻¹⁵ measured,
+    // the order of scipy's own double rounding), the rate within 10⁻¹³ relative (3.4·10⁻¹⁴)
+    // and the acceleration within 10⁻¹⁰ (2.7·10⁻¹¹: scipy's, a difference of rates).
+    CHECK(worst_angle <= 2e-15);
+    CHECK(worst_rate <= 1e-13);
+    CHECK(worst_acc <= 1e-10);
   }
 }
 
@@ -360,8 +364,8 @@ TEST_CASE("attitude spline: parabolic end rates are second order, chord rates fi
   INFO("end-rate errors: chord " << chord_err[0] << " -> " << chord_err[1] << ", parabolic " << parabolic_err[0]
                                  << " -> " << parabolic_err[1] << "; span errors chord " << span_err[0][0] << " -> "
                                  << span_err[1][0] << ", parabolic " << span_err[0][1] << " -> " << span_err[1][1]);
-  CHECK(chord_err[0] / chord_err[1] == Approx(2).epsilon(0.15));
-  CHECK(parabolic_err[0] / parabolic_err[1] == Approx(4).epsilon(0.15));
+  CHECK_THAT(chord_err[0] / chord_err[1], within_rel(2.0, 0.15));
+  CHECK_THAT(parabolic_err[0] / parabolic_err[1], within_rel(4.0, 0.15));
   CHECK(span_err[1][1] * 10 < span_err[1][0]);
 }
 

@@ -1,6 +1,6 @@
 // Tests of hamilton/batch.hpp: every batch function gives the scalar function's result
-// element by element, to within 1 eps (the compiler may contract multiplies and adds into
-// FMAs differently in a vectorised loop). Built three times: as test_batch; as
+// element by element, to the bounds of docs/conventions.md ("Batch functions"), measured
+// as the worst over every size and offset and asserted at the documented value. Built three times: as test_batch; as
 // test_batch_streaming with HAMILTON_BATCH_STREAMING_BYTES = 0, so that every size takes
 // the non-temporal-store path as well; and as test_batch_native_streaming, the same with
 // -march=native, for the AVX-512 kernels where the machine has them.
@@ -16,6 +16,8 @@
 #include <algorithm>
 #include <initializer_list>
 #include <limits>
+#include <new>
+#include <type_traits>
 #include <random>
 #include <vector>
 
@@ -31,12 +33,30 @@ constexpr bool chord_bit_exact = false;
 constexpr bool chord_bit_exact = !fast_math;
 #endif
 
+/// Storage that starts on a 64-byte line, so that element offsets are offsets against the
+/// cache line (std::vector's default allocation is only 16-byte aligned).
+template <typename X>
+struct LineAligned {
+  using value_type = X;
+  LineAligned() = default;
+  template <typename Y>
+  LineAligned(const LineAligned<Y>&) {}
+  X* allocate(std::size_t n) { return static_cast<X*>(::operator new(n * sizeof(X), std::align_val_t{64})); }
+  void deallocate(X* p, std::size_t) { ::operator delete(p, std::align_val_t{64}); }
+  template <typename Y>
+  bool operator==(const LineAligned<Y>&) const { return true; }
+  template <typename Y>
+  bool operator!=(const LineAligned<Y>&) const { return false; }
+};
+template <typename X>
+using Lines = std::vector<X, LineAligned<X>>;
+
 template <typename T>
 struct Data {
-  std::vector<hamilton::Quaternion<T>> a, b;
-  std::vector<Eigen::Matrix<T, 3, 1>> v;
-  std::vector<Eigen::Matrix<T, 3, 3>> m;
-  std::vector<T> t;
+  Lines<hamilton::Quaternion<T>> a, b;
+  Lines<Eigen::Matrix<T, 3, 1>> v;
+  Lines<Eigen::Matrix<T, 3, 3>> m;
+  Lines<T> t;
   explicit Data(std::size_t n) {
     std::mt19937_64 g(71);
     std::uniform_real_distribution<double> u(0, 1);
@@ -45,28 +65,50 @@ struct Data {
       b.push_back(to<T>(haar_quaternion(g)));
       v.push_back(random_unit_vector(g).cast<T>());
       m.push_back(rodrigues(case_of(haar_quaternion(g))).cast<T>());
-      t.push_back(i % 17 == 0 ? T(1) : (i % 19 == 0 ? T(0) : static_cast<T>(u(g))));
+      // Exact endpoints now and then, the rest uniform in [0, 1].
+      t.push_back(i % 7 == 0 ? T(0) : (i % 7 == 1 ? T(1) : static_cast<T>(u(g))));
     }
   }
 };
+
+/// The worst difference of each batch function from its scalar function, in eps (absolute:
+/// every value compared is at most 1 in magnitude), over all sizes and offsets.
+struct Worst {
+  double multiply = 0, rotate = 0, rotate_one = 0, to_matrix = 0, slerp = 0, slerp_one = 0;
+  bool from_matrix_bits = true;  ///< batch::from_rotation_matrix bit-identical at every index
+  double from_matrix = 0;
+};
+
+template <typename A, typename B>
+double diff_eps(const A& x, const B& y) {
+  using T = std::decay_t<decltype(x[0])>;
+  double worst = 0;
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(x.size()); ++i)
+    worst = std::max(worst, static_cast<double>(std::abs(x.data()[i] - y.data()[i]) / std::numeric_limits<T>::epsilon()));
+  return worst;
+}
+template <typename T>
+double diff_eps(const hamilton::Quaternion<T>& x, const hamilton::Quaternion<T>& y) {
+  double worst = 0;
+  for (int i = 0; i < 4; ++i)
+    worst = std::max(worst, static_cast<double>(std::abs(x[i] - y[i]) / std::numeric_limits<T>::epsilon()));
+  return worst;
+}
 
 // Every batch function on n elements, the output starting `out_offset` elements and the
 // inputs `in_offset` elements into their arrays: so that the loops' parts (the elements
 // before the output's first cache line, the blocks, the tail) all run, aligned or not.
 template <typename T>
-void check_batches(const Data<T>& d, std::size_t n, std::size_t in_offset, std::size_t out_offset) {
-  // -ffast-math lets the compiler sum the products of a component in any order, and in
-  // another order in the vectorised loop than in the scalar function.
-  const T tol = std::numeric_limits<T>::epsilon() * T(fast_math ? 4 : dispatch_eps);
+void check_batches(const Data<T>& d, std::size_t n, std::size_t in_offset, std::size_t out_offset, Worst& w) {
   REQUIRE(d.a.size() >= n + in_offset);
   const hamilton::Quaternion<T>* a = d.a.data() + in_offset;
   const hamilton::Quaternion<T>* b = d.b.data() + in_offset;
   const Eigen::Matrix<T, 3, 1>* u = d.v.data() + in_offset;
   const Eigen::Matrix<T, 3, 3>* r = d.m.data() + in_offset;
   const T* t = d.t.data() + in_offset;
-  std::vector<hamilton::Quaternion<T>> q_store(n + out_offset + 1, hamilton::Quaternion<T>(7, 7, 7, 7));
-  std::vector<Eigen::Matrix<T, 3, 1>> v_store(n + out_offset + 1, Eigen::Matrix<T, 3, 1>::Constant(7));
-  std::vector<Eigen::Matrix<T, 3, 3>> m_store(n + out_offset + 1, Eigen::Matrix<T, 3, 3>::Constant(7));
+  Lines<hamilton::Quaternion<T>> q_store(n + out_offset + 1, hamilton::Quaternion<T>(7, 7, 7, 7));
+  Lines<Eigen::Matrix<T, 3, 1>> v_store(n + out_offset + 1, Eigen::Matrix<T, 3, 1>::Constant(7));
+  Lines<Eigen::Matrix<T, 3, 3>> m_store(n + out_offset + 1, Eigen::Matrix<T, 3, 3>::Constant(7));
   hamilton::Quaternion<T>* q = q_store.data() + out_offset;
   Eigen::Matrix<T, 3, 1>* v = v_store.data() + out_offset;
   Eigen::Matrix<T, 3, 3>* m = m_store.data() + out_offset;
@@ -83,40 +125,41 @@ void check_batches(const Data<T>& d, std::size_t n, std::size_t in_offset, std::
   };
 
   hamilton::batch::multiply(a, b, n, q);
-  for (std::size_t i = 0; i < n; ++i) REQUIRE(hamilton::is_approx(q[i], a[i] * b[i], tol));
+  for (std::size_t i = 0; i < n; ++i) w.multiply = std::max(w.multiply, diff_eps(q[i], a[i] * b[i]));
 
   hamilton::batch::rotate(a, u, n, v);
-  for (std::size_t i = 0; i < n; ++i) REQUIRE((v[i] - hamilton::rotate(a[i], u[i])).cwiseAbs().maxCoeff() <= 2 * tol);
+  for (std::size_t i = 0; i < n; ++i) w.rotate = std::max(w.rotate, diff_eps(v[i], hamilton::rotate(a[i], u[i])));
 
-  hamilton::batch::rotate(d.a[5], u, n, v);
-  for (std::size_t i = 0; i < n; ++i)  // through R(q): within rotate's own 4 eps of it
-    REQUIRE((v[i] - hamilton::rotate(d.a[5], u[i])).cwiseAbs().maxCoeff() <= 8 * tol);
+  hamilton::batch::rotate(d.a[5], u, n, v);  // through R(q), not the scalar rotate's formula
+  for (std::size_t i = 0; i < n; ++i) w.rotate_one = std::max(w.rotate_one, diff_eps(v[i], hamilton::rotate(d.a[5], u[i])));
 
   hamilton::batch::to_rotation_matrix(a, n, m);
-  for (std::size_t i = 0; i < n; ++i) REQUIRE((m[i] - hamilton::to_rotation_matrix(a[i])).cwiseAbs().maxCoeff() <= tol);
+  for (std::size_t i = 0; i < n; ++i) w.to_matrix = std::max(w.to_matrix, diff_eps(m[i], hamilton::to_rotation_matrix(a[i])));
 
   hamilton::batch::from_rotation_matrix(r, n, q);
-  for (std::size_t i = 0; i < n; ++i) REQUIRE(hamilton::is_approx(q[i], hamilton::from_rotation_matrix(r[i]), tol));
+  for (std::size_t i = 0; i < n; ++i) {
+    const hamilton::Quaternion<T> s = hamilton::from_rotation_matrix(r[i]);
+    w.from_matrix_bits = w.from_matrix_bits && q[i] == s;
+    w.from_matrix = std::max(w.from_matrix, diff_eps(q[i], s));
+    REQUIRE(std::signbit(q[i].w()) == std::signbit(s.w()));  // the sign rule on every path
+  }
 
   hamilton::batch::slerp(a, b, t, n, q);
   std::size_t by_chord = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    // The batch takes |v| from the errno-free root, as slerp_vectorisable does; slerp() in a
-    // scalar build from std::sqrt, up to 1 ulp apart, which moves the result by up to 2.25
-    // eps (tests/test_edge_cases.cpp, "batch::slerp with one pair gives the scalar slerp's results"). Float on AVX-512 takes the chord
-    // polynomial where it applies (kernels/slerp_chord_avx512.hpp): slerp_by_chord's result there,
-    // bit for bit where the build does not contract multiplies and adds (test_batch_native_streaming does).
-    hamilton::Quaternion<T> expected = hamilton::detail::slerp_vectorisable(a[i], b[i], t[i]);
+    // Float on AVX-512 takes the chord polynomial where it applies (kernels/slerp_chord_avx512.hpp):
+    // slerp_by_chord's result there, bit for bit where the build does not contract multiplies
+    // and adds (test_batch_native_streaming does).
 #if HAMILTON_AVX512_KERNELS
     if constexpr (std::is_same_v<T, float>) {
+      hamilton::Quaternion<T> expected;
       if (hamilton::detail::avx512_kernels_active() && hamilton::detail::slerp_by_chord(a[i].data(), b[i].data(), t[i], expected.data())) {
         ++by_chord;
         if (chord_bit_exact) REQUIRE(q[i] == expected);
       }
     }
 #endif
-    REQUIRE(hamilton::is_approx(q[i], expected, tol));
-    REQUIRE(hamilton::is_approx(q[i], hamilton::slerp(a[i], b[i], t[i]), tol + 2 * std::numeric_limits<T>::epsilon()));
+    w.slerp = std::max(w.slerp, diff_eps(q[i], hamilton::slerp(a[i], b[i], t[i])));
     if (t[i] == T(0)) REQUIRE(q[i] == a[i]);
     if (t[i] == T(1)) REQUIRE((q[i] == b[i] || q[i] == -b[i]));
   }
@@ -126,21 +169,62 @@ void check_batches(const Data<T>& d, std::size_t n, std::size_t in_offset, std::
 #endif
 
   hamilton::batch::slerp(d.a[3], d.b[3], t, n, q);
-  for (std::size_t i = 0; i < n; ++i)
-    REQUIRE(hamilton::is_approx(q[i], hamilton::detail::slerp_vectorisable(d.a[3], d.b[3], t[i]), 2 * tol));
+  for (std::size_t i = 0; i < n; ++i) w.slerp_one = std::max(w.slerp_one, diff_eps(q[i], hamilton::slerp(d.a[3], d.b[3], t[i])));
   untouched();
+}
+
+// The sizes (docs/testing.md): every n from 0 to 64 (each tail of every vector width and
+// unrolling up to 4 × 16 lanes), both sides of 128 and 256, and 1003; each at every
+// output offset 0–7 elements, with the input at the same offset and at the mirrored one.
+// Against the 64-byte line that is every 8-byte offset for Vector3d (24 bytes) and Matrix3d
+// (72 bytes), every 4-byte offset of Vector3f and Matrix3f in 0–28, and every offset a
+// quaternion's alignment allows (double: 0 and 32 bytes; float: 0, 16, 32, 48).
+std::vector<std::size_t> batch_sizes() {
+  std::vector<std::size_t> sizes;
+  for (std::size_t n = 0; n <= 64; ++n) sizes.push_back(n);
+  for (const std::size_t n : {127u, 128u, 129u, 255u, 256u, 257u, 1003u}) sizes.push_back(n);
+  return sizes;
+}
+
+/// The documented bounds (docs/conventions.md, "Batch functions"), in eps of T.
+struct BatchBounds {
+  double multiply, rotate, rotate_one, to_matrix, slerp;
+};
+template <typename T>
+BatchBounds batch_bounds() {
+  if (fast_math) return {4, 4, 8, 4, 4};  // docs/input_policy.md: 4 eps across paths
+  // One rounding of each result coefficient may differ (contraction, the order of a sum);
+  // rotate(q, v[]) goes through R(q), each within rotate's 4 eps of the exact result; SLERP's
+  // batch takes |v| from an errno-free root and float on AVX-512 the chord polynomial.
+  return {double(dispatch_eps), 2.0 * dispatch_eps, 8, double(dispatch_eps), 2.5 * dispatch_eps};
 }
 
 template <typename T>
 void check_batches() {
-  const Data<T> d(1003 + 4);
-  for (const std::size_t n : std::initializer_list<std::size_t>{0, 1, 2, 3, 5, 16, 17, 127, 128, 129, 257, 1003}) {
-    for (std::size_t out_offset = 0; out_offset < 4; ++out_offset) {
-      for (const std::size_t in_offset : {out_offset, std::size_t{3} - out_offset}) {
+  const Data<T> d(1003 + 8);
+  Worst w;
+  for (const std::size_t n : batch_sizes()) {
+    for (std::size_t out_offset = 0; out_offset < 8; ++out_offset) {
+      for (const std::size_t in_offset : {out_offset, std::size_t{7} - out_offset}) {
         INFO("n = " << n << ", output offset " << out_offset << ", input offset " << in_offset);
-        check_batches<T>(d, n, in_offset, out_offset);
+        check_batches<T>(d, n, in_offset, out_offset, w);
       }
     }
+  }
+  const BatchBounds bound = batch_bounds<T>();
+  INFO("worst, in eps: multiply " << w.multiply << ", rotate " << w.rotate << ", rotate(q, v[]) " << w.rotate_one
+                                  << ", to_rotation_matrix " << w.to_matrix << ", from_rotation_matrix " << w.from_matrix
+                                  << ", slerp " << w.slerp << ", slerp(a, b, t[]) " << w.slerp_one);
+  CHECK(w.multiply <= bound.multiply);
+  CHECK(w.rotate <= bound.rotate);
+  CHECK(w.rotate_one <= bound.rotate_one);
+  CHECK(w.to_matrix <= bound.to_matrix);
+  CHECK(w.slerp <= bound.slerp);
+  CHECK(w.slerp_one <= bound.slerp);
+  if (fast_math) {
+    CHECK(w.from_matrix <= 4);
+  } else {
+    CHECK(w.from_matrix_bits);
   }
 }
 

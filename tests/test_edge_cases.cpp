@@ -6,6 +6,7 @@
 #include "support/euler_reference.hpp"
 #include "support/build_flags.hpp"
 #include "support/reference.hpp"
+#include "support/tolerance.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -169,7 +170,7 @@ TEST_CASE("equal matrices give bit-identical quaternions on every path", "[edge]
   // Half turn about (1, 1, 0)/√2: t1 = t2 tie, option x wins, x > 0, w = +0.
   const Quaterniond h = hamilton::from_rotation_matrix(Eigen::Matrix3d((Eigen::Matrix3d() << 0, 1, 0, 1, 0, 0, 0, 0, -1).finished()));
   CHECK(h.x() > 0);
-  CHECK(h.y() == Approx(h.x()).epsilon(2 * eps));
+  CHECK_THAT(h.y(), within_rel(h.x(), 2 * eps));
   CHECK(!std::signbit(h.w()));
 }
 

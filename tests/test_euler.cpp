@@ -5,6 +5,7 @@
 #include <hamilton/rotation_matrix.hpp>
 
 #include "support/euler_reference.hpp"
+#include "support/tolerance.hpp"
 
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
@@ -47,14 +48,18 @@ TEST_CASE("from_euler equals the product of elementary rotations, all 12 sequenc
   }
 }
 
-TEST_CASE("to_euler round trips in all 12 sequences, angles in the canonical ranges", "[euler]") {
+TEST_CASE("to_euler round trips in all 12 sequences, angles in the canonical ranges; R(angles) within 4 eps of R",
+          "[euler]") {
   std::mt19937_64 g(62);
+  double worst_matrix = 0;  // docs/accuracy.md: "Euler angles → R, … random rotations", bound 4
   for (const EulerSequence s : all) {
     INFO(name(s));
     for (int n = 0; n < 20000; ++n) {
       const Quaterniond q = to<double>(haar_quaternion(g));
       const hamilton::EulerAngles<double> r = hamilton::to_euler(s, q);
       check_ranges(s, r);
+      worst_matrix = std::max(
+          worst_matrix, in_eps<double>(max_abs_diff(product_of_elementary(s, r[0], r[1], r[2]), reference_matrix(q))));
       REQUIRE(hamilton::is_same_rotation(hamilton::from_euler(s, r[0], r[1], r[2]), q, 16 * eps));
       // Angles in range come back as they went in.
       const double a = r[0], b = r[1], c = r[2];
@@ -66,6 +71,8 @@ TEST_CASE("to_euler round trips in all 12 sequences, angles in the canonical ran
       }
     }
   }
+  INFO("worst |R(angles) - R| over random rotations: " << worst_matrix << " eps");
+  CHECK(worst_matrix <= 4);
 }
 
 TEST_CASE("near and at gimbal lock the angles reproduce the rotation: 4 eps, or lock_distance + 3 eps at lock",
@@ -140,17 +147,16 @@ TEST_CASE("the seed's example: (90, 90, 90) and (180, 90, 0) omega-phi-kappa are
         hamilton::from_euler(EulerSequence::XYZ, 0.1, 0.2, 0.3));
   const hamilton::EulerAngles<double> r = hamilton::to_omega_phi_kappa(a);
   CHECK(r.gimbal_lock);
-  CHECK(r[1] == Approx(pi / 2).margin(2 * eps).epsilon(0));
+  CHECK_THAT(r[1], within_abs(pi / 2, 2 * eps));
   CHECK(r[2] == 0);             // the split rule: κ = 0
-  CHECK(r[0] == Approx(pi).margin(4 * eps).epsilon(0));  // ω carries ω + κ = 180°
+  CHECK_THAT(r[0], within_abs(pi, 4 * eps));  // ω carries ω + κ = 180°
   CHECK(hamilton::is_same_rotation(hamilton::from_omega_phi_kappa(r[0], r[1], r[2]), a, 4 * eps));
   // At φ = 90°, changing ω and κ by opposite amounts changes nothing.
   const Quaterniond c = hamilton::from_omega_phi_kappa(deg_to_rad(90.0) + 0.3, deg_to_rad(90.0), deg_to_rad(90.0) - 0.3);
   CHECK(hamilton::is_same_rotation(a, c, 8 * eps));
   // Away from lock, no lock is reported.
   CHECK_FALSE(hamilton::to_omega_phi_kappa(hamilton::from_omega_phi_kappa(0.1, 0.2, 0.3)).gimbal_lock);
-  CHECK(hamilton::to_omega_phi_kappa(hamilton::from_omega_phi_kappa(0.1, 0.2, 0.3)).lock_distance ==
-        Approx(pi / 2 - 0.2).margin(1e-15).epsilon(0));
+  CHECK_THAT(hamilton::to_omega_phi_kappa(hamilton::from_omega_phi_kappa(0.1, 0.2, 0.3)).lock_distance, within_abs(pi / 2 - 0.2, 1e-15));
 }
 
 TEST_CASE("extrinsic reading: XYZ extrinsic = R_Z(c) R_Y(b) R_X(a)", "[euler]") {
@@ -164,9 +170,9 @@ TEST_CASE("extrinsic reading: XYZ extrinsic = R_Z(c) R_Y(b) R_X(a)", "[euler]") 
       const Mat3L ref = elementary(l[2], c) * elementary(l[1], b) * elementary(l[0], a);
       REQUIRE(max_abs_diff(hamilton::to_rotation_matrix(q), ref) <= 8 * eps);
       const hamilton::EulerAngles<double> r = hamilton::to_euler_extrinsic(s, q);
-      REQUIRE(r[0] == Approx(a).margin(1e-12).epsilon(0));
-      REQUIRE(r[1] == Approx(b).margin(1e-12).epsilon(0));
-      REQUIRE(r[2] == Approx(c).margin(1e-12).epsilon(0));
+      REQUIRE_THAT(r[0], within_abs(a, 1e-12));
+      REQUIRE_THAT(r[1], within_abs(b, 1e-12));
+      REQUIRE_THAT(r[2], within_abs(c, 1e-12));
     }
   }
 }
@@ -203,12 +209,21 @@ TEST_CASE("no NaN for slightly non-unit input, degree helpers", "[euler]") {
       for (std::size_t i = 0; i < 3; ++i) REQUIRE(std::isfinite(r[i]));
       REQUIRE(hamilton::is_same_rotation(hamilton::from_euler(s, r[0], r[1], r[2]), q.normalized(), 16 * eps));
     }
-    // Exactly at lock, built from exact components: no NaN, lock reported.
-    const Quaterniond locked = hamilton::from_euler(s, 0.7, lock_value(s, true), 0.0);
-    const hamilton::EulerAngles<double> r = hamilton::to_euler(s, locked);
-    for (std::size_t i = 0; i < 3; ++i) REQUIRE(std::isfinite(r[i]));
+    // Exactly at lock, at both lock values: no NaN, the lock reported, the middle angle on
+    // its lock value, the third 0, and the rotation kept (within lock_distance + 3 eps).
+    for (const bool upper : {true, false}) {
+      INFO(name(s) << (upper ? " upper" : " lower") << " lock");
+      const Quaterniond locked = hamilton::from_euler(s, 0.7, lock_value(s, upper), 0.0);
+      const hamilton::EulerAngles<double> r = hamilton::to_euler(s, locked);
+      for (std::size_t i = 0; i < 3; ++i) REQUIRE(std::isfinite(r[i]));
+      CHECK(r.gimbal_lock);
+      CHECK(r[1] == lock_value(s, upper));
+      CHECK(r[2] == 0.0);
+      CHECK(in_eps<double>(max_abs_diff(product_of_elementary(s, r[0], r[1], r[2]), reference_matrix(locked))) <=
+            r.lock_distance / eps + 3);
+    }
   }
-  CHECK(hamilton::deg_to_rad(180.0) == Approx(pi).epsilon(1e-16));
-  CHECK(hamilton::deg_to_rad(90) == Approx(pi / 2).epsilon(1e-16));
-  CHECK(hamilton::rad_to_deg(pi / 4) == Approx(45.0).epsilon(1e-15));
+  CHECK_THAT(hamilton::deg_to_rad(180.0), within_rel(pi, 1e-16));
+  CHECK_THAT(hamilton::deg_to_rad(90), within_rel(pi / 2, 1e-16));
+  CHECK_THAT(hamilton::rad_to_deg(pi / 4), within_rel(45.0, 1e-15));
 }

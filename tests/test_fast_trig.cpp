@@ -3,6 +3,7 @@
 #include <hamilton/core/fast_trig.hpp>
 
 #include "support/build_flags.hpp"
+#include "support/tolerance.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -10,6 +11,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
+
+using hamilton_test::within_rel;
 
 namespace {
 constexpr long double eps = std::numeric_limits<double>::epsilon();
@@ -122,8 +125,8 @@ TEST_CASE("fast first-quadrant atan2: absolute error <= 1.1 eps (1.25 under -ffa
   CHECK(worst <= (hamilton_test::fast_math ? 1.25 : 1.1) * eps);
   CHECK(hamilton::detail::fast_atan2_first_quadrant(0.0, 0.0) == 0.0);
   CHECK(hamilton::detail::fast_atan2_first_quadrant(0.0, 1.0) == 0.0);
-  CHECK(hamilton::detail::fast_atan2_first_quadrant(1.0, 0.0) == Approx(1.5707963267948966).epsilon(1e-16));
-  CHECK(hamilton::detail::atan2_first_quadrant(1.0f, 1.0f) == Approx(0.785398163f).epsilon(1e-7));
+  CHECK_THAT(hamilton::detail::fast_atan2_first_quadrant(1.0, 0.0), within_rel(1.5707963267948966, 1e-16));
+  CHECK_THAT(hamilton::detail::atan2_first_quadrant(1.0f, 1.0f), within_rel(0.785398163f, 1e-7));
 }
 
 // sqrt_normal (core/scalar.hpp): √x without errno, for SLERP's |v|. Under -fmath-errno

@@ -8,6 +8,7 @@
 #include <hamilton/navigation_frames.hpp>
 
 #include "support/euler_reference.hpp"
+#include "support/build_flags.hpp"
 #include "support/reference.hpp"
 
 #include <catch2/catch.hpp>
@@ -144,7 +145,8 @@ GeoreferenceParameters<double> parameters(const Flight& f, const Mount& m, bool 
 
 }  // namespace
 
-TEST_CASE("georeference: a synthetic survey back onto its ground truth, spline ≤ 1 mm RMS at 200 Hz", "[georeference]") {
+TEST_CASE("georeference: a synthetic survey back onto its ground truth, within the documented errors at 200 Hz",
+          "[georeference]") {
   const Flight f;
   const Mount m;
   const Scan s = scan(f, m, LD(0.25), 150, 400);  // 1.5 s through the S-turn, 6·10⁴ points
@@ -171,9 +173,15 @@ TEST_CASE("georeference: a synthetic survey back onto its ground truth, spline �
   const double rms_slerp = rms_error(sbet(f, 0, 2, slerp, false), &worst_slerp);
   INFO("spline + Hermite: RMS " << rms_spline * 1e3 << " mm, max " << worst_spline * 1e3 << " mm; SLERP + linear: RMS "
                                 << rms_slerp * 1e3 << " mm, max " << worst_slerp * 1e3 << " mm");
-  CHECK(rms_spline <= 1e-3);
-  CHECK(worst_spline <= 1e-3);
-  CHECK(rms_slerp > rms_spline);  // the second-order interpolation is the worse one
+  // docs/georeferencing.md's table (the example's 20 s survey): spline + Hermite 5·10⁻⁵ mm RMS,
+  // 1.3·10⁻⁴ mm at most; SLERP + linear 0.35 mm RMS, 0.91 mm at most. These 1.5 s through
+  // the S-turn measure 2.8·10⁻⁶ mm and 6.5·10⁻⁶ mm, 0.24 and 0.67 mm (a time offset wrong by
+  // 1 µs alone would add 0.06 mm).
+  CHECK(rms_spline <= 5e-8);
+  CHECK(worst_spline <= 1.3e-7);
+  CHECK(rms_slerp <= 0.35e-3);
+  CHECK(worst_slerp <= 0.91e-3);
+  CHECK(rms_slerp > 100 * rms_spline);  // the second-order interpolation is far the worse one
 }
 
 TEST_CASE("georeference: the equation, against the same trajectory evaluated in long double", "[georeference]") {
@@ -448,11 +456,13 @@ TEST_CASE("georeference: the fused loop of sorted double batches, on segments of
         INFO("level " << static_cast<int>(hamilton::simd_level()) << ", rate " << rate << " rad/s, " << (attitude == hamilton::AttitudeInterpolation::spline ? "spline" : "slerp")
                      << ", origin " << origin << ": against long double " << worst / eps
                      << " eps, against the general form " << worst_general / eps << " eps");
-        // The reference's attitude is at()'s (≤ 2 eps of the quaternion, up to 4 eps of the
-        // rotated vector, measured ≤ 1.3 eps of the sum); 0.5 rad per segment takes the
-        // general form, whose position is rounded at |r_ins| (0.5 nm at 5·10⁶ m).
-        CHECK(worst <= 4 * eps);
-        CHECK(worst_general <= 4 * eps);
+        // docs/georeferencing.md: ≤ 1.35 eps of |R r + a| + |r_ins − o| (GCC 1.30 measured,
+        // Clang 1.22; the kernel 1.25); 0.5 rad per segment takes the general form, whose
+        // position is rounded at |r_ins| (0.5 nm at 5·10⁶ m): the same bound with |r_ins|
+        // added to the scale (0.39 measured). Under -ffast-math 2.5 eps (Clang 2.10 measured).
+        const double bound = (hamilton_test::fast_math ? 2.5 : 1.35) * eps;
+        CHECK(worst <= bound);
+        CHECK(worst_general <= 2 * bound);  // both within the bound of the reference
       }
     }
   }
@@ -566,8 +576,19 @@ TEST_CASE("georeference: the fused loop's AVX-512 kernel against its plain loop,
   // rounding. Float and double points and outputs; runs of every length from 1 to 80 (the
   // kernel's groups of 16 and 8, the plain tail); arrays at every offset mod 64; prefetches
   // bounded by the arrays; a run that crosses a key; both series classes; nothing written
-  // past n. Where the CPU has no AVX-512, or the build targets it (no dispatch), both calls
-  // take one path and agree exactly.
+  // past n. Where the CPU has no AVX-512 (or the build compiled no kernel), or the build
+  // targets AVX-512 (no dispatch: the kernel is its only path), there is nothing to compare
+  // and the test says so (a visible SKIP) rather than compare a path with itself.
+#if defined(__AVX512F__)
+  WARN("SKIPPED: built for AVX-512, the kernel is this build's only path (test_georeference compares it with the "
+       "plain loop where it is dispatched)");
+  return;
+#else
+  if (!HAMILTON_AVX512_KERNELS || !hamilton::detail::avx512_kernels_active()) {
+    WARN("SKIPPED: no AVX-512 kernel here (not compiled in, or the CPU has no AVX-512): nothing to compare");
+    return;
+  }
+#endif
   struct RestoreLimit {
     ~RestoreLimit() { hamilton::set_simd_limit(hamilton::SimdLevel::avx512); }
   } restore;

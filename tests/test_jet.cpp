@@ -9,6 +9,8 @@
 #include <ceres/jet.h>
 #include "support/random_double.hpp"
 
+#include <boost/multiprecision/cpp_bin_float.hpp>
+#include <boost/multiprecision/eigen.hpp>
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -151,13 +153,16 @@ TEST_CASE("Jet: the SO(3) Jacobians and the component derivative of Log, at 0 an
     for (int k = 0; k < 3; ++k) CHECK(e0.vec()(i).v(k) == (i == k ? 0.5 : 0.0));
 }
 
-TEST_CASE("Jet: quaternion exp and log differentiate as their closed forms", "[jet]") {
-  // d exp(q)/dq by jets against central differences in double at h = 1e-6 (error O(h²) ≈
-  // 1e-12 of the size of the third derivative), on quaternions of any norm.
+TEST_CASE("Jet: quaternion exp and log differentiate as their closed forms, against 50-digit differences", "[jet]") {
+  // d exp(q)/dq and d log(q)/dq by jets (double) against central differences of hamilton's
+  // exp and log evaluated in cpp_bin_float_50 at h = 10⁻²⁰ (truncation O(h²) = 10⁻⁴⁰,
+  // rounding 10⁻⁵⁰/h = 10⁻³⁰: the reference is exact to double), on quaternions of any norm.
+  using MP = boost::multiprecision::cpp_bin_float_50;
   std::mt19937_64 g(29);
   std::normal_distribution<double> n;
   using J4 = ceres::Jet<double, 4>;
   double worst = 0;
+  const MP h("1e-20");
   for (int k = 0; k < 200; ++k) {
     const Quaterniond q(n(g), n(g), n(g), n(g));
     const hamilton::Quaternion<J4> qj(J4(q.w(), 0), J4(q.x(), 1), J4(q.y(), 2), J4(q.z(), 3));
@@ -167,19 +172,20 @@ TEST_CASE("Jet: quaternion exp and log differentiate as their closed forms", "[j
       je.row(i) = e[i].v.transpose();
       jl.row(i) = l[i].v.transpose();
     }
-    const double h = 1e-6;
+    const hamilton::Quaternion<MP> qm(MP(q.w()), MP(q.x()), MP(q.y()), MP(q.z()));
     for (int c = 0; c < 4; ++c) {
-      Quaterniond p = q, m = q;
+      hamilton::Quaternion<MP> p = qm, m = qm;
       p[c] += h;
       m[c] -= h;
-      const Quaterniond ep = hamilton::exp(p), em = hamilton::exp(m), lp = hamilton::log(p), lm = hamilton::log(m);
+      const hamilton::Quaternion<MP> ep = hamilton::exp(p), em = hamilton::exp(m), lp = hamilton::log(p),
+                                     lm = hamilton::log(m);
       for (int i = 0; i < 4; ++i) {
-        fe(i, c) = (ep[i] - em[i]) / (2 * h);
-        fl(i, c) = (lp[i] - lm[i]) / (2 * h);
+        fe(i, c) = static_cast<double>((ep[i] - em[i]) / (2 * h));
+        fl(i, c) = static_cast<double>((lp[i] - lm[i]) / (2 * h));
       }
     }
     worst = std::max({worst, relative(je, fe), relative(jl, fl)});
   }
-  INFO("worst relative difference to the double central difference: " << worst);
-  CHECK(worst <= 1e-7);
+  INFO("worst relative difference to the 50-digit central difference: " << worst);
+  CHECK(worst <= 5e-15);  // 6.2e-16 measured
 }

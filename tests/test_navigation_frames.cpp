@@ -7,6 +7,7 @@
 
 #include "support/euler_reference.hpp"
 #include "support/reference.hpp"
+#include "support/tolerance.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -15,6 +16,7 @@
 
 using hamilton::Quaterniond;
 using hamilton::RollPitchHeading;
+using hamilton_test::within_abs;
 using hamilton_test::LD;
 using hamilton_test::Mat3L;
 using hamilton_test::rx;
@@ -67,9 +69,9 @@ TEST_CASE("roll-pitch-heading: hand-worked attitudes of a NED body", "[frames]")
   // And back: the angles come out as put in.
   const RollPitchHeading<double> a = hamilton::to_roll_pitch_heading(
       hamilton::from_roll_pitch_heading(5 * deg, -3 * deg, -170 * deg));
-  CHECK(a.roll == Approx(5 * deg).margin(1e-15).epsilon(0));
-  CHECK(a.pitch == Approx(-3 * deg).margin(1e-15).epsilon(0));
-  CHECK(a.heading == Approx(-170 * deg).margin(1e-15).epsilon(0));
+  CHECK_THAT(a.roll, within_abs(5 * deg, 1e-15));
+  CHECK_THAT(a.pitch, within_abs(-3 * deg, 1e-15));
+  CHECK_THAT(a.heading, within_abs(-170 * deg, 1e-15));
   CHECK(!a.gimbal_lock);
 }
 
@@ -105,16 +107,16 @@ TEST_CASE("omega-phi-kappa of a nadir camera: hand-worked cases and grid converg
   e = opk(0, 0, 0, 0);
   CHECK(std::abs(e[0]) <= tol);
   CHECK(std::abs(e[1]) <= tol);
-  CHECK(e[2] == Approx(90 * deg).margin(tol).epsilon(0));
+  CHECK_THAT(e[2], within_abs(90 * deg, tol));
   // Heading east, pitch up 10°: the camera's x (forward) rises, a turn of −10° about north.
   e = opk(0, 10 * deg, 90 * deg, 0);
   CHECK(std::abs(e[0]) <= tol);
-  CHECK(e[1] == Approx(-10 * deg).margin(tol).epsilon(0));
+  CHECK_THAT(e[1], within_abs(-10 * deg, tol));
   CHECK(std::abs(e[2]) <= tol);
   // Heading east, right wing down 5°: a turn of +5° about east, so the left wing (camera y,
   // north) rises: R_X(ω) y has the up component sin ω > 0, ω = +5°.
   e = opk(5 * deg, 0, 90 * deg, 0);
-  CHECK(e[0] == Approx(5 * deg).margin(tol).epsilon(0));
+  CHECK_THAT(e[0], within_abs(5 * deg, tol));
   CHECK(std::abs(e[1]) <= tol);
   CHECK(std::abs(e[2]) <= tol);
   // Grid convergence 1.2°: grid north is 1.2° east of true north, so true east has grid
@@ -122,7 +124,7 @@ TEST_CASE("omega-phi-kappa of a nadir camera: hand-worked cases and grid converg
   e = opk(0, 0, 90 * deg, 1.2 * deg);
   CHECK(std::abs(e[0]) <= tol);
   CHECK(std::abs(e[1]) <= tol);
-  CHECK(e[2] == Approx(1.2 * deg).margin(tol).epsilon(0));
+  CHECK_THAT(e[2], within_abs(1.2 * deg, tol));
   // The same as an explicit grid azimuth: heading 90° true is 88.8° grid.
   const Vector3d x_grid = rot(hamilton::ned_to_grid_enu(1.2 * deg), Vector3d(0, 1, 0));  // true east, NED
   CHECK((x_grid - Vector3d(std::cos(1.2 * deg), std::sin(1.2 * deg), 0)).norm() <= tol);

@@ -3,6 +3,7 @@
 
 #include "support/build_flags.hpp"
 #include "support/reference.hpp"
+#include "support/tolerance.hpp"
 
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
@@ -306,13 +307,12 @@ TEST_CASE("orientations: q and -q are the same rotation", "[quaternion]") {
   // Two rotations about z by 0.3 and 0.3 + 1e-6 rad differ by 1e-6 rad.
   const Quaterniond a(std::cos(0.15), 0, 0, std::sin(0.15));
   const Quaterniond b(std::cos(0.15 + 5e-7), 0, 0, std::sin(0.15 + 5e-7));
-  CHECK(hamilton::angular_distance(a, b) == Approx(1e-6).epsilon(1e-8));
-  CHECK(hamilton::angular_distance(a, -b) == Approx(1e-6).epsilon(1e-8));
+  CHECK_THAT(hamilton::angular_distance(a, b), within_rel(1e-6, 1e-8));
+  CHECK_THAT(hamilton::angular_distance(a, -b), within_rel(1e-6, 1e-8));
   CHECK(hamilton::is_same_rotation(a, b, 2e-6));
   CHECK_FALSE(hamilton::is_same_rotation(a, b, 0.5e-6));
   // A half turn is π away from the identity, in either sign.
-  CHECK(hamilton::angular_distance(Quaterniond(1, 0, 0, 0), Quaterniond(0, 1, 0, 0)) ==
-        Approx(3.141592653589793).epsilon(1e-15));
+  CHECK_THAT(hamilton::angular_distance(Quaterniond(1, 0, 0, 0), Quaterniond(0, 1, 0, 0)), within_rel(3.141592653589793, 1e-15));
 }
 
 TEST_CASE("operator<< prints the seed notation (w, then x y z)", "[quaternion]") {

@@ -6,6 +6,7 @@
 
 #include "support/accuracy.hpp"
 #include "support/build_flags.hpp"
+#include "support/tolerance.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -29,8 +30,8 @@ const std::vector<RotationCase>& cases() {
 
 TEST_CASE("from_axis_angle is cos(theta/2) + sin(theta/2) u", "[rotation]") {
   const Quaterniond q = hamilton::from_axis_angle(Vector3d(0, 0, 2), pi / 3);  // axis normalised inside
-  CHECK(q.w() == Approx(std::cos(pi / 6)).epsilon(1e-15));
-  CHECK(q.z() == Approx(std::sin(pi / 6)).epsilon(1e-15));
+  CHECK_THAT(q.w(), within_rel(std::cos(pi / 6), 1e-15));
+  CHECK_THAT(q.z(), within_rel(std::sin(pi / 6), 1e-15));
   CHECK(q.x() == 0);
   CHECK(q.y() == 0);
   // A quarter turn about z takes x to y (active, right-handed).
@@ -77,7 +78,7 @@ TEST_CASE("to_axis_angle: angle in [0, pi], accurate near 0 and near pi", "[rota
   CHECK(hamilton::to_axis_angle(-q).axis == hamilton::to_axis_angle(q).axis);
   // An exact half turn.
   const hamilton::AxisAngle<double> half = hamilton::to_axis_angle(Quaterniond(0, 0, -1, 0));
-  CHECK(half.angle == Approx(pi).epsilon(1e-16));
+  CHECK_THAT(half.angle, within_rel(pi, 1e-16));
   CHECK(half.axis == Vector3d(0, -1, 0));
 }
 

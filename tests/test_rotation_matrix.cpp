@@ -6,6 +6,7 @@
 
 #include "support/accuracy.hpp"
 #include "support/build_flags.hpp"
+#include "support/tolerance.hpp"
 
 #include <Eigen/SVD>
 #include <catch2/catch.hpp>
@@ -144,8 +145,15 @@ TEST_CASE("from_rotation_matrix: the same quaternion whatever the matrix's stora
   }
   INFO("largest difference " << worst / eps << " eps (double), "
                              << worst_f / std::numeric_limits<float>::epsilon() << " eps (float)");
-  CHECK(worst <= eps);
-  CHECK(worst_f <= std::numeric_limits<float>::epsilon());
+  // docs/conventions.md: the kernels are bit-identical to the plain code; under -ffast-math
+  // the paths may sum in other orders (docs/input_policy.md: 4 eps, same sign).
+  CHECK(worst <= (hamilton_test::fast_math ? 4 * eps : 0.0));
+  CHECK(worst_f <= (hamilton_test::fast_math ? 4 * std::numeric_limits<float>::epsilon() : 0.0f));
+#if !HAMILTON_HAVE_AVX512VL_KERNELS && !HAMILTON_HAVE_AVX2_KERNELS
+  if (hamilton_test::native_build) {
+    WARN("SKIPPED in part: this -march build has no R -> q kernel (no AVX2 + FMA or AVX-512VL): plain code on every path");
+  }
+#endif
 }
 
 TEST_CASE("from_rotation_matrix: ties between the four options", "[rotation_matrix]") {
@@ -193,7 +201,7 @@ TEST_CASE("checked_from_rotation_matrix rejects what is not a rotation", "[rotat
     const Matrix3d Rc = rodrigues(c).cast<double>();
     REQUIRE(hamilton::orthonormality_error(Rc) <= 4 * eps);
   }
-  CHECK(hamilton::default_orthonormality_tolerance<double>() == Approx(1.49e-8).epsilon(0.01));
+  CHECK_THAT(hamilton::default_orthonormality_tolerance<double>(), within_rel(1.49e-8, 0.01));
 }
 
 TEST_CASE("nearest_rotation agrees with the SVD projection to 1e-12 rad for noise up to 0.1",

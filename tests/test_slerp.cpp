@@ -6,6 +6,7 @@
 
 #include "support/build_flags.hpp"
 #include "support/slerp_reference.hpp"
+#include "support/tolerance.hpp"
 
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
@@ -23,36 +24,15 @@ namespace {
 
 template <typename T>
 void check_accuracy() {
-  const std::vector<Pair> ps = slerp_pairs(100000, 41);
-  std::mt19937_64 g(42);
-  std::uniform_real_distribution<double> U(0, 1);
-  LD worst = 0, worst_norm = 0, worst_extra = 0;
-  for (std::size_t n = 0; n < ps.size(); ++n) {
-    const hamilton::Quaternion<T> a = to<T>(ps[n].a), b = to<T>(ps[n].b);
-    T t = static_cast<T>(U(g));
-    if (n % 64 == 0) t = 0;
-    if (n % 64 == 1) t = 1;
-    // Ends a half turn apart have two shortest arcs; the long-double reference picks the one
-    // nearer the result, a choice its own comparisons make unreliably when it is built with
-    // -ffast-math (they may be reordered), so those pairs are left out there.
-    if (fast_math && std::abs(static_cast<double>(hamilton::dot(a, b))) < 1e-6) continue;
-    const hamilton::Quaternion<T> r = hamilton::slerp(a, b, t);
-    worst = std::max(worst, quaternion_error(r, reference_slerp(a.template cast<LD>(), b.template cast<LD>(), t,
-                                                                r.template cast<LD>())));
-    worst_norm = std::max(worst_norm, norm_error(r));
-    const T tx = static_cast<T>(4 * U(g) - 2);  // |t| ≤ 2
-    const hamilton::Quaternion<T> x = hamilton::slerp(a, b, tx);
-    worst_extra = std::max(worst_extra, quaternion_error(x, reference_slerp(a.template cast<LD>(), b.template cast<LD>(),
-                                                                            tx, x.template cast<LD>())));
-  }
-  INFO("slerp: worst " << in_eps<T>(worst) << " eps, norm " << in_eps<T>(worst_norm) << " eps, |t| <= 2: "
-                       << in_eps<T>(worst_extra) << " eps");
+  // The measurement accuracy_report prints in docs/accuracy.md's SLERP rows.
+  const SlerpErrors e = slerp_errors<T>([](const auto& a, const auto& b, T t) { return hamilton::slerp(a, b, t); });
+  INFO("slerp: worst " << e.worst << " eps, norm " << e.norm << " eps, |t| <= 2: " << e.extrapolation << " eps");
   // Under -ffast-math the float reduction's three Cody–Waite steps may merge into one product
   // with π/2 rounded to float (0.37 eps at t·θ near π/2): 2.15 eps seen with Clang
   // (docs/input_policy.md, "-ffast-math").
-  CHECK(in_eps<T>(worst) <= (fast_math && std::is_same_v<T, float> ? 2.5 : 2));
-  CHECK(in_eps<T>(worst_norm) <= 2);
-  CHECK(in_eps<T>(worst_extra) <= 5);
+  CHECK(e.worst <= (fast_math && std::is_same_v<T, float> ? 2.5 : 2));
+  CHECK(e.norm <= 2);
+  CHECK(e.extrapolation <= 5);
 }
 
 }  // namespace
@@ -75,8 +55,8 @@ TEST_CASE("slerp: exact endpoints, shorter arc", "[slerp]") {
     REQUIRE(hamilton::dot(a, end) >= 0);  // the end on a's hemisphere
     // The midpoint lies on the shorter arc: half the angle from each end.
     const Quaterniond m = hamilton::slerp(a, b, 0.5);
-    REQUIRE(hamilton::angular_distance(a, m) == Approx(hamilton::angular_distance(a, b) / 2).margin(1e-14).epsilon(0));
-    REQUIRE(hamilton::angular_distance(m, b) == Approx(hamilton::angular_distance(a, b) / 2).margin(1e-14).epsilon(0));
+    REQUIRE_THAT(hamilton::angular_distance(a, m), within_abs(hamilton::angular_distance(a, b) / 2, 1e-14));
+    REQUIRE_THAT(hamilton::angular_distance(m, b), within_abs(hamilton::angular_distance(a, b) / 2, 1e-14));
   }
 }
 
@@ -88,9 +68,9 @@ TEST_CASE("slerp: constant angular velocity, equal steps give equal angles", "[s
   Quaterniond prev = a;
   for (int k = 1; k <= steps; ++k) {
     const Quaterniond q = hamilton::slerp(a, b, static_cast<double>(k) / steps);
-    REQUIRE(hamilton::angular_distance(prev, q) == Approx(total / steps).margin(1e-14).epsilon(0));
+    REQUIRE_THAT(hamilton::angular_distance(prev, q), within_abs(total / steps, 1e-14));
     // Equal cosines: q(t_k)·q(t_{k+1}) is the same for every step.
-    REQUIRE(hamilton::dot(prev, q) == Approx(std::cos(total / steps / 2)).margin(1e-15).epsilon(0));
+    REQUIRE_THAT(hamilton::dot(prev, q), within_abs(std::cos(total / steps / 2), 1e-15));
     prev = q;
   }
 }
@@ -103,7 +83,7 @@ TEST_CASE("slerp: the double-angle relation q(2t).q1 = 2 (q(t).q1)^2 - 1", "[sle
     const double t = U(g);
     const double c1 = hamilton::dot(hamilton::slerp(a, b, t), a);
     const double c2 = hamilton::dot(hamilton::slerp(a, b, 2 * t), a);
-    REQUIRE(c2 == Approx(2 * c1 * c1 - 1).margin(1e-14).epsilon(0));
+    REQUIRE_THAT(c2, within_abs(2 * c1 * c1 - 1, 1e-14));
   }
 }
 

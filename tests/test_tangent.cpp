@@ -6,6 +6,7 @@
 #include <hamilton/tangent.hpp>
 
 #include "support/build_flags.hpp"
+#include "support/tolerance.hpp"
 
 #include <boost/multiprecision/cpp_bin_float.hpp>
 #include <boost/multiprecision/eigen.hpp>
@@ -22,6 +23,7 @@ using boost::multiprecision::cpp_bin_float_50;
 using hamilton::Quaterniond;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
+using hamilton_test::within_rel;
 
 namespace {
 
@@ -285,8 +287,8 @@ TEST_CASE("exp(log q) = q, log of a unit quaternion is (0; theta/2), the factor 
   }
   // A negative real quaternion: the axis is x, the angle π.
   const Quaterniond l = hamilton::log(Quaterniond(-2, 0, 0, 0));
-  CHECK(l.w() == Approx(std::log(2.0)).epsilon(1e-15));
-  CHECK(l.x() == Approx(pi).epsilon(1e-15));
+  CHECK_THAT(l.w(), within_rel(std::log(2.0), 1e-15));
+  CHECK_THAT(l.x(), within_rel(pi, 1e-15));
   CHECK(l.y() == 0);
   CHECK(l.z() == 0);
   if constexpr (hamilton_test::nan_propagates) {

@@ -4,6 +4,7 @@
 #include <hamilton/trajectory.hpp>
 
 #include "support/reference.hpp"
+#include "support/tolerance.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -67,7 +68,7 @@ TEST_CASE("trajectory: equal cosines between equal time steps within a segment",
   const AttitudeTrajectory<double> traj(t, q);
   const double c0 = hamilton::dot(traj.at(0.0), traj.at(0.001));
   for (int k = 1; k < 9; ++k) {
-    REQUIRE(hamilton::dot(traj.at(0.001 * k), traj.at(0.001 * (k + 1))) == Approx(c0).margin(4 * eps).epsilon(0));
+    REQUIRE_THAT(hamilton::dot(traj.at(0.001 * k), traj.at(0.001 * (k + 1))), within_abs(c0, 4 * eps));
   }
 }
 

@@ -9,8 +9,10 @@
 // that have them, whatever its math flags. Checked with GCC 12 (-fopt-info-vec): multiply,
 // both rotates, slerp and the conversion step of from_rotation_matrix vectorise in the clones
 // at -O2 and -O3; to_rotation_matrix does not (nine-strided stores). Results equal the scalar
-// functions' (the same formulas, element by element; within 1 eps where the compiler
-// contracts multiplies and adds into FMAs differently, 3 eps for Clang's clones).
+// functions' (the same formulas, element by element): from_rotation_matrix bit for bit, the
+// others within 1 eps (multiply, to_rotation_matrix), 2 eps (rotate), 2.5 eps (slerp) and
+// 8 eps (rotate(q, v[]), through R(q)); three times these in Clang's dispatched clones, which
+// contract multiplies and adds (docs/conventions.md, tests/test_batch.cpp).
 //
 // Every loop runs under detail::batch_loop (hamilton/core/batch_loop.hpp): the few
 // elements before the output's first 64-byte boundary first, so that vector stores do not

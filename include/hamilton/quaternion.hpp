@@ -334,7 +334,7 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> product_sse2(const Quaternion<T>& a, const 
 /// there, when it is zero or not finite, and for scalars other than float, double and long
 /// double.
 /// Whether scaled_into_safe_range would change q: its largest coefficient outside
-/// [2^(min_exponent/8), 2^(max_exponent/8)] (and finite, non-zero). Plain comparisons with
+/// [2^(min_exponent/8), 2^(max_exponent/8)] (non-zero; infinite included). Plain comparisons with
 /// constants, for the fast path of the functions that call it. False for other scalars.
 template <typename T>
 HAMILTON_ALWAYS_INLINE bool needs_scaling(const Quaternion<T>& q) {
@@ -343,7 +343,7 @@ HAMILTON_ALWAYS_INLINE bool needs_scaling(const Quaternion<T>& q) {
     constexpr T lo = power_of_two<T>(std::numeric_limits<T>::min_exponent / 8);
     const T a = std::abs(q.w()), b = std::abs(q.x()), c = std::abs(q.y()), d = std::abs(q.z());
     const T m = std::max(std::max(a, b), std::max(c, d));
-    return (m > hi && m <= std::numeric_limits<T>::max()) || (m < lo && m > T(0));
+    return m > hi || (m < lo && m > T(0));  // ∞ too: scaled_into_safe_range makes it NaN
   } else {
     return false;
   }
@@ -356,7 +356,13 @@ Quaternion<T> scaled_into_safe_range(const Quaternion<T>& q) {
     for (int i = 0; i < 4; ++i) m = std::max(m, std::abs(q[i]));
     const T hi = std::ldexp(T(1), std::numeric_limits<T>::max_exponent / 8);
     const T lo = std::ldexp(T(1), std::numeric_limits<T>::min_exponent / 8);
-    if ((m > hi && m <= std::numeric_limits<T>::max()) || (m < lo && m > T(0))) {
+    if (!is_finite(m)) {  // (m is never NaN: std::max keeps m against a NaN)
+      // An infinite coefficient: q has no direction, and the scale-invariant functions that
+      // call this (to_euler, to_axis_angle, to_rotation_vector) answer NaN.
+      const T nan = std::numeric_limits<T>::quiet_NaN();
+      return Quaternion<T>(nan, nan, nan, nan);
+    }
+    if (m > hi || (m < lo && m > T(0))) {
       const PowerOfTwoScale<T> k(m);
       return Quaternion<T>(k.down(q[0]), k.down(q[1]), k.down(q[2]), k.down(q[3]));
     }
@@ -402,9 +408,10 @@ bool is_same_rotation(const Quaternion<T>& a, const Quaternion<T>& b,
 /// or the tolerance is NaN.
 template <typename T>
 bool is_approx(const Quaternion<T>& a, const Quaternion<T>& b, const type_identity_t<T>& tolerance) {
+  if (detail::is_nan(tolerance)) return false;  // NaN from the bits: -ffast-math too
   for (int i = 0; i < 4; ++i) {
     const T d = detail::abs_value(T(a[i] - b[i]));
-    if (detail::is_nan(d) || !(d <= tolerance)) return false;  // NaN from the bits: -ffast-math too
+    if (detail::is_nan(d) || !(d <= tolerance)) return false;
   }
   return true;
 }

@@ -1,4 +1,4 @@
-# Every ```cpp block of docs/*.md is compiled and run (a guide cannot rot).
+# Every ```cpp block of docs/*.md and of README.md is compiled and run (a guide cannot rot).
 #
 # A block with its own main() is a whole program; any other block is the body of main(), its
 # #include lines hoisted above it, after <hamilton/hamilton.hpp> and a few standard headers.
@@ -7,6 +7,7 @@
 # A fenced block in another language (```sh, ```cmake, ```text) is not compiled; a fence
 # without a language is an error here, so that no C++ block escapes by being untagged.
 file(GLOB hamilton_doc_markdown CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+list(APPEND hamilton_doc_markdown ${PROJECT_SOURCE_DIR}/README.md)
 # (CONFIGURE_DEPENDS above notices added and removed files; this, edits to them.)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${hamilton_doc_markdown})
 set(snippet_dir ${CMAKE_CURRENT_BINARY_DIR}/doc_snippets)

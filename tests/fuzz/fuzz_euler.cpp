@@ -2,7 +2,8 @@
 // intrinsically or extrinsically, extraction returns angles in the canonical ranges that
 // reproduce the rotation; at a reported lock the third (extrinsic: first) angle is 0 and the
 // middle angle is on its lock value; any finite non-zero quaternion, however far from unit,
-// gives finite angles of its own rotation.
+// gives finite angles of its own rotation; a NaN or infinite one NaN angles and no lock, and
+// NaN or infinite angles a quaternion with a NaN.
 #include <hamilton/euler.hpp>
 #include <hamilton/rotation.hpp>
 
@@ -59,6 +60,16 @@ void run(hamilton_fuzz::Input& in) {
   const hamilton::Quaternion<T> p = in.quaternion<T>();
   const T scale = std::ldexp(T(1), static_cast<int>(in.index(400)) - 200);
   const hamilton::Quaternion<T> ps = p * scale;
+  if (!finite(ps)) {  // docs/input_policy.md: NaN or ±∞ gives NaN angles and no lock
+    const hamilton::EulerAngles<T> r = extrinsic ? hamilton::to_euler_extrinsic(s, ps) : hamilton::to_euler(s, ps);
+    for (int i = 0; i < 3; ++i) HAMILTON_FUZZ_CHECK(hamilton::detail::is_nan(r.angles[static_cast<std::size_t>(i)]));
+    HAMILTON_FUZZ_CHECK(!r.gimbal_lock);
+  }
+  if (!hamilton::detail::is_finite(a) || !hamilton::detail::is_finite(b) || !hamilton::detail::is_finite(c)) {
+    const hamilton::Quaternion<T> q =
+        extrinsic ? hamilton::from_euler_extrinsic(s, a, b, c) : hamilton::from_euler(s, a, b, c);
+    HAMILTON_FUZZ_CHECK(hamilton_fuzz::has_nan(q));  // NaN or ±∞ angles: NaN
+  }
   if (finite(ps)) {
     try {
       const hamilton::Quaternion<T> unit = ps.checked_normalized();

@@ -45,6 +45,26 @@ void run(hamilton_fuzz::Input& in) {
     HAMILTON_FUZZ_CHECK(a.conjugate().conjugate() == a);
   }
 
+  // NaN in, NaN out (docs/input_policy.md): every coefficient of a product, and the sum, the
+  // conjugate, the dot product, the norm; the scale-invariant readings (axis-angle, rotation
+  // vector) NaN for NaN and for ±∞ (no direction).
+  if (hamilton_fuzz::has_nan(a)) {
+    if (finite(b)) {
+      const Q p = a * b, r = b * a;
+      for (int i = 0; i < 4; ++i) HAMILTON_FUZZ_CHECK(hamilton::detail::is_nan(p[i]) && hamilton::detail::is_nan(r[i]));
+    }
+    HAMILTON_FUZZ_CHECK(hamilton_fuzz::has_nan(Q(a + b)) && hamilton_fuzz::has_nan(a.conjugate()));
+    HAMILTON_FUZZ_CHECK(hamilton::detail::is_nan(hamilton::dot(a, b)) && hamilton::detail::is_nan(a.norm()));
+  } else if (!finite(a)) {
+    HAMILTON_FUZZ_CHECK(a.norm() == std::numeric_limits<T>::infinity());
+  }
+  if (!finite(a)) {
+    HAMILTON_FUZZ_CHECK(hamilton::detail::is_nan(hamilton::to_axis_angle(a).angle));
+    const V r = hamilton::to_rotation_vector(a);
+    // (A NaN: the tiny-angle path keeps a NaN in the component it came in, the others exact.)
+    HAMILTON_FUZZ_CHECK(hamilton::detail::is_nan(r.x()) || hamilton::detail::is_nan(r.y()) || hamilton::detail::is_nan(r.z()));
+  }
+
   // checked_normalized / checked_inverse: std::invalid_argument or a valid result, nothing else.
   const bool zero_or_bad = !finite(a) || largest(a) == T(0);
   try {

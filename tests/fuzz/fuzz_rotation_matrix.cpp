@@ -1,6 +1,7 @@
 // Fuzz harness: rotation_matrix.hpp and batch::from_rotation_matrix. Invariants:
-// checked_from_rotation_matrix throws std::invalid_argument or returns a unit quaternion whose
-// matrix is the input to the tolerance; nearest_rotation throws only for non-finite entries
+// checked_from_rotation_matrix throws std::invalid_argument (naming a non-finite entry) or
+// returns a unit quaternion whose matrix is the input to the tolerance, and accepts every
+// rotation matrix; from_rotation_matrix gives NaN for a NaN entry, non-finite for ±∞; nearest_rotation throws only for non-finite entries
 // and returns a unit quaternion with the sign rule; for rotation matrices every path (the
 // kernel, the plain code, row-major storage, the batch at any index) gives the same bits.
 #include <hamilton/batch.hpp>
@@ -51,7 +52,18 @@ void run(hamilton_fuzz::Input& in) {
     HAMILTON_FUZZ_CHECK(q.w() >= T(0));
     const T tol = hamilton::default_orthonormality_tolerance<T>();
     HAMILTON_FUZZ_CHECK((hamilton::to_rotation_matrix(q) - m).cwiseAbs().maxCoeff() <= T(8) * tol);
-  } catch (const std::invalid_argument&) {
+  } catch (const std::invalid_argument& e) {
+    // A rotation matrix (kind 1: R(u), orthonormal to a few eps) is always accepted; a
+    // non-finite entry is refused by name.
+    HAMILTON_FUZZ_CHECK(kind != 1);
+    if (!all_finite) HAMILTON_FUZZ_CHECK(std::strstr(e.what(), "is not finite") != nullptr);
+  }
+  if (!all_finite) {  // unchecked: NaN in, NaN out; ±∞: NaN or ∞ components
+    const Q q = hamilton::from_rotation_matrix(m);
+    HAMILTON_FUZZ_CHECK(!finite(q));
+    bool nan_entry = false;
+    for (int i = 0; i < 9; ++i) nan_entry = nan_entry || hamilton::detail::is_nan(m.data()[i]);
+    if (nan_entry) HAMILTON_FUZZ_CHECK(hamilton_fuzz::has_nan(q));
   }
 
   try {

@@ -1,6 +1,6 @@
 // Fuzz harness: slerp.hpp and the SLERP batch forms. Invariants: for unit ends and any
-// finite t the result is finite and unit; t = 0 gives q1 exactly and t = 1 gives ±q2
-// exactly; the batch forms give the scalar results.
+// finite t the result is finite and unit, for NaN or ±∞ t it has a NaN (every path); t = 0
+// gives q1 exactly and t = 1 gives ±q2 exactly; the batch forms give the scalar results.
 #include <hamilton/batch.hpp>
 #include <hamilton/slerp.hpp>
 
@@ -36,6 +36,8 @@ void run(hamilton_fuzz::Input& in) {
     if (hamilton::detail::is_finite(t[i])) {
       HAMILTON_FUZZ_CHECK(finite(q));
       HAMILTON_FUZZ_CHECK(unit(q, T(8)));
+    } else {
+      HAMILTON_FUZZ_CHECK(hamilton_fuzz::has_nan(q));  // docs/input_policy.md: NaN or ±∞ t gives NaN
     }
     if (t[i] == T(0)) HAMILTON_FUZZ_CHECK(q == a);
     if (t[i] == T(1)) HAMILTON_FUZZ_CHECK(q == b || q == Q(-b));
@@ -46,6 +48,12 @@ void run(hamilton_fuzz::Input& in) {
   // Ends a half turn apart (q1·q2 within rounding of 0) have two shortest arcs, and which
   // one a path takes is the sign of a rounded q1·q2, which FMA contraction can flip: the
   // paths are compared only where the choice is not a rounding decision.
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!hamilton::detail::is_finite(t[i])) {
+      HAMILTON_FUZZ_CHECK(hamilton_fuzz::has_nan(out[i]));
+      HAMILTON_FUZZ_CHECK(hamilton_fuzz::has_nan(out1[i]));
+    }
+  }
   const bool ambiguous = hamilton::detail::abs_value(hamilton::dot(a, b)) <= T(8) * eps;
   for (std::size_t i = 0; i < n && !ambiguous; ++i) {
     if (!hamilton::detail::is_finite(t[i])) continue;

@@ -113,6 +113,15 @@ bool finite(const hamilton::Quaternion<T>& q) {
   return true;
 }
 
+/// Whether a coefficient is NaN: the documented outcome of NaN (and often ±∞) input.
+template <typename T>
+bool has_nan(const hamilton::Quaternion<T>& q) {
+  for (int i = 0; i < 4; ++i) {
+    if (hamilton::detail::is_nan(q[i])) return true;
+  }
+  return false;
+}
+
 template <typename T>
 bool unit(const hamilton::Quaternion<T>& q, T tolerance_eps = T(8)) {
   return std::abs(q.squared_norm() - T(1)) <= tolerance_eps * std::numeric_limits<T>::epsilon();

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <limits>
 
 int main(int argc, char** argv) {
   using hamilton::Quaterniond;
@@ -26,6 +27,12 @@ int main(int argc, char** argv) {
     sink = zero.inverse().w();
   } else if (std::strcmp(c, "from_axis_angle") == 0) {
     sink = hamilton::from_axis_angle(Eigen::Vector3d::Zero(), 1.0).w();
+  } else if (std::strcmp(c, "normalized_nan") == 0) {
+    volatile double opaque_nan = std::numeric_limits<double>::quiet_NaN();
+    const double nan = opaque_nan;
+    sink = Quaterniond(nan, 0, 0, 0).normalized().w();  // NaN compares false with 0
+  } else if (std::strcmp(c, "pow") == 0) {
+    sink = hamilton::pow(two, 0.5).w();
   } else if (std::strcmp(c, "to_rotation_matrix_nonunit") == 0) {
     sink = hamilton::to_rotation_matrix_nonunit(zero)(0, 0);
   } else {

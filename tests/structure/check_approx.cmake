@@ -1,12 +1,14 @@
-# A tolerance means what it says: in Catch2 2.13 Approx(x).margin(m) still accepts anything
-# within its default epsilon (100·FLT_EPSILON ≈ 1.2e-5 relative) unless .epsilon(...) is set.
-# Fails on any statement of the test sources under DIR (recursively) with .margin( and no
-# .epsilon( (a statement: from one ';' to the next).
+# A tolerance means what it says. The tests compare through tests/support/tolerance.hpp
+# (within_abs, within_rel, within_eps_of, within_ulps), never Catch2's Approx: in Catch2 2.13
+# Approx(x).margin(m) still accepts anything within its default epsilon (100·FLT_EPSILON ≈
+# 1.2e-5 relative) unless .epsilon(...) is set. Fails on any statement of the test sources
+# under DIR (recursively) that uses Approx (a statement: from one ';' to the next), and says
+# which of them also have a margin without an epsilon.
 file(GLOB_RECURSE sources ${DIR}/*.cpp ${DIR}/*.hpp)
 set(problems "")
 foreach(source IN LISTS sources)
   file(READ ${source} text)
-  string(FIND "${text}" ".margin(" at)
+  string(FIND "${text}" "Approx(" at)
   if(at EQUAL -1)
     continue()
   endif()
@@ -14,16 +16,22 @@ foreach(source IN LISTS sources)
   string(REPLACE "[" "<lb>" text "${text}")
   string(REPLACE "]" "<rb>" text "${text}")
   set(statements "${text}")
+  file(RELATIVE_PATH name ${DIR} ${source})
   foreach(statement IN LISTS statements)
+    string(FIND "${statement}" "Approx(" a)
+    if(a EQUAL -1)
+      continue()
+    endif()
     string(FIND "${statement}" ".margin(" m)
     string(FIND "${statement}" ".epsilon(" e)
+    string(REGEX MATCH "Approx\\([^\n]*" line "${statement}")
     if(NOT m EQUAL -1 AND e EQUAL -1)
-      string(REGEX MATCH "Approx\\([^\n]*\\.margin\\([^\n]*" line "${statement}")
-      file(RELATIVE_PATH name ${DIR} ${source})
-      string(APPEND problems "${name}: ${line}\n")
+      string(APPEND problems "  ${name}: ${line}  <- a margin without its epsilon: also accepts 1.2e-5 relative\n")
+    else()
+      string(APPEND problems "  ${name}: ${line}  <- Approx: use within_abs/within_rel/within_eps_of/within_ulps\n")
     endif()
   endforeach()
 endforeach()
 if(NOT problems STREQUAL "")
-  message(FATAL_ERROR "Approx(...).margin(...) without .epsilon(...) (it also accepts 1.2e-5 relative):\n${problems}")
+  message(FATAL_ERROR "Approx in the tests (tests/support/tolerance.hpp says what to use):\n${problems}")
 endif()

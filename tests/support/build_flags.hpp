@@ -25,6 +25,14 @@ inline constexpr int dispatch_eps = 3;
 inline constexpr int dispatch_eps = 1;
 #endif
 
+/// Whether this is one of the -march builds (test_*_native, test_*_avx2), whose kernels
+/// depend on the CPU that built them (tests/CMakeLists.txt defines HAMILTON_TEST_MARCH_BUILD).
+#ifdef HAMILTON_TEST_MARCH_BUILD
+inline constexpr bool native_build = true;
+#else
+inline constexpr bool native_build = false;
+#endif
+
 /// NaN propagation through the unchecked functions (arithmetic, conversions, SLERP, Euler
 /// angles): IEEE arithmetic guarantees it; -ffinite-math-only lets the compiler assume no
 /// NaN and fold it away (x·0 → 0, NaN constants as poison). The checks that throw read the

@@ -2,8 +2,13 @@
 // and pairs of ends from identical to a half turn apart, on both hemispheres.
 #pragma once
 
+#include "support/build_flags.hpp"
 #include "support/reference.hpp"
 
+#include <hamilton/quaternion.hpp>
+
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -73,6 +78,40 @@ inline std::vector<Pair> slerp_pairs(std::size_t n, std::uint64_t seed) {
   const QuatL a = haar_quaternion(g);
   out.push_back({a, a * QuatL(0, 0, 1, 0)});
   return out;
+}
+
+/// Worst errors of a SLERP function, in eps of T: ‖q − q_ref‖∞ for t uniform in [0, 1] (exact
+/// 0 and 1 now and then), |‖q‖ − 1| there, and ‖q − q_ref‖∞ for |t| ≤ 2 (extrapolation).
+struct SlerpErrors {
+  double worst, norm, extrapolation;
+};
+
+/// The measurement behind test_slerp's accuracy test and accuracy_report's SLERP rows (the
+/// same pairs and t for hamilton and Eigen): slerp(a, b, t) on slerp_pairs(n, 41), n = 10^5.
+template <typename T, typename F>
+SlerpErrors slerp_errors(F&& slerp, std::size_t n_pairs = 100000) {
+  const std::vector<Pair> ps = slerp_pairs(n_pairs, 41);
+  std::mt19937_64 g(42);
+  std::uniform_real_distribution<double> U(0, 1);
+  LD worst = 0, worst_norm = 0, worst_extra = 0;
+  for (std::size_t n = 0; n < ps.size(); ++n) {
+    const hamilton::Quaternion<T> a = to<T>(ps[n].a), b = to<T>(ps[n].b);
+    T t = static_cast<T>(U(g));
+    if (n % 64 == 0) t = 0;
+    if (n % 64 == 1) t = 1;
+    // Ends a half turn apart have two shortest arcs; the long-double reference picks the one
+    // nearer the result, a choice its own comparisons make unreliably when it is built with
+    // -ffast-math (they may be reordered), so those pairs are left out there.
+    if (fast_math && std::abs(static_cast<double>(hamilton::dot(a, b))) < 1e-6) continue;
+    const QuatL A = a.template cast<LD>(), B = b.template cast<LD>();
+    const hamilton::Quaternion<T> r = slerp(a, b, t);
+    worst = std::max(worst, quaternion_error(r, reference_slerp(A, B, t, r.template cast<LD>())));
+    worst_norm = std::max(worst_norm, norm_error(r));
+    const T tx = static_cast<T>(4 * U(g) - 2);  // |t| ≤ 2
+    const hamilton::Quaternion<T> x = slerp(a, b, tx);
+    worst_extra = std::max(worst_extra, quaternion_error(x, reference_slerp(A, B, tx, x.template cast<LD>())));
+  }
+  return {in_eps<T>(worst), in_eps<T>(worst_norm), in_eps<T>(worst_extra)};
 }
 
 }  // namespace hamilton_test
