@@ -127,7 +127,9 @@ void euler_rows(std::size_t n, std::vector<Row>& rows) {
       const Eigen::Vector3d a = hamilton::to_rotation_matrix(q).eulerAngles(l[0], l[1], l[2]);
       const double eigen_err = in_eps<double>(max_abs_diff(product_of_elementary(s, a(0), a(1), a(2)), ref));
       if (r.gimbal_lock && h_lock != nullptr) {
-        *h_lock = std::max(*h_lock, err - in_eps<double>(r.lock_distance));
+        // The split rule (within 2 eps of the lock) moves R by up to lock_distance.
+        const bool split = r[2] == 0 && r[1] == lock_value(s, proper(s) ? r[1] > 1 : r[1] > 0);
+        *h_lock = std::max(*h_lock, err - (split ? in_eps<double>(r.lock_distance) : 0.0));
         *e_lock = std::max(*e_lock, eigen_err);
       } else {
         h = std::max(h, err);
@@ -142,7 +144,7 @@ void euler_rows(std::size_t n, std::vector<Row>& rows) {
   const bool x = documents_main_table;
   rows.push_back({"Euler angles → R, abs(R(angles) − R), near lock, no lock reported, 12 sequences (double)", h_near,
                   e_near, "4", "", x});
-  rows.push_back({"Euler angles → R, abs(R(angles) − R) − lock_distance, lock reported (split rule), 12 sequences (double)",
+  rows.push_back({"Euler angles → R, abs(R(angles) − R), lock reported (less lock_distance where split), 12 sequences (double)",
                   h_locked, e_locked, "3", " (no split)", x});
   rows.push_back({"Euler angles → R, abs(R(angles) − R), random rotations, 12 sequences (double)", h_rand, e_rand, "4",
                   "", x});

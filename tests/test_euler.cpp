@@ -80,7 +80,7 @@ TEST_CASE("near and at gimbal lock the angles reproduce the rotation: 4 eps, or 
   // Where a lock is reported the split rule drops the vanishing pair of components, which
   // moves R by up to the lock distance (≤ 4 eps); elsewhere the angles are the rotation's.
   double worst = 0, worst_matrix_input = 0, worst_locked_excess = 0, worst_locked = 0;
-  int locks = 0;
+  int locks = 0, splits = 0;
   const auto record = [&](EulerSequence s, const Quaterniond& q, const hamilton::EulerAngles<double>& r,
                           double& worst_unlocked) {
     for (std::size_t i = 0; i < 3; ++i) REQUIRE(std::isfinite(r[i]));
@@ -90,10 +90,13 @@ TEST_CASE("near and at gimbal lock the angles reproduce the rotation: 4 eps, or 
     if (r.gimbal_lock) {
       ++locks;
       REQUIRE(r.lock_distance <= 4 * eps);
-      REQUIRE(r[1] == lock_value(s, proper(s) ? r[1] > 1 : r[1] > 0));
-      REQUIRE(r[2] == 0);
+      // Within 2 eps of the lock the split rule (middle angle on the lock value, third 0);
+      // beyond, the general angles, which keep the rotation.
+      const bool split = r[2] == 0 && r[1] == lock_value(s, proper(s) ? r[1] > 1 : r[1] > 0);
+      REQUIRE((split || r.lock_distance > 1.9 * eps));  // (the rule's test is on the radius)
+      if (split) ++splits;
       worst_locked = std::max(worst_locked, err);
-      worst_locked_excess = std::max(worst_locked_excess, err - r.lock_distance / eps);
+      worst_locked_excess = std::max(worst_locked_excess, err - (split ? r.lock_distance / eps : 0.0));
     } else {
       worst_unlocked = std::max(worst_unlocked, err);
     }
@@ -113,7 +116,44 @@ TEST_CASE("near and at gimbal lock the angles reproduce the rotation: 4 eps, or 
   CHECK(worst <= 4);
   CHECK(worst_matrix_input <= 4);
   CHECK(worst_locked_excess <= 3);
-  CHECK(locks > 0);
+  CHECK(locks > splits);
+  CHECK(splits > 0);
+}
+
+TEST_CASE("q -> Euler -> q near gimbal lock: 2.5 eps where the lock is reported, 2.75 elsewhere, against long double",
+          "[euler]") {
+  // The middle angle 10^-1 … 10^-17 rad from lock and exactly at it, first and third angles
+  // random (86 400 rotations): from_euler of to_euler's angles (
+  // trip's angles, evaluated in long double) against q: the angle of the rotation between
+  // them. The split rule, applied only within 2 eps of the lock, moves the rotation by at most
+  // 1 eps there; snapping over the whole 4-eps band measured 4.28 eps.
+  // The angle of the rotation between the two, in long double.
+  const auto rotation_angle_between = [](const QuatL& x, const Quaterniond& y) {
+    const QuatL d = x.conjugate() * y.cast<LD>();
+    return 2 * std::atan2(std::sqrt(d.x() * d.x() + d.y() * d.y() + d.z() * d.z()), std::abs(d.w()));
+  };
+  double worst = 0, worst_eigen = 0, worst_flagged = 0, worst_unflagged = 0;
+  std::size_t n = 0;
+  for (const EulerSequence s : all) {
+    for (const Quaterniond& q : near_lock_rotations(s, 400, 65)) {
+      const hamilton::EulerAngles<double> r = hamilton::to_euler(s, q);
+      const QuatL back = hamilton::from_euler(s, LD(r[0]), LD(r[1]), LD(r[2]));
+      const double err = in_eps<double>(rotation_angle_between(back, q));
+      worst = std::max(worst, err);
+      (r.gimbal_lock ? worst_flagged : worst_unflagged) = std::max(r.gimbal_lock ? worst_flagged : worst_unflagged, err);
+      const Eigen::Vector3d a = hamilton::to_rotation_matrix(q).eulerAngles(letters(s)[0], letters(s)[1], letters(s)[2]);
+      worst_eigen = std::max(worst_eigen, in_eps<double>(rotation_angle_between(hamilton::from_euler(s, LD(a(0)), LD(a(1)), LD(a(2))), q)));
+      ++n;
+    }
+  }
+  INFO("Eigen's eulerAngles: " << worst_eigen << " eps; hamilton where the lock is reported " << worst_flagged
+                                 << " eps, elsewhere " << worst_unflagged << " eps");
+  INFO("worst round trip " << worst << " eps over " << n << " rotations");
+  // Where the lock is reported, within 2.5 eps (2.15 measured); elsewhere near the lock the
+  // general angles reach 2.55 eps on these rotations (Clang 2.60; Eigen 2.03), hence 2.75 there.
+  CHECK(worst_flagged <= 2.5);
+  CHECK(worst_unflagged <= 2.75);
+  CHECK(n > 80000);
 }
 
 TEST_CASE("away from lock the middle angle is within 2 eps", "[euler]") {

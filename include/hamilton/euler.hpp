@@ -82,16 +82,18 @@ struct EulerAngles {
   std::array<T, 3> angles;
   /// True when the rotation is at gimbal lock to within rounding: its middle angle is within
   /// 4 eps of a lock value (±π/2 Tait–Bryan, 0 or π proper Euler), where the first and
-  /// third axes coincide in space and only their sum (or difference) is determined. The
-  /// split rule was then applied: the middle angle is returned exactly at the lock value,
-  /// the third angle is 0 and the first carries the whole turn. The angles then reproduce
-  /// the rotation to within lock_distance (≤ 4 eps) plus rounding. 4 eps covers what
-  /// rounding leaves of an exact lock: from_euler at exactly ±90° gives up to 2 eps, and
-  /// the rotation-matrix round trip up to 3 eps (measured over a 5° grid of all 12
-  /// sequences, intrinsic and extrinsic, double and float, with and without FMA).
+  /// third axes coincide in space and only their sum (or difference) is determined. 4 eps
+  /// covers what rounding leaves of an exact lock: from_euler at exactly ±90° gives up to
+  /// 2 eps, and the rotation-matrix round trip up to 3 eps (measured over a 5° grid of all 12
+  /// sequences, intrinsic and extrinsic, double and float, with and without FMA). Within
+  /// 2 eps of the lock (what from_euler leaves) the split rule was applied: the middle angle
+  /// is returned exactly at the lock value, the third angle is 0 and the first carries the
+  /// whole turn, which moves the rotation by at most lock_distance (≤ 2 eps). Between 2 and
+  /// 4 eps the angles are the general ones, which keep the rotation (the round trip within
+  /// 2.5 eps) but whose first and third angles are individually ill-determined.
   bool gimbal_lock = false;
   /// How far (radians) the rotation's middle angle is from the nearest lock value (measured
-  /// before the split rule moves it onto the lock value). Small values mean the first and
+  /// before the split rule, if applied, moves it onto the lock value). Small values mean the first and
   /// third angles are individually ill-conditioned (the rotation is still reproduced);
   /// compare with your own threshold (scipy warns below about 1e-7).
   T lock_distance = T(0);
@@ -186,8 +188,9 @@ Eigen::Matrix<T, 3, 3> euler_to_rotation_matrix(EulerSequence seq, const T& a, c
 /// pairs (angle-sum formulas), so: accurate everywhere (no asin or acos, no 2π added after
 /// rounding), never NaN for finite non-zero q, and q need not be unit (one far from unit is
 /// first scaled by a power of two, so any finite non-zero q works). At gimbal lock (one pair
-/// within 2 eps of |q| of vanishing: see EulerAngles::gimbal_lock) the middle angle is set to
-/// its lock value, the third to 0, and the first takes the determined combination.
+/// within 2 eps of |q| of vanishing: see EulerAngles::gimbal_lock) the flag is set, and
+/// where the pair is within 1 eps (a lock distance of 2 eps) the middle angle is set to its
+/// lock value, the third to 0, and the first takes the determined combination.
 /// Precondition: q ≠ 0 (for q = 0 the angles are finite but meaningless).
 template <typename T>
 EulerAngles<T> to_euler(EulerSequence seq, const Quaternion<T>& q_in) {
@@ -238,13 +241,19 @@ EulerAngles<T> to_euler(EulerSequence seq, const Quaternion<T>& q_in) {
   // distance below 4 eps.
   const T tol = T(T(2) * eps);
   const T tol2 = T(tol * tol * (rp2 + rm2));
-  if (rm2 <= tol2) {
-    out.gimbal_lock = true;
+  out.gimbal_lock = rm2 <= tol2 || rp2 <= tol2;
+  // The split rule moves the rotation by the dropped point's radius, so it is applied only
+  // where that is at most 1 eps (lock distance ≤ 2 eps: what from_euler at exactly ±90°
+  // leaves); in the rest of the band the general formula below keeps the rotation (the round
+  // trip within 2.5 eps, tests/test_euler.cpp) and gimbal_lock still says that the first and
+  // third angles are individually ill-determined.
+  const T snap = eps;
+  const T snap2 = T(snap * snap * (rp2 + rm2));
+  if (rm2 <= snap2) {
     out.angles[0] = detail::arc_tangent2(T(T(2) * xp * yp), T(xp * xp - yp * yp));  // 2s
     out.angles[1] = ax.proper ? T(0) : half_pi;
     out.angles[2] = T(0);
-  } else if (rp2 <= tol2) {
-    out.gimbal_lock = true;
+  } else if (rp2 <= snap2) {
     out.angles[0] = detail::arc_tangent2(T(T(2) * xm * ym), T(xm * xm - ym * ym));  // 2d
     out.angles[1] = ax.proper ? p : T(-half_pi);
     out.angles[2] = T(0);

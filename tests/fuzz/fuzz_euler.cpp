@@ -1,7 +1,7 @@
 // Fuzz harness: euler.hpp. Invariants: for any angles and any of the 12 sequences, read
 // intrinsically or extrinsically, extraction returns angles in the canonical ranges that
-// reproduce the rotation; at a reported lock the third (extrinsic: first) angle is 0 and the
-// middle angle is on its lock value; any finite non-zero quaternion, however far from unit,
+// reproduce the rotation; at a reported lock within 2 eps of it the third (extrinsic: first)
+// angle is 0 and the middle angle is on its lock value; any finite non-zero quaternion, however far from unit,
 // gives finite angles of its own rotation; a NaN or infinite one NaN angles and no lock, and
 // NaN or infinite angles a quaternion with a NaN.
 #include <hamilton/euler.hpp>
@@ -29,9 +29,12 @@ void check_angles(hamilton::EulerSequence s, bool extrinsic, const hamilton::Eul
   HAMILTON_FUZZ_CHECK(r.lock_distance >= T(0));
   if (r.gimbal_lock) {
     HAMILTON_FUZZ_CHECK(r.lock_distance <= T(4) * eps);
-    HAMILTON_FUZZ_CHECK(r[extrinsic ? 0 : 2] == T(0));
+    // Within 2 eps of the lock the split rule: the third (extrinsic: first) angle 0, the middle
+    // one on its lock value; beyond, the general angles (the rotation is checked below).
     const T b = r[1];
-    HAMILTON_FUZZ_CHECK(proper ? (b == T(0) || b == pi) : std::abs(b) == pi / T(2));
+    const bool on_lock = proper ? (b == T(0) || b == pi) : std::abs(b) == pi / T(2);
+    const bool split = r[extrinsic ? 0 : 2] == T(0) && on_lock;
+    HAMILTON_FUZZ_CHECK(split || r.lock_distance > T(1.9) * eps);
   }
   const hamilton::Quaternion<T> back = extrinsic ? hamilton::from_euler_extrinsic(s, r[0], r[1], r[2])
                                                  : hamilton::from_euler(s, r[0], r[1], r[2]);
