@@ -195,8 +195,11 @@ BatchBounds batch_bounds() {
   if (fast_math) return {4, 4, 8, 4, 4};  // docs/input_policy.md: 4 eps across paths
   // One rounding of each result coefficient may differ (contraction, the order of a sum);
   // rotate(q, v[]) goes through R(q), each within rotate's 4 eps of the exact result; SLERP's
-  // batch takes |v| from an errno-free root and float on AVX-512 the chord polynomial.
-  return {double(dispatch_eps), 2.0 * dispatch_eps, 8, double(dispatch_eps), 2.5 * dispatch_eps};
+  // batch takes |v| from an errno-free root and float on AVX-512 the chord polynomial (2.5
+  // the worst measured, on 4·10^6 random pairs, either compiler). Clang's clones contract multiply-adds
+  // where its baseline code does not (dispatch_eps > 1): the product 1.5 eps, rotate 3.
+  if (dispatch_eps > 1) return {2, 6, 8, 2, 3};
+  return {1, 2, 8, 1, 3};
 }
 
 template <typename T>
@@ -229,6 +232,44 @@ void check_batches() {
 }
 
 }  // namespace
+
+namespace {
+// 10^6 random pairs (independent attitudes, most SLERP ends more than 90° apart), one call
+// each, at the same bounds: where the rare worst roundings show (2.5 eps for SLERP).
+template <typename T>
+void check_many() {
+  const std::size_t n = 1000000;
+  std::mt19937_64 g(73);
+  std::uniform_real_distribution<double> u(0, 1);
+  Lines<hamilton::Quaternion<T>> a(n), b(n), q(n);
+  Lines<Eigen::Matrix<T, 3, 1>> v(n), out(n);
+  Lines<T> t(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = to<T>(haar_quaternion(g));
+    b[i] = to<T>(haar_quaternion(g));
+    v[i] = random_unit_vector(g).cast<T>();
+    t[i] = static_cast<T>(u(g));
+  }
+  Worst w;
+  hamilton::batch::multiply(a.data(), b.data(), n, q.data());
+  for (std::size_t i = 0; i < n; ++i) w.multiply = std::max(w.multiply, diff_eps(q[i], a[i] * b[i]));
+  hamilton::batch::rotate(a.data(), v.data(), n, out.data());
+  for (std::size_t i = 0; i < n; ++i) w.rotate = std::max(w.rotate, diff_eps(out[i], hamilton::rotate(a[i], v[i])));
+  hamilton::batch::slerp(a.data(), b.data(), t.data(), n, q.data());
+  for (std::size_t i = 0; i < n; ++i) w.slerp = std::max(w.slerp, diff_eps(q[i], hamilton::slerp(a[i], b[i], t[i])));
+  const BatchBounds bound = batch_bounds<T>();
+  INFO("worst over 10^6 random pairs, in eps: multiply " << w.multiply << ", rotate " << w.rotate << ", slerp "
+                                                          << w.slerp);
+  CHECK(w.multiply <= bound.multiply);
+  CHECK(w.rotate <= bound.rotate);
+  CHECK(w.slerp <= bound.slerp);
+}
+}  // namespace
+
+TEST_CASE("batch functions on 10^6 random pairs within the documented bounds", "[batch]") {
+  check_many<double>();
+  check_many<float>();
+}
 
 TEST_CASE("batch functions equal the scalar ones (double)", "[batch]") { check_batches<double>(); }
 TEST_CASE("batch functions equal the scalar ones (float)", "[batch]") { check_batches<float>(); }

@@ -388,6 +388,56 @@ TEST_CASE("batch::slerp with one pair gives the scalar slerp's results", "[edge]
   }
 }
 
+namespace {
+// slerp() and batch::slerp (both overloads, an element in the batch's vector body and one in
+// its tail) on ends a half turn apart, forcing each dispatch level: the same arc on every path.
+// The arcs there are a rotation apart (the two results differ by far more than rounding), so
+// agreeing to 8 eps means the same arc.
+template <typename T>
+void check_tie(const hamilton::Quaternion<T>& a, const hamilton::Quaternion<T>& b, T t) {
+  struct Restore {
+    ~Restore() { hamilton::set_simd_limit(hamilton::SimdLevel::avx512); }
+  } restore;
+  const hamilton::Quaternion<T> s = hamilton::slerp(a, b, t);
+  const T tol = T(8) * std::numeric_limits<T>::epsilon();
+  for (const auto level : {hamilton::SimdLevel::baseline, hamilton::SimdLevel::avx2, hamilton::SimdLevel::avx512}) {
+    hamilton::set_simd_limit(level);
+    INFO("level " << static_cast<int>(hamilton::simd_level()) << ", t = " << t);
+    std::vector<hamilton::Quaternion<T>> as(37, a), bs(37, b), out(37), out1(37);
+    std::vector<T> ts(37, t);
+    hamilton::batch::slerp(as.data(), bs.data(), ts.data(), ts.size(), out.data());
+    hamilton::batch::slerp(a, b, ts.data(), ts.size(), out1.data());
+    for (const std::size_t i : {std::size_t{0}, std::size_t{17}, std::size_t{36}}) {
+      REQUIRE(hamilton::is_approx(out[i], s, tol));
+      REQUIRE(hamilton::is_approx(out1[i], s, tol));
+    }
+  }
+}
+}  // namespace
+
+TEST_CASE("slerp and batch::slerp take the same arc between ends a half turn apart, on every dispatch path",
+          "[edge][slerp][batch]") {
+  if (fast_math) {  // docs/conventions.md: under -ffast-math the dot's order is the compiler's
+    WARN("SKIPPED under -ffast-math: the arc at a tie is not promised there");
+    return;
+  }
+  // The reproducers from a Clang build, whose dispatched clones contracted q1·q2 (exactly 0)
+  // into a residue of the other sign: the batch took the other arc, another rotation.
+  check_tie(Quaternionf(0, 0.510157108f, 0.510157108f, 0.692444563f), Quaternionf(-0.0f, 0.707106769f, -0.707106769f, 0),
+            0.689770341f);
+  check_tie(Quaterniond(0, 0.6, 0, 0.8), Quaterniond(0, 0.8, 0, -0.6), 0.3);
+  // Random ends a half turn apart (q2 = q1 (0; u), q1·q2 = 0 up to rounding), t in [0, 1].
+  std::mt19937_64 g(1511);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int n = 0; n < 300; ++n) {
+    const QuatL a = haar_quaternion(g);
+    const Vec3L axis = random_unit_vector(g);
+    const QuatL b = a * QuatL(0, axis(0), axis(1), axis(2));
+    check_tie(to<double>(a), to<double>(b), u(g));
+    check_tie(to<float>(a), to<float>(b), static_cast<float>(u(g)));
+  }
+}
+
 TEST_CASE("fuzzing (fuzz_slerp): ends differing by a denormal, t = 1 gives q2 exactly", "[edge][slerp]") {
   // Reproducer (corpus/slerp/finding_t1_denormal_difference): q2 = q1 but for one zero
   // component replaced by the smallest denormal. |q1 − q2|² underflows to 0, which the

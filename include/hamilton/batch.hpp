@@ -10,9 +10,10 @@
 // both rotates, slerp and the conversion step of from_rotation_matrix vectorise in the clones
 // at -O2 and -O3; to_rotation_matrix does not (nine-strided stores). Results equal the scalar
 // functions' (the same formulas, element by element): from_rotation_matrix bit for bit, the
-// others within 1 eps (multiply, to_rotation_matrix), 2 eps (rotate), 2.5 eps (slerp) and
-// 8 eps (rotate(q, v[]), through R(q)); three times these in Clang's dispatched clones, which
-// contract multiplies and adds (docs/conventions.md, tests/test_batch.cpp).
+// others within 1 eps (multiply, to_rotation_matrix), 2 eps (rotate), 3 eps (slerp) and
+// 8 eps (rotate(q, v[]), through R(q)); in Clang's dispatched clones, which contract
+// multiplies and adds, 2 eps for the product and the matrix and 6 for rotate
+// (docs/conventions.md, tests/test_batch.cpp).
 //
 // Every loop runs under detail::batch_loop (hamilton/core/batch_loop.hpp): the few
 // elements before the output's first 64-byte boundary first, so that vector stores do not

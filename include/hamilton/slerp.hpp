@@ -57,6 +57,25 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> times_pure(const Quaternion<T>& q, const T&
                        T(q.w() * y - q.x() * z + q.z() * x), T(q.w() * z + q.x() * y - q.y() * x));
 }
 
+/// Whether q2 lies on the far hemisphere of q1 (q1·q2 < 0): the one decision of the arc,
+/// made alike on every path (docs/conventions.md). Ends a half turn apart (q1·q2 = 0 exactly,
+/// both arcs equally short) leave a rounding residue whose sign decides, so the dot product
+/// is formed here in one order and without contracting its multiplies and adds into FMA,
+/// whatever the path's target: Clang's dispatched clones contract by default where the
+/// baseline code cannot (`#pragma clang fp contract(off)`); GCC compiles the clones without
+/// contraction (core/dispatch.hpp). Under -ffast-math the order is the compiler's.
+template <typename T>
+HAMILTON_ALWAYS_INLINE bool far_hemisphere(const Quaternion<T>& q1, const Quaternion<T>& q2) {
+  T d;
+  {
+#if defined(__clang__)
+#pragma clang fp contract(off)
+#endif
+    d = T(T(q1.w() * q2.w() + q1.x() * q2.x()) + T(q1.y() * q2.y() + q1.z() * q2.z()));
+  }
+  return d < T(0);
+}
+
 /// Whether a per-element slerp is written for vectorised loops (|v| by sqrt_normal, which
 /// lets a loop vectorise under -fmath-errno; no branch) rather than for scalar code
 /// (std::sqrt; a predictable branch that spares t ∈ [0, 1] the angle reduction): vectorised
@@ -94,7 +113,7 @@ struct GreatCircle {
     // select chooses between values computed anyway, never a constant that folds what
     // follows (see core/fast_trig.hpp: that would put arithmetic under a branch).
     const Quaternion<T> r0 = product_by_components(q1.conjugate(), q2);  // scalar part: q1·q2
-    const bool flip = r0.w() < T(0);
+    const bool flip = far_hemisphere(q1, q2);
     // (Written out, not as loops over the four components: GCC's -O2 does not unroll those,
     // and a loop nest does not vectorise.)
     end = Quaternion<T>(flip ? T(-q2.w()) : q2.w(), flip ? T(-q2.x()) : q2.x(), flip ? T(-q2.y()) : q2.y(),
@@ -130,7 +149,7 @@ struct GreatCircle {
   /// |v| through sqrt_normal (|v|² is 0 or normal here) where VectorisableSqrt, so that loops
   /// over slerp vectorise under -fmath-errno too; std::sqrt (correctly rounded, and faster in
   /// scalar code) otherwise. The two differ by up to 1 ulp, which moves the result by up to
-  /// 1.5 eps for t in [0, 1] (2.25 measured at t = 1.24): batch results are within that of
+  /// 2.5 eps (4·10⁶ random pairs, t in [0, 1]; 2.25 at t = 1.24): batch results are within that of
   /// a scalar build's slerp(), each within its own bound.
   static HAMILTON_ALWAYS_INLINE T norm_of(const Quaternion<T>& v) {
     if constexpr ((std::is_same_v<T, double> || std::is_same_v<T, float>) && VectorisableSqrt) {

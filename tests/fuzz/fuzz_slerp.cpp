@@ -45,17 +45,16 @@ void run(hamilton_fuzz::Input& in) {
   const std::vector<Q> as(n, a), bs(n, b);
   hamilton::batch::slerp(as.data(), bs.data(), t.data(), n, out.data());
   hamilton::batch::slerp(a, b, t.data(), n, out1.data());
-  // Ends a half turn apart (q1·q2 within rounding of 0) have two shortest arcs, and which
-  // one a path takes is the sign of a rounded q1·q2, which FMA contraction can flip: the
-  // paths are compared only where the choice is not a rounding decision.
   for (std::size_t i = 0; i < n; ++i) {
     if (!hamilton::detail::is_finite(t[i])) {
       HAMILTON_FUZZ_CHECK(hamilton_fuzz::has_nan(out[i]));
       HAMILTON_FUZZ_CHECK(hamilton_fuzz::has_nan(out1[i]));
     }
   }
-  const bool ambiguous = hamilton::detail::abs_value(hamilton::dot(a, b)) <= T(8) * eps;
-  for (std::size_t i = 0; i < n && !ambiguous; ++i) {
+  // Ends a half turn apart (q1·q2 within rounding of 0) have two shortest arcs; every path
+  // takes the same one (the dot product that decides is formed alike on every path,
+  // slerp.hpp's far_hemisphere), so the paths are compared there too.
+  for (std::size_t i = 0; i < n; ++i) {
     if (!hamilton::detail::is_finite(t[i])) continue;
     const Q q = hamilton::slerp(a, b, t[i]);
     // θ may differ by an ulp between the paths (FMA contraction, the batch loops' errno-free
