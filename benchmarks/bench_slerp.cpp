@@ -41,10 +41,12 @@ struct FarSlerpInputs {
   }
 };
 
-template <typename Lib, typename T>
+// A loop of each library's per-element SLERP on the pairs of Inputs (near ends by default;
+// FarSlerpInputs: the random-ends rows).
+template <typename Lib, typename T, template <typename> class Inputs = SlerpInputs>
 void slerp(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  const auto& in = bench::cached<SlerpInputs<T>>(n);
+  const auto& in = bench::cached<Inputs<T>>(n);
   bench::Array<typename Lib::template Quat<T>> a, b;
   for (std::size_t i = 0; i < n; ++i) {
     a.push_back(Lib::quat(in.a[i]));
@@ -181,6 +183,13 @@ HAMILTON_BENCH_SLERP(bench::EigenLib, float);
 HAMILTON_BENCH_SLERP(bench::Glm, double);
 HAMILTON_BENCH_SLERP(bench::Glm, float);
 #endif
+
+#define HAMILTON_BENCH_SLERP_FAR(Lib, T) \
+  BENCHMARK_TEMPLATE(slerp, Lib, T, FarSlerpInputs)->Name("slerp_far/" #T "/" + std::string(Lib::name))->Arg(1024)
+HAMILTON_BENCH_SLERP_FAR(bench::Hamilton, double);
+HAMILTON_BENCH_SLERP_FAR(bench::EigenLib, double);
+HAMILTON_BENCH_SLERP_FAR(bench::Hamilton, float);
+HAMILTON_BENCH_SLERP_FAR(bench::EigenLib, float);
 
 BENCHMARK_TEMPLATE(batch_slerp, SlerpInputs<double>)->Name("batch_slerp/double/hamilton")->Apply(bench::sizes);
 BENCHMARK_TEMPLATE(batch_slerp, SlerpInputs<float>)->Name("batch_slerp/float/hamilton")->Apply(bench::sizes);

@@ -17,7 +17,10 @@
 #include <benchmark/benchmark.h>
 
 #include <cstddef>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <string>
 #include <map>
 #include <memory>
 #include <new>
@@ -25,6 +28,26 @@
 #include <vector>
 
 namespace bench {
+
+/// HAMILTON_SIMD_LIMIT=baseline|avx2|avx512 in the environment caps the run-time dispatch
+/// (hamilton::set_simd_limit) for the whole run, before any benchmark: the figures of a CPU
+/// without AVX-512 (or without AVX2) on this one. Unset: the CPU's best.
+inline const bool simd_limit_applied = [] {
+  const char* v = std::getenv("HAMILTON_SIMD_LIMIT");
+  if (v == nullptr) return false;
+  const std::string level(v);
+  if (level == "baseline") {
+    hamilton::set_simd_limit(hamilton::SimdLevel::baseline);
+  } else if (level == "avx2") {
+    hamilton::set_simd_limit(hamilton::SimdLevel::avx2);
+  } else if (level == "avx512") {
+    hamilton::set_simd_limit(hamilton::SimdLevel::avx512);
+  } else {
+    std::fprintf(stderr, "HAMILTON_SIMD_LIMIT=%s: expected baseline, avx2 or avx512\n", v);
+    std::exit(2);
+  }
+  return true;
+}();
 
 /// Allocates on cache-line (64-byte) boundaries. Every array in the benchmarks, for every
 /// library, is allocated so: with 512-bit vectors a loop over 16-byte-aligned data (what

@@ -51,8 +51,23 @@ namespace batch {
 template <typename T>
 void multiply(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILTON_RESTRICT b, std::size_t n,
               Quaternion<T>* HAMILTON_RESTRICT out) {
+  // At the baseline level of a baseline x86-64 build, operator*'s SSE2 kernel, one product
+  // at a time: GCC's vectorisation of the written-out product for SSE2 shuffles the
+  // interleaved components and was 1.3x a loop of operator* (double; 1.1x float).
+#if HAMILTON_SSE_PRODUCT
+  constexpr bool sse_kernel = std::is_same_v<T, double> || std::is_same_v<T, float>;
+  const bool by_sse_kernel = sse_kernel && simd_level() == SimdLevel::baseline;
+#endif
   detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
     const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) HAMILTON_LAMBDA_INLINE {
+#if HAMILTON_SSE_PRODUCT
+      if constexpr (sse_kernel) {
+        if (by_sse_kernel) {
+          for (std::size_t j = 0; j < count; ++j) dst[j] = detail::product_sse2(a[first + j], b[first + j]);
+          return;
+        }
+      }
+#endif
       std::size_t done = 0;
 #if HAMILTON_HAVE_AVX512_KERNELS
       // Double: GCC's own vectorisation of the loop below shuffles the interleaved
