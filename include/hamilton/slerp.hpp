@@ -57,23 +57,26 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> times_pure(const Quaternion<T>& q, const T&
                        T(q.w() * y - q.x() * z + q.z() * x), T(q.w() * z + q.x() * y - q.y() * x));
 }
 
-/// Whether q2 lies on the far hemisphere of q1 (q1·q2 < 0): the one decision of the arc,
-/// made alike on every path (docs/conventions.md). Ends a half turn apart (q1·q2 = 0 exactly,
-/// both arcs equally short) leave a rounding residue whose sign decides, so the dot product
-/// is formed here in one order and without contracting its multiplies and adds into FMA,
-/// whatever the path's target: Clang's dispatched clones contract by default where the
-/// baseline code cannot (`#pragma clang fp contract(off)`); GCC compiles the clones without
-/// contraction (core/dispatch.hpp). Under -ffast-math the order is the compiler's.
+/// q1·q2 for the arc: its sign is the one decision of the arc (q2 is negated when it is
+/// negative), made alike on every path (docs/conventions.md), and its magnitude is cos θ.
+/// Ends a half turn apart (q1·q2 = 0 exactly, both arcs equally short) leave a rounding
+/// residue whose sign decides, so the sum is formed here in one order and without
+/// contracting its multiplies and adds into FMA, whatever the path's target: Clang's
+/// dispatched clones contract by default where the baseline code cannot (`#pragma clang fp
+/// contract(off)`); GCC compiles the clones without contraction (core/dispatch.hpp). Under
+/// -ffast-math the order is the compiler's.
 template <typename T>
-HAMILTON_ALWAYS_INLINE bool far_hemisphere(const Quaternion<T>& q1, const Quaternion<T>& q2) {
+HAMILTON_ALWAYS_INLINE T arc_dot(const Quaternion<T>& q1, const Quaternion<T>& q2) {
   T d;
   {
 #if defined(__clang__)
 #pragma clang fp contract(off)
 #endif
-    d = T(T(q1.w() * q2.w() + q1.x() * q2.x()) + T(q1.y() * q2.y() + q1.z() * q2.z()));
+    // (Left to right, as product_by_components sums the scalar part of q1* q2: the same bits
+    // as that where nothing contracts.)
+    d = T(T(T(q1.w() * q2.w() + q1.x() * q2.x()) + q1.y() * q2.y()) + q1.z() * q2.z());
   }
-  return d < T(0);
+  return d;
 }
 
 /// Whether a per-element slerp is written for vectorised loops (|v| by sqrt_normal, which
@@ -112,13 +115,14 @@ struct GreatCircle {
     // Written with selects rather than branches, so that loops over slerp vectorise; each
     // select chooses between values computed anyway, never a constant that folds what
     // follows (see core/fast_trig.hpp: that would put arithmetic under a branch).
-    const Quaternion<T> r0 = product_by_components(q1.conjugate(), q2);  // scalar part: q1·q2
-    const bool flip = far_hemisphere(q1, q2);
+    const Quaternion<T> r0 = product_by_components(q1.conjugate(), q2);  // vector part: v
+    const T c = arc_dot(q1, q2);  // r0's scalar part, formed alike on every path
+    const bool flip = c < T(0);
     // (Written out, not as loops over the four components: GCC's -O2 does not unroll those,
     // and a loop nest does not vectorise.)
     end = Quaternion<T>(flip ? T(-q2.w()) : q2.w(), flip ? T(-q2.x()) : q2.x(), flip ? T(-q2.y()) : q2.y(),
                         flip ? T(-q2.z()) : q2.z());
-    const T d = flip ? T(-r0.w()) : r0.w();
+    const T d = flip ? T(-c) : c;
     const Quaternion<T> v(T(0), flip ? T(-r0.x()) : r0.x(), flip ? T(-r0.y()) : r0.y(),
                           flip ? T(-r0.z()) : r0.z());
     if constexpr (UnderflowScale<T>::applies) {

@@ -53,7 +53,7 @@ void run(hamilton_fuzz::Input& in) {
   }
   // Ends a half turn apart (q1·q2 within rounding of 0) have two shortest arcs; every path
   // takes the same one (the dot product that decides is formed alike on every path,
-  // slerp.hpp's far_hemisphere), so the paths are compared there too.
+  // slerp.hpp's arc_dot), so the paths are compared there too.
   for (std::size_t i = 0; i < n; ++i) {
     if (!hamilton::detail::is_finite(t[i])) continue;
     const Q q = hamilton::slerp(a, b, t[i]);
