@@ -15,21 +15,19 @@ import os
 import subprocess
 import sys
 
-# (row, batch benchmark, the loop it replaces, Eigen's loop or None), names without the size.
-ROWS = [
-    ("multiply, double", "bench_core", "batch_product/double/hamilton", "product/double/hamilton", "product/double/Eigen"),
-    ("multiply, float", "bench_core", "batch_product/float/hamilton", "product/float/hamilton", "product/float/Eigen"),
-    ("rotate(q[], v[]), double", "bench_core", "batch_rotate/double/hamilton", "rotate/double/hamilton", "rotate/double/Eigen"),
-    ("rotate(q[], v[]), float", "bench_core", "batch_rotate/float/hamilton", "rotate/float/hamilton", "rotate/float/Eigen"),
-    ("to_rotation_matrix, double", "bench_core", "batch_to_matrix/double/hamilton", "to_matrix/double/hamilton", "to_matrix/double/Eigen"),
-    ("to_rotation_matrix, float", "bench_core", "batch_to_matrix/float/hamilton", "to_matrix/float/hamilton", "to_matrix/float/Eigen"),
-    ("from_rotation_matrix, double", "bench_core", "batch_from_matrix/double/hamilton", "from_matrix/double/hamilton", "from_matrix/double/Eigen"),
-    ("from_rotation_matrix, float", "bench_core", "batch_from_matrix/float/hamilton", "from_matrix/float/hamilton", "from_matrix/float/Eigen"),
-    ("slerp, ends within 1 rad, double", "bench_slerp", "batch_slerp/double/hamilton", "slerp/double/hamilton", "slerp/double/Eigen"),
-    ("slerp, ends within 1 rad, float", "bench_slerp", "batch_slerp/float/hamilton", "slerp/float/hamilton", "slerp/float/Eigen"),
-    ("slerp, random ends, double", "bench_slerp", "batch_slerp_far/double/hamilton", "slerp_far/double/hamilton", "slerp_far/double/Eigen"),
-    ("slerp, random ends, float", "bench_slerp", "batch_slerp_far/float/hamilton", "slerp_far/float/hamilton", "slerp_far/float/Eigen"),
+# (row, binary, batch benchmark, the loop it replaces), names without the type and size:
+# each row runs for double and float, against hamilton's loop and Eigen's.
+SPEC = [
+    ("multiply", "bench_core", "batch_product", "product"),
+    ("rotate(q[], v[])", "bench_core", "batch_rotate", "rotate"),
+    ("to_rotation_matrix", "bench_core", "batch_to_matrix", "to_matrix"),
+    ("from_rotation_matrix", "bench_core", "batch_from_matrix", "from_matrix"),
+    ("slerp, ends within 1 rad", "bench_slerp", "batch_slerp", "slerp"),
+    ("slerp, random ends", "bench_slerp", "batch_slerp_far", "slerp_far"),
 ]
+ROWS = [("%s, %s" % (row, t), binary, "%s/%s/hamilton" % (batch, t), "%s/%s/hamilton" % (loop, t),
+         "%s/%s/Eigen" % (loop, t))
+        for row, binary, batch, loop in SPEC for t in ("double", "float")]
 LEVELS = ["avx512", "avx2", "baseline"]
 
 
@@ -41,7 +39,8 @@ def run(binary, names, level, repetitions):
                          env=env, check=True, capture_output=True, text=True).stdout
     times = {}
     for b in json.loads(out)["benchmarks"]:
-        if b.get("aggregate_name") == "median":
+        # (One repetition reports the run itself, no aggregates.)
+        if b.get("aggregate_name") == "median" or (repetitions == 1 and b.get("run_type") == "iteration"):
             times[b["run_name"]] = b["cpu_time"]
     return times
 
@@ -58,7 +57,7 @@ def main():
             names = []
             for r in ROWS:
                 if r[1] == binary:
-                    names += ["%s/%d" % (n, a.size) for n in r[2:] if n]
+                    names += ["%s/%d" % (n, a.size) for n in r[2:]]
             table[(level, binary)] = run(os.path.join(a.build, "benchmarks", binary), names, level, a.repetitions)
     print("| batch / loop (batch / Eigen's loop), n = %d | %s |" % (a.size, " | ".join(LEVELS)))
     print("|---|" + "---|" * len(LEVELS))
