@@ -41,6 +41,14 @@ hamilton_option(HAMILTON_TEST_FAST_MATH "Build and run the test suite a second t
 hamilton_option(HAMILTON_TEST_NATIVE "Build the tests' -march=native and AVX2 variants too (where the machine runs them)" ${PROJECT_IS_TOP_LEVEL})
 hamilton_option(HAMILTON_TEST_DOCS "Build and run every C++ block of docs/*.md" ${PROJECT_IS_TOP_LEVEL})
 hamilton_option(HAMILTON_TEST_COMPILE_CHECKS "Test that each header compiles alone, that a consumer's build prints nothing (GCC and Clang, six flag sets) and that renamed names are deprecated" ${PROJECT_IS_TOP_LEVEL})
+# How many random rotations and SLERP pairs ctest's accuracy_report --check draws (10^5 by
+# default; a sanitizer build at -O0, where they are slow and the figures are not the page's,
+# may take fewer: every figure must still be within its bound).
+if(DEFINED ENV{HAMILTON_TEST_ACCURACY_CASES})
+  set(HAMILTON_TEST_ACCURACY_CASES "$ENV{HAMILTON_TEST_ACCURACY_CASES}" CACHE STRING "Cases for ctest's accuracy_report --check")
+else()
+  set(HAMILTON_TEST_ACCURACY_CASES "100000" CACHE STRING "Cases for ctest's accuracy_report --check")
+endif()
 hamilton_option(HAMILTON_WARNINGS_AS_ERRORS "Treat warnings as errors in hamilton's own targets" OFF)
 hamilton_option(HAMILTON_INSTALL "Generate hamilton's install rules" ${PROJECT_IS_TOP_LEVEL})
 

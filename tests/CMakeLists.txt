@@ -170,7 +170,7 @@ hamilton_add_test(accuracy_report PROGRAM VARIANTS plain native)
 foreach(target IN ITEMS accuracy_report accuracy_report_native)
   if(TARGET ${target})
     add_test(NAME "accuracy: docs/accuracy.md holds for ${target}"
-             COMMAND ${target} --check ${PROJECT_SOURCE_DIR}/docs/accuracy.md)
+             COMMAND ${target} --check ${PROJECT_SOURCE_DIR}/docs/accuracy.md --cases ${HAMILTON_TEST_ACCURACY_CASES})
   endif()
 endforeach()
 add_test(NAME "accuracy: a documented bound below the measured figure is caught"

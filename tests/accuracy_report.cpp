@@ -7,10 +7,12 @@
 //                                      if a row is missing there, if a measured figure
 //                                      exceeds the bound FILE gives, if FILE's bound is not
 //                                      the tests' bound, or, in the build FILE documents,
-//                                      if a measured figure differs from FILE's
+//                                      if a measured figure differs from FILE's (this
+//                                      last with the document's 10^5 cases only)
 //   accuracy_report --cases N ...      N random rotations and SLERP pairs instead of 10^5,
 //                                      N/5 random Euler rotations per sequence instead of
-//                                      20 000 (for the planted test of the check itself)
+//                                      20 000 (for the planted test of the check itself,
+//                                      and CI's sanitizer pass: HAMILTON_TEST_ACCURACY_CASES)
 //
 // ctest runs it with --check in each build it is compiled for ("accuracy: …" tests).
 #include <hamilton/hamilton.hpp>
@@ -198,7 +200,12 @@ double number(const std::string& cell) {
   return end == cell.c_str() ? std::nan("") : v;
 }
 
-int check(const std::vector<Row>& rows, const char* path) {
+/// The number of cases the document's figures are from.
+constexpr std::size_t documented_cases = 100000;
+
+/// Checks rows against the document at path; the figures themselves only where the build and
+/// the number of cases are the document's (fewer cases: each still within its bound).
+int check(const std::vector<Row>& rows, const char* path, bool documented_cases_drawn) {
   const auto doc = table_rows(path);
   int failures = 0;
   const auto fail = [&](const Row& r, const std::string& why) {
@@ -217,7 +224,7 @@ int check(const std::vector<Row>& rows, const char* path) {
     std::snprintf(measured, sizeof measured, "%.2f", r.hamilton);
     if (!(bound == number(r.bound))) fail(r, "the document's bound " + cells.back() + " is not the tests' " + r.bound);
     if (!(r.hamilton <= bound)) fail(r, std::string("measured ") + measured + " eps exceeds the documented bound " + cells.back());
-    if (r.exact) {
+    if (r.exact && documented_cases_drawn) {
       // The figures of the build the document gives: equal to their two decimals.
       if (number(cells[1]) != number(measured))
         fail(r, std::string("measured ") + measured + ", the document says " + cells[1]);
@@ -238,7 +245,7 @@ int check(const std::vector<Row>& rows, const char* path) {
 
 int main(int argc, char** argv) {
   const char* check_path = nullptr;
-  std::size_t n_cases = 100000;
+  std::size_t n_cases = documented_cases;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--check") == 0 && i + 1 < argc) {
       check_path = argv[++i];
@@ -275,5 +282,5 @@ int main(int argc, char** argv) {
   std::printf("%zu rotations.\n", cases.size());
   if (check_path == nullptr) return 0;
   rows.insert(rows.end(), native.begin(), native.end());
-  return check(rows, check_path);
+  return check(rows, check_path, n_cases == documented_cases);
 }
