@@ -23,7 +23,9 @@
 // dispatched or built for, float slerp runs sixteen at a time by the chord polynomial
 // (hamilton/kernels/slerp_chord_avx512.hpp: the same bits as slerp() in a baseline build, 5× the
 // speed of the compiler's loop for t ∈ [0, 1] and attitudes within 90°; other elements by the
-// general form).
+// general form). Below AVX-512 in a baseline x86-64 build, batch::slerp is a loop of slerp()
+// (its SSE2 kernels, the same bits), which GCC's vectorisation of the general form for SSE2 or
+// AVX2 was 1.4-4.6x slower than.
 //
 // Preconditions, as for the scalar functions (unit quaternions, rotation matrices), are
 // not checked here. Output arrays must not overlap the inputs.
@@ -171,6 +173,17 @@ void slerp(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILT
   if constexpr (std::is_same_v<T, float>) {
     if (detail::avx512_kernels_active()) {
       detail::avx512_slerp::slerp_batch(a, b, t, out, n);
+      return;
+    }
+  }
+#endif
+#if HAMILTON_SSE_SLERP
+  // Below AVX-512 in a baseline x86-64 build, slerp()'s own SSE2 kernels one element at a time
+  // (the same bits as slerp()): GCC's vectorisation of the general form for SSE2 or AVX2 was
+  // 4.3-4.6x a loop of slerp() on ends within 90° and 1.4-1.5x on random ends.
+  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, float>) {
+    if (simd_level() != SimdLevel::avx512) {
+      for (std::size_t i = 0; i < n; ++i) out[i] = hamilton::slerp(a[i], b[i], t[i]);
       return;
     }
   }

@@ -13,9 +13,10 @@
 // rounding does to A, so ends so close that A underflows need no scaling.
 //
 // Taken for t ∈ [0, 1] and ends at most π/4 apart on the unit sphere (θ ≤ π/4: attitudes within
-// 90°, A ≤ 2 − √2), which covers interpolation between samples of any real trajectory; other
-// t, larger turns and non-finite input return false and slerp() takes the general form
-// (slerp.hpp). The polynomials are fits on exactly those ranges, computed for hamilton by
+// 90°, A ≤ 2 − √2), which covers interpolation between samples of any real trajectory. Double
+// turns beyond 90° with t ∈ [−1, 2] take the far form of kernels/slerp_far_sse2.hpp from the same
+// A and B; other t, float's larger turns and non-finite input return false and slerp() takes the
+// general form (slerp.hpp). The polynomials are fits on exactly those ranges, computed for hamilton by
 // tools/fit_slerp_polynomials.py (mpmath, numpy), each below 0.1 eps before the kernel's rounding.
 //
 // Accuracy (tests/test_slerp.cpp, against long double by a different formula): ≤ 2 eps in
@@ -27,6 +28,7 @@
 #include <hamilton/core/fast_trig.hpp>
 #include <hamilton/kernels/product_sse2.hpp>
 #include <hamilton/kernels/slerp_chord.hpp>
+#include <hamilton/kernels/slerp_far_sse2.hpp>
 
 #if HAMILTON_SSE_SLERP
 #include <emmintrin.h>
@@ -46,6 +48,14 @@ HAMILTON_ALWAYS_INLINE __m128 select_ps(__m128 mask, __m128 yes, __m128 no) {
   return _mm_or_ps(_mm_and_ps(mask, yes), _mm_andnot_ps(mask, no));
 }
 
+/// q1·q2 as detail::arc_dot forms it (slerp.hpp: left to right; nothing contracts in a baseline
+/// x86-64 build): its sign decides the arc, so that ends a half turn apart take the same arc in
+/// every form.
+template <typename T>
+HAMILTON_ALWAYS_INLINE T slerp_arc_dot(const T* q1, const T* q2) {
+  return T(T(T(q1[0] * q2[0] + q1[1] * q2[1]) + q1[2] * q2[2]) + q1[3] * q2[3]);
+}
+
 /// P(x²) of sin x / x = 1 + x² P(x²) for both lanes, x ∈ [0, π/4]: degree 5 (Estrin).
 HAMILTON_ALWAYS_INLINE __m128d sinc_tail(__m128d x2) {
   const auto c = [](double v) { return _mm_set1_pd(v); };
@@ -58,12 +68,12 @@ HAMILTON_ALWAYS_INLINE __m128d sinc_tail(__m128d x2) {
 }
 
 /// slerp(q1, q2, t) into r for t ∈ [0, 1] and attitudes within 90° (see the top of this
-/// file), returning true; false (r untouched) otherwise. Double: A and B in parallel, z = A/B =
+/// file), or by the far form for larger turns and t ∈ [−1, 2] (kernels/slerp_far_sse2.hpp),
+/// returning true; false (r untouched) otherwise. Within 90°: A and B in parallel, z = A/B =
 /// tan²(θ/2), θ/2 = √z g(z) with g from the atan polynomial of fast_trig.hpp (so θ² = 4z g²),
 /// and θ/sin θ = g (1 + z) since sin θ = 2√z/(1 + z).
 /// Precondition: q1 and q2 unit, each four doubles (w, x, y, z) 16-byte aligned, as is r.
 HAMILTON_ALWAYS_INLINE bool slerp_sse2(const double* q1, const double* q2, double t, double* r) {
-  if (!(t >= 0.0 && t <= 1.0)) return false;
   const __m128d a01 = _mm_load_pd(q1), a23 = _mm_load_pd(q1 + 2);
   const __m128d b01 = _mm_load_pd(q2), b23 = _mm_load_pd(q2 + 2);
   // |q1 ∓ q2|² side by side rather than the sign of q1·q2 first: one step shorter.
@@ -75,7 +85,16 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const double* q1, const double* q2, doubl
   const __m128d plus_minus = _mm_shuffle_pd(minus_plus, minus_plus, 1);
   const __m128d chord2 = _mm_min_sd(minus_plus, plus_minus);  // A (lane 0)
   const double A = _mm_cvtsd_f64(chord2);
-  if (!(A <= slerp_sse2_max_chord2<double>)) return false;  // NaN as well
+  if (!(t >= 0.0 && t <= 1.0 && A <= slerp_sse2_max_chord2<double>)) {  // NaN as well
+    // Attitudes more than 90° apart, or t ∈ [−1, 0) ∪ (1, 2]: the far form
+    // (kernels/slerp_far_sse2.hpp), or else the general one.
+    if (!slerp_far_applies(A, slerp_sse2_max_chord2<double>, t)) return false;
+    __m128d r01, r23;
+    slerp_far_sse2(q1, q2, b01, b23, minus_plus, slerp_arc_dot(q1, q2), t, r01, r23);
+    _mm_store_pd(r, r01);
+    _mm_store_pd(r + 2, r23);
+    return true;
+  }
   const double z = _mm_cvtsd_f64(_mm_div_sd(chord2, _mm_max_sd(minus_plus, plus_minus)));
   // q2 negated where |q1 − q2| > |q1 + q2| (q1·q2 < 0): the shorter arc.
   const __m128d flip = _mm_cmpgt_pd(_mm_unpacklo_pd(minus_plus, minus_plus), _mm_unpackhi_pd(minus_plus, minus_plus));
@@ -113,7 +132,6 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const double* q1, const double* q2, doubl
 /// is twice as long: 0.64× Eigen's time against 0.51×).
 /// Precondition: q1 and q2 unit, each four floats (w, x, y, z) 16-byte aligned, as is r.
 HAMILTON_ALWAYS_INLINE bool slerp_sse2(const float* q1, const float* q2, float t, float* r) {
-  if (!(t >= 0.0f && t <= 1.0f)) return false;
   // The constants in lanes (w = 1 − t, w = t, w = 1 − t, w = t): lanes 0 and 1 carry h_0, h_1
   // and h_4, lanes 2 and 3 h_2 and h_3, so that one multiply-add by A gives both h_0 + A h_1
   // and h_2 + A h_3. (Not _mm_set1_ps: GCC loads a uniform constant as a scalar and broadcasts.)
@@ -141,7 +159,7 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const float* q1, const float* q2, float t
   const __m128 minus_plus = _mm_add_ps(h, _mm_movehl_ps(h, h));  // lanes |q1 − q2|², |q1 + q2|²
   const __m128 Av = _mm_min_ps(float_lanes<_MM_SHUFFLE(1, 0, 1, 0)>(minus_plus),
                                float_lanes<_MM_SHUFFLE(0, 1, 0, 1)>(minus_plus));
-  if (!(_mm_cvtss_f32(Av) <= C::max_chord2)) return false;  // NaN as well
+  if (!(t >= 0.0f && t <= 1.0f && _mm_cvtss_f32(Av) <= C::max_chord2)) return false;  // NaN as well
   const __m128 flip = _mm_cmpgt_ps(float_lanes<0x00>(minus_plus), float_lanes<0x55>(minus_plus));
   // (The sign bits as the mask shifted, one instruction: GCC broadcasts _mm_set1_ps(-0.0f).)
   const __m128 e = _mm_xor_ps(b, _mm_castsi128_ps(_mm_slli_epi32(_mm_castps_si128(flip), 31)));
