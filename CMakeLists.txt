@@ -66,7 +66,9 @@ target_compile_features(hamilton INTERFACE cxx_std_17)
 target_include_directories(hamilton INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(hamilton INTERFACE Eigen3::Eigen)
+# std::thread for the Threads forms of the batch operations (core/parallel.hpp).
+find_package(Threads REQUIRED)
+target_link_libraries(hamilton INTERFACE Eigen3::Eigen Threads::Threads)
 
 include(cmake/HamiltonWarnings.cmake)
 

@@ -22,6 +22,7 @@ set(HAMILTON_BENCHMARKS
   bench_georeference
   bench_tangent
   bench_estimation
+  bench_parallel
 )
 foreach(name IN LISTS HAMILTON_BENCHMARKS)
   foreach(variant IN LISTS HAMILTON_BENCH_VARIANTS)

@@ -326,6 +326,15 @@ class AttitudeSpline {
     sample_checked(query_times, n, out, checked_queries(query_times, n));
   }
 
+  /// sample() on up to threads.count threads (core/parallel.hpp): the same results bit for bit
+  /// and the same exceptions (tests/test_parallel.cpp); below 16384 times per thread, fewer
+  /// threads.
+  void sample(Threads threads, const Time* query_times, std::size_t n, Quaternion<T>* out) const {
+    detail::parallel_sample(
+        threads, times_, query_times, n, [&](const Time* t, std::size_t m) { return checked_queries(t, m); },
+        [&](std::size_t f, std::size_t m, const QueryScan& scan) { sample_checked(query_times + f, m, out + f, scan); });
+  }
+
   /// As AttitudeTrajectory's: sample()'s one scan of the times, throwing as at() does.
   QueryScan checked_queries(const Time* query_times, std::size_t n) const {
     const auto refuse_nan = [] { fail("query time is NaN"); };

@@ -33,6 +33,7 @@
 
 #include <hamilton/kernels/product_avx512.hpp>
 #include <hamilton/core/batch_loop.hpp>
+#include <hamilton/core/parallel.hpp>
 #include <hamilton/core/scalar.hpp>
 #include <hamilton/impl/batch_slerp_avx512.hpp>
 #include <hamilton/dispatch.hpp>
@@ -213,6 +214,74 @@ void slerp(const Quaternion<T>& a, const Quaternion<T>& b, const T* HAMILTON_RES
     };
     detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
   });
+}
+
+// ---- The thread-parallel forms --------------------------------------------------------
+// Each takes Threads first (core/parallel.hpp) and splits the elements into contiguous ranges
+// of multiples of 64 from the output's first 64-byte boundary, one per thread, each computed by
+// the serial form: the same results bit for bit (tests/test_parallel.cpp). Below 16384 elements per thread, fewer threads.
+
+/// multiply() on up to threads.count threads.
+template <typename T>
+void multiply(Threads threads, const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILTON_RESTRICT b,
+              std::size_t n, Quaternion<T>* HAMILTON_RESTRICT out) {
+  detail::parallel_ranges(
+      threads, n, 64, [&](std::size_t f, std::size_t m) { multiply(a + f, b + f, m, out + f); },
+      detail::elements_before_cache_line(out, n));
+}
+
+/// rotate(q, v, n, out) on up to threads.count threads.
+template <typename T>
+void rotate(Threads threads, const Quaternion<T>& q, const Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT v, std::size_t n,
+            Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT out) {
+  detail::parallel_ranges(
+      threads, n, 64, [&](std::size_t f, std::size_t m) { rotate(q, v + f, m, out + f); },
+      detail::elements_before_cache_line(out, n));
+}
+
+/// rotate(q[], v[], n, out) on up to threads.count threads.
+template <typename T>
+void rotate(Threads threads, const Quaternion<T>* HAMILTON_RESTRICT q, const Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT v,
+            std::size_t n, Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT out) {
+  detail::parallel_ranges(
+      threads, n, 64, [&](std::size_t f, std::size_t m) { rotate(q + f, v + f, m, out + f); },
+      detail::elements_before_cache_line(out, n));
+}
+
+/// to_rotation_matrix(q[], n, out) on up to threads.count threads.
+template <typename T>
+void to_rotation_matrix(Threads threads, const Quaternion<T>* HAMILTON_RESTRICT q, std::size_t n,
+                        Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT out) {
+  detail::parallel_ranges(
+      threads, n, 64, [&](std::size_t f, std::size_t m) { to_rotation_matrix(q + f, m, out + f); },
+      detail::elements_before_cache_line(out, n));
+}
+
+/// from_rotation_matrix(R[], n, out) on up to threads.count threads.
+template <typename T>
+void from_rotation_matrix(Threads threads, const Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT R, std::size_t n,
+                          Quaternion<T>* HAMILTON_RESTRICT out) {
+  detail::parallel_ranges(
+      threads, n, 64, [&](std::size_t f, std::size_t m) { from_rotation_matrix(R + f, m, out + f); },
+      detail::elements_before_cache_line(out, n));
+}
+
+/// slerp(a[], b[], t[], n, out) on up to threads.count threads.
+template <typename T>
+void slerp(Threads threads, const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILTON_RESTRICT b,
+           const T* HAMILTON_RESTRICT t, std::size_t n, Quaternion<T>* HAMILTON_RESTRICT out) {
+  detail::parallel_ranges(
+      threads, n, 64, [&](std::size_t f, std::size_t m) { slerp(a + f, b + f, t + f, m, out + f); },
+      detail::elements_before_cache_line(out, n));
+}
+
+/// slerp(a, b, t[], n, out) on up to threads.count threads.
+template <typename T>
+void slerp(Threads threads, const Quaternion<T>& a, const Quaternion<T>& b, const T* HAMILTON_RESTRICT t, std::size_t n,
+           Quaternion<T>* HAMILTON_RESTRICT out) {
+  detail::parallel_ranges(
+      threads, n, 64, [&](std::size_t f, std::size_t m) { slerp(a, b, t + f, m, out + f); },
+      detail::elements_before_cache_line(out, n));
 }
 
 // The orders of the first release (output before count), kept one release.

@@ -66,6 +66,17 @@ void to_mapping_frame(const PoseTrajectory<T, Time>& trajectory, const Georefere
   detail::georeference_batch<false>("to_mapping_frame", trajectory, g, times, points, n, out);
 }
 
+/// to_mapping_frame on up to threads.count threads (core/parallel.hpp): ranges of whole chunks
+/// of 2048 points, the same results bit for bit (tests/test_parallel.cpp); the same exceptions,
+/// but outputs past the offender's chunk may have been written. Below 16384 points per thread,
+/// fewer threads.
+template <typename T, typename Time, typename S, typename Q>
+void to_mapping_frame(Threads threads, const PoseTrajectory<T, Time>& trajectory,
+                      const GeoreferenceParameters<T, Time>& g, const Time* times,
+                      const Eigen::Matrix<S, 3, 1>* points, std::size_t n, Eigen::Matrix<Q, 3, 1>* out) {
+  detail::georeference_batch<false>(threads, "to_mapping_frame", trajectory, g, times, points, n, out);
+}
+
 /// One sensor point at sensor time t into the mapping frame (see the batch form).
 template <typename T, typename Time>
 typename PoseTrajectory<T, Time>::Position to_mapping_frame(const PoseTrajectory<T, Time>& trajectory,
@@ -85,6 +96,14 @@ void to_sensor_frame(const PoseTrajectory<T, Time>& trajectory, const Georeferen
                      const Time* times, const Eigen::Matrix<S, 3, 1>* points, std::size_t n,
                      Eigen::Matrix<Q, 3, 1>* out) {
   detail::georeference_batch<true>("to_sensor_frame", trajectory, g, times, points, n, out);
+}
+
+/// to_sensor_frame on up to threads.count threads (see to_mapping_frame's threaded form).
+template <typename T, typename Time, typename S, typename Q>
+void to_sensor_frame(Threads threads, const PoseTrajectory<T, Time>& trajectory,
+                     const GeoreferenceParameters<T, Time>& g, const Time* times,
+                     const Eigen::Matrix<S, 3, 1>* points, std::size_t n, Eigen::Matrix<Q, 3, 1>* out) {
+  detail::georeference_batch<true>(threads, "to_sensor_frame", trajectory, g, times, points, n, out);
 }
 
 /// One mapping-frame point (less the origin) into the sensor frame at sensor time t.

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <hamilton/core/dispatch.hpp>
+#include <hamilton/core/parallel.hpp>
 #include <hamilton/core/scalar.hpp>
 #include <hamilton/impl/sorted_queries.hpp>
 #include <hamilton/kernels/fused_segment.hpp>
@@ -183,9 +184,11 @@ class GeoreferenceBatch {
       !inverse && std::is_same_v<T, double> && std::is_same_v<Time, double> && std::is_same_v<P, double>;
 
   // Checks the parameters: finite, rotations unit to within 10⁻³ (then normalised).
+  // (index_offset: the index of points[0] in the caller's arrays, for the messages.)
   GeoreferenceBatch(const char* who, const Trajectory& trajectory, const G& g, const Time* times,
-                    const Point* points, std::size_t n, Output* out)
-      : who_(who), trajectory_(trajectory), g_(g), times_(times), points_(points), n_(n), out_(out) {
+                    const Point* points, std::size_t n, Output* out, std::size_t index_offset = 0)
+      : who_(who), trajectory_(trajectory), g_(g), times_(times), points_(points), n_(n), out_(out),
+        index_offset_(index_offset) {
     if (!finite3(g.lever_arm)) refuse("the lever arm is not finite");
     if (!finite3(g.origin)) refuse("the origin is not finite");
     if (!is_finite(g.time_offset)) refuse("the time offset is not finite");
@@ -235,7 +238,7 @@ class GeoreferenceBatch {
   [[noreturn]] void fail(std::size_t i, const std::string& what, bool range) const {
     std::ostringstream os;
     os.precision(17);
-    os << "hamilton::" << who_ << ": point " << i << " (time " << times_[i] << "): " << what;
+    os << "hamilton::" << who_ << ": point " << index_offset_ + i << " (time " << times_[i] << "): " << what;
     if (range) throw std::out_of_range(os.str());
     throw std::invalid_argument(os.str());
   }
@@ -477,6 +480,7 @@ class GeoreferenceBatch {
   std::vector<Time> shifted_;      // the chunk's INS times, where the offset is not zero
   std::vector<Quaternion<T>> q_;   // the sampled poses, for the general form
   std::vector<Position> r_;
+  std::size_t index_offset_;
   std::size_t fused_k_ = static_cast<std::size_t>(-1);
   int fused_class_ = 0;
   FusedSegment fused_{};
@@ -488,6 +492,20 @@ void georeference_batch(const char* who, const Trajectory& trajectory, const G& 
                         const typename Trajectory::TimeType* times, const Eigen::Matrix<S, 3, 1>* points, std::size_t n,
                         Eigen::Matrix<Q, 3, 1>* out) {
   GeoreferenceBatch<inverse, Trajectory, G, S, Q>(who, trajectory, g, times, points, n, out).run();
+}
+
+/// The batch on up to threads.count threads: ranges of whole chunks (core/parallel.hpp), each
+/// run as the serial batch runs its chunks, so the same results bit for bit; an exception is
+/// the serial form's (the lowest range's first offender), but outputs of any range may have
+/// been written by then.
+template <bool inverse, typename Trajectory, typename G, typename S, typename Q>
+void georeference_batch(Threads threads, const char* who, const Trajectory& trajectory, const G& g,
+                        const typename Trajectory::TimeType* times, const Eigen::Matrix<S, 3, 1>* points, std::size_t n,
+                        Eigen::Matrix<Q, 3, 1>* out) {
+  using Batch = GeoreferenceBatch<inverse, Trajectory, G, S, Q>;
+  parallel_ranges(threads, n, Batch::chunk, [&](std::size_t f, std::size_t m) {
+    Batch(who, trajectory, g, times + f, points + f, m, out + f, f).run();
+  });
 }
 
 }  // namespace detail

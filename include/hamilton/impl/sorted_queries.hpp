@@ -3,8 +3,9 @@
 // walk that splits sorted queries into runs inside one segment.
 #pragma once
 
-#include <hamilton/core/scalar.hpp>
 #include <hamilton/core/dispatch.hpp>
+#include <hamilton/core/parallel.hpp>
+#include <hamilton/core/scalar.hpp>
 
 #include <algorithm>
 #include <cstddef>
@@ -99,6 +100,40 @@ QueryScan checked_queries(const Time* t, std::size_t n, const Time& lo, const Ti
     }
   }
   return scan;
+}
+
+/// The first index at or after b where a sorted batch of n query times starts a new run of
+/// for_each_segment_run over these knots, or b itself where t[b] lies outside the span (those
+/// times are taken one by one): a range that starts there is split into the serial form's runs.
+template <typename Time>
+std::size_t next_run_start(const std::vector<Time>& knots, const Time* t, std::size_t n, std::size_t b) {
+  if (b >= n || !(t[b] >= knots.front()) || t[b] >= knots.back()) return b;
+  const Time& end = knots[segment_of(knots, t[b]) + 1];
+  return static_cast<std::size_t>(std::lower_bound(t + b, t + n, end) - t);
+}
+
+/// A trajectory's sample() on up to threads.count threads (core/parallel.hpp): the times checked
+/// in ranges of multiples of 2048 (check(times, count) → QueryScan, throwing as the serial check
+/// does; the lowest range's exception is the one rethrown) and the scans combined into the whole
+/// batch's (sorted also across the ranges' ends); then sample(first, count, scan) by range,
+/// sorted batches split where a run of one segment starts (next_run_start), so that every run
+/// is the serial form's and every time is computed as it computes it.
+template <typename Time, typename Check, typename Sample>
+void parallel_sample(Threads threads, const std::vector<Time>& knots, const Time* t, std::size_t n, Check&& check,
+                     Sample&& sample) {
+  if (n == 0) return;
+  constexpr std::size_t grain = 2048;
+  std::vector<QueryScan> scans(n / grain + 1, QueryScan{true, true});
+  parallel_ranges(threads, n, grain, [&](std::size_t f, std::size_t m) { scans[f / grain] = check(t + f, m); });
+  QueryScan whole{true, true};
+  for (const QueryScan& s : scans) {
+    whole.inside = whole.inside && s.inside;
+    whole.sorted = whole.sorted && s.sorted;
+  }
+  for (std::size_t b = grain; b < n && whole.sorted; b += grain) whole.sorted = t[b - 1] <= t[b];
+  parallel_ranges_at(
+      threads, n, [&](std::size_t b) { return whole.sorted ? next_run_start(knots, t, n, b) : b; },
+      [&](std::size_t f, std::size_t m) { sample(f, m, whole); });
 }
 
 /// Splits the sorted queries t[i, n) that lie in the knots' span into runs inside one
