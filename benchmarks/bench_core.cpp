@@ -288,7 +288,7 @@ void copy_bandwidth(benchmark::State& state) {
       ->Apply(bench::sizes);                                                                                  \
   BENCHMARK_TEMPLATE(rotate_one_quaternion_eigen, T)->Name("rotate_one_quaternion/" #T "/Eigen")->Apply(bench::sizes); \
   BENCHMARK_TEMPLATE(batch_to_matrix, T)->Name("batch_to_matrix/" #T "/hamilton")->Apply(bench::sizes);       \
-  BENCHMARK_TEMPLATE(batch_from_matrix, T)->Name("batch_from_matrix/" #T "/hamilton")->Apply(bench::sizes);   \
+  BENCHMARK_TEMPLATE(batch_from_matrix, T)->Name("batch_from_matrix/" #T "/hamilton")->Apply(bench::sizes_with_unlearnt);   \
   BENCHMARK_TEMPLATE(copy_bandwidth, T)->Name("copy/" #T "/memcpy")->Apply(bench::sizes)
 
 #define HAMILTON_BENCH_SIZED(fn, Lib, T) \

@@ -6,6 +6,7 @@
 // -march=native, for the AVX-512 kernels where the machine has them.
 #include <hamilton/batch.hpp>
 #include <hamilton/dispatch.hpp>
+#include <hamilton/random.hpp>
 #include <hamilton/trajectory.hpp>
 
 #include "support/build_flags.hpp"
@@ -14,6 +15,8 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <initializer_list>
 #include <limits>
 #include <new>
@@ -331,4 +334,68 @@ TEST_CASE("every dispatch path equals the scalar functions", "[batch][dispatch]"
     check_trajectory_sampling<double>();
     check_trajectory_sampling<float>();
   }
+}
+
+// The batch SLERP kernels perform slerp()'s baseline operations (kernels/slerp_sse2.hpp): in a
+// baseline x86-64 build batch::slerp equals slerp() bit for bit at the baseline level, in double
+// at the AVX2 level too (its far form is slerp()'s), and elsewhere where its chord kernels apply
+// (t ∈ [0, 1], ends within 90°; the others take the far form in double for float on AVX2 and
+// the vectorised general form on AVX-512, within the batch bound).
+namespace {
+
+template <typename T>
+void check_slerp_bits(hamilton::SimdLevel level) {
+  std::mt19937_64 g(91);
+  std::uniform_real_distribution<double> U(-0.5, 1.5), coin(0, 1);
+  const std::size_t n = 4099;
+  std::vector<hamilton::Quaternion<T>> a(n), b(n), out(n);
+  std::vector<T> t(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    a[i] = to<T>(haar_quaternion(g));
+    // Near ends (up to 1.6 rad, either hemisphere), independent ends, equal ends, half turns.
+    const double c = coin(g);
+    b[i] = c < 0.5 ? hamilton::random_rotation_near(a[i], T(1.6), g)
+         : c < 0.9 ? to<T>(haar_quaternion(g))
+         : c < 0.95 ? a[i]
+                    : a[i] * hamilton::Quaternion<T>(0, 0, 1, 0);
+    if (coin(g) < 0.5) b[i] = -b[i];
+    t[i] = i % 17 == 0 ? T(0) : i % 17 == 1 ? T(1) : static_cast<T>(coin(g) < 0.6 ? coin(g) : U(g));
+  }
+  hamilton::batch::slerp(a.data(), b.data(), t.data(), n, out.data());
+  std::size_t compared = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const hamilton::Quaternion<T> s = hamilton::slerp(a[i], b[i], t[i]);
+    const bool kernel_range = t[i] >= T(0) && t[i] <= T(1) && std::abs(static_cast<double>(hamilton::dot(a[i], b[i]))) >= 0.7072;
+    // (Float's far elements take the far form in double on AVX2, the general form on AVX-512.)
+    const bool far_form_differs = level == hamilton::SimdLevel::avx512 ||
+                                  (level == hamilton::SimdLevel::avx2 && std::is_same_v<T, float>);
+    if (far_form_differs && !kernel_range) continue;
+    ++compared;
+    INFO((std::is_same_v<T, float> ? "float" : "double") << " element " << i << ", t = " << t[i]);
+    REQUIRE(std::memcmp(s.data(), out[i].data(), sizeof(s)) == 0);
+  }
+  CHECK(compared > n / 3);
+}
+
+}  // namespace
+
+TEST_CASE("batch::slerp equals slerp() bit for bit on its kernels' paths (baseline builds)", "[batch][dispatch]") {
+#if !HAMILTON_SSE_SLERP
+  WARN("SKIPPED: slerp() takes its SSE2 kernels only in baseline x86-64 builds");
+  return;
+#else
+  const SimdLimitReset reset;
+  const hamilton::SimdLevel best = hamilton::simd_level();
+  for (const hamilton::SimdLevel level :
+       {hamilton::SimdLevel::baseline, hamilton::SimdLevel::avx2, hamilton::SimdLevel::avx512}) {
+    hamilton::set_simd_limit(level);
+    if (hamilton::simd_level() != level) {
+      WARN("level " << static_cast<int>(level) << " is not supported here: not run (best " << static_cast<int>(best) << ")");
+      continue;
+    }
+    INFO("simd level " << static_cast<int>(level));
+    check_slerp_bits<double>(level);
+    check_slerp_bits<float>(level);
+  }
+#endif
 }

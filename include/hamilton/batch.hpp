@@ -23,9 +23,10 @@
 // dispatched or built for, float slerp runs sixteen at a time by the chord polynomial
 // (hamilton/kernels/slerp_chord_avx512.hpp: the same bits as slerp() in a baseline build, 5× the
 // speed of the compiler's loop for t ∈ [0, 1] and attitudes within 90°; other elements by the
-// general form). Below AVX-512 in a baseline x86-64 build, batch::slerp is a loop of slerp()
-// (its SSE2 kernels, the same bits), which GCC's vectorisation of the general form for SSE2 or
-// AVX2 was 1.4-4.6x slower than.
+// general form); double runs four at a time by the A/B form of slerp()'s baseline kernel
+// (hamilton/kernels/slerp_chord_double_avx2.hpp, also on AVX-512), and on AVX2 float eight at a
+// time by the chord polynomial (kernels/slerp_chord_avx2.hpp). At the baseline level of a
+// baseline x86-64 build batch::slerp is a loop of slerp() (its SSE2 kernels, the same bits).
 //
 // Preconditions, as for the scalar functions (unit quaternions, rotation matrices), are
 // not checked here. Output arrays must not overlap the inputs.
@@ -35,7 +36,7 @@
 #include <hamilton/core/batch_loop.hpp>
 #include <hamilton/core/parallel.hpp>
 #include <hamilton/core/scalar.hpp>
-#include <hamilton/impl/batch_slerp_avx512.hpp>
+#include <hamilton/impl/batch_slerp_kernels.hpp>
 #include <hamilton/dispatch.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation.hpp>
@@ -168,27 +169,40 @@ void from_rotation_matrix(const Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT R, std
 template <typename T>
 void slerp(const Quaternion<T>* HAMILTON_RESTRICT a, const Quaternion<T>* HAMILTON_RESTRICT b,
            const T* HAMILTON_RESTRICT t, std::size_t n, Quaternion<T>* HAMILTON_RESTRICT out) {
+  constexpr bool by_kernels = std::is_same_v<T, float> || std::is_same_v<T, double>;
 #if HAMILTON_AVX512_KERNELS
-  // Float on AVX-512: sixteen at a time by the chord polynomial (kernels/slerp_chord_avx512.hpp),
-  // the same bits as slerp() in a baseline build.
-  if constexpr (std::is_same_v<T, float>) {
+  // On AVX-512, float sixteen at a time by the chord polynomial (kernels/slerp_chord_avx512.hpp)
+  // and double sixteen at a time, four blocks of four, by its A/B form
+  // (kernels/slerp_chord_double_avx2.hpp): the same bits as slerp() in a baseline build where
+  // they apply; the others by the general form, vectorised.
+  if constexpr (by_kernels) {
     if (detail::avx512_kernels_active()) {
       detail::avx512_slerp::slerp_batch(a, b, t, out, n);
       return;
     }
   }
 #endif
-#if HAMILTON_SSE_SLERP
-  // Below AVX-512 in a baseline x86-64 build, slerp()'s own SSE2 kernels one element at a time
-  // (the same bits as slerp()): GCC's vectorisation of the general form for SSE2 or AVX2 was
-  // 4.3-4.6x a loop of slerp() on ends within 90° and 1.4-1.5x on random ends.
-  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, float>) {
-    if (simd_level() != SimdLevel::avx512) {
-      for (std::size_t i = 0; i < n; ++i) out[i] = hamilton::slerp(a[i], b[i], t[i]);
+#if HAMILTON_AVX2_KERNELS
+  // On AVX2, float eight and double four at a time by the same forms (kernels/slerp_chord_avx2.hpp,
+  // kernels/slerp_chord_double_avx2.hpp), the others by slerp(): the same bits as slerp() in a
+  // baseline build.
+  if constexpr (by_kernels) {
+    if (detail::avx2_kernels_active()) {
+      detail::avx2_slerp::slerp_batch(a, b, t, out, n);
       return;
     }
   }
 #endif
+#if HAMILTON_SSE_SLERP
+  // At the baseline level of a baseline x86-64 build, slerp()'s own SSE2 kernels one element at
+  // a time (the same bits as slerp()): GCC's vectorisation of the general form for SSE2 was
+  // 4.6x a loop of slerp() on ends within 90° and 1.5x on random ends.
+  if constexpr (by_kernels) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = hamilton::slerp(a[i], b[i], t[i]);
+    return;
+  }
+#endif
+  (void)by_kernels;
   detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
     const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count)
                           HAMILTON_LAMBDA_INLINE {

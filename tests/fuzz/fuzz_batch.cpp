@@ -4,6 +4,7 @@
 // element by element (to 2 eps: the vectorised loops may contract multiply-adds
 // differently), and writes nothing outside [0, n).
 #include <hamilton/batch.hpp>
+#include <hamilton/dispatch.hpp>
 
 #include "fuzz_support.hpp"
 
@@ -94,23 +95,31 @@ void run(hamilton_fuzz::Input& in) {
     const Q s = hamilton::from_rotation_matrix(m[i]);
     HAMILTON_FUZZ_CHECK(std::memcmp(qo[i].data(), s.data(), sizeof(Q)) == 0);  // one answer on every path
   }
-  // An ulp of θ between the paths moves the angle t·θ by |t| ulps (see fuzz_slerp.cpp).
-  const auto slerp_tol = [&](T x) { return T(hamilton_fuzz::batch_eps) * eps * T(std::abs(x) > T(1) ? 2 * std::abs(x) : 1); };
+  // An ulp of θ between the paths moves the angle t·θ by |t| ulps (see fuzz_slerp.cpp); the batch
+  // SLERP's bound is 3 eps (docs/conventions.md: its kernels' forms against slerp()'s).
+  const int slerp_eps = hamilton_fuzz::batch_eps > 3 ? hamilton_fuzz::batch_eps : 3;
+  const auto slerp_tol = [&](T x) { return T(slerp_eps) * eps * T(std::abs(x) > T(1) ? 2 * std::abs(x) : 1); };
   // Ends a half turn apart: which of the two arcs is a rounding decision (see fuzz_slerp.cpp).
   const auto ambiguous = [&](const Q& p, const Q& q) { return std::abs(hamilton::dot(p, q)) <= T(8) * eps; };
-  hamilton::batch::slerp(a.data(), b.data(), t.data(), n, qo.data());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (ambiguous(a[i], b[i])) continue;
-    // Float on AVX-512 takes the chord polynomial where it applies (kernels/slerp_chord_avx512.hpp),
-    // slerp_by_chord's formula; slerp() takes the general form in AVX builds.
-    Q expected = hamilton::slerp(a[i], b[i], t[i]);
-#if HAMILTON_AVX512_KERNELS
-    if constexpr (std::is_same_v<T, float>) {
-      if (hamilton::detail::avx512_kernels_active()) hamilton::detail::slerp_by_chord(a[i].data(), b[i].data(), t[i], expected.data());
+  // Every dispatch level in turn (the AVX2 and AVX-512 kernels, and the baseline loop).
+  for (const auto level : {hamilton::SimdLevel::baseline, hamilton::SimdLevel::avx2, hamilton::SimdLevel::avx512}) {
+    hamilton::set_simd_limit(level);
+    hamilton::batch::slerp(a.data(), b.data(), t.data(), n, qo.data());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (ambiguous(a[i], b[i])) continue;
+      // Float takes the chord polynomial where it applies on AVX2 and AVX-512
+      // (kernels/slerp_chord_avx2.hpp, _avx512.hpp: slerp_by_chord's formula); slerp() takes
+      // the general form in AVX builds.
+      Q expected = hamilton::slerp(a[i], b[i], t[i]);
+      if constexpr (std::is_same_v<T, float>) {
+        if (hamilton::detail::avx2_kernels_active() || hamilton::detail::avx512_kernels_active()) {
+          hamilton::detail::slerp_by_chord(a[i].data(), b[i].data(), t[i], expected.data());
+        }
+      }
+      HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], expected, slerp_tol(t[i])));
     }
-#endif
-    HAMILTON_FUZZ_CHECK(hamilton::is_approx(qo[i], expected, slerp_tol(t[i])));
   }
+  hamilton::set_simd_limit(hamilton::SimdLevel::avx512);
   if (n > 0 && !ambiguous(a[0], b[0])) {
     hamilton::batch::slerp(a[0], b[0], t.data(), n, qo.data());
     for (std::size_t i = 0; i < n; ++i) {

@@ -170,6 +170,21 @@
 #define HAMILTON_AVX512_KERNELS 0
 #endif
 
+/// The hand-written AVX2 + FMA kernels (kernels/slerp_chord_avx2.hpp): compiled where the
+/// build targets AVX2 and FMA, or as clones for run-time dispatch; HAMILTON_AVX2_KERNEL marks
+/// their functions, and detail::avx2_kernels_active() says whether they run now (where the
+/// AVX-512 kernels do not).
+#if (defined(__GNUC__) || defined(__clang__)) && ((defined(__AVX2__) && defined(__FMA__)) || HAMILTON_DISPATCH_AVX2)
+#define HAMILTON_AVX2_KERNELS 1
+#if defined(__AVX2__) && defined(__FMA__)
+#define HAMILTON_AVX2_KERNEL inline
+#else
+#define HAMILTON_AVX2_KERNEL HAMILTON_TARGET_AVX2 inline
+#endif
+#else
+#define HAMILTON_AVX2_KERNELS 0
+#endif
+
 // ---- Preconditions --------------------------------------------------------------------
 
 /// Checks a documented precondition of a hot-path function: by default assert (on unless

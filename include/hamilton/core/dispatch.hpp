@@ -119,6 +119,17 @@ inline bool avx512_kernels_active() {
 #endif
 }
 
+/// Whether the hand-written AVX2 kernels (HAMILTON_AVX2_KERNELS, core/config.hpp) are the ones
+/// to run now: where the AVX-512 kernels are not active, always in an AVX2 build, where the
+/// dispatch picks AVX2 or above otherwise.
+inline bool avx2_kernels_active() {
+#if defined(__AVX2__) && defined(__FMA__)
+  return true;
+#else
+  return simd_level() >= SimdLevel::avx2;
+#endif
+}
+
 }  // namespace detail
 
 }  // namespace hamilton

@@ -3,7 +3,7 @@
 // division, no inverse trigonometric function), the operations of slerp_by_chord in its order
 // and without FMA, so bit for bit the same as slerp_by_chord and as slerp() in baseline x86-64
 // builds (kernels/slerp_sse2.hpp). It reports the elements outside its range; the caller
-// (impl/batch_slerp_avx512.hpp) computes those by the general form.
+// (impl/batch_slerp_kernels.hpp) computes those by the general form.
 //
 // Compiled where the build targets AVX-512 (F, VL, DQ, BW), or, with runtime dispatch
 // (hamilton/dispatch.hpp), as a clone for CPUs that have it (HAMILTON_AVX512_KERNELS,
