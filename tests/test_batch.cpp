@@ -200,8 +200,10 @@ BatchBounds batch_bounds() {
   // rotate(q, v[]) goes through R(q), each within rotate's 4 eps of the exact result; SLERP's
   // batch takes |v| from an errno-free root and float on AVX-512 the chord polynomial (2.5
   // the worst measured, on 4·10^6 random pairs, either compiler). Clang's clones contract multiply-adds
-  // where its baseline code does not (dispatch_eps > 1): the product 1.5 eps, rotate 3.
-  if (dispatch_eps > 1) return {2, 6, 8, 2, 3};
+  // where its baseline code does not (dispatch_eps > 1): the product 1.5 eps, rotate 3, and
+  // SLERP 3.25 (double turns beyond 90° on AVX-512: the general form, contracted, against
+  // slerp()'s far form).
+  if (dispatch_eps > 1) return {2, 6, 8, 2, 4};
   return {1, 2, 8, 1, 3};
 }
 
@@ -384,6 +386,10 @@ TEST_CASE("batch::slerp equals slerp() bit for bit on its kernels' paths (baseli
   WARN("SKIPPED: slerp() takes its SSE2 kernels only in baseline x86-64 builds");
   return;
 #else
+  if (fast_math) {  // (the order of operations is the compiler's there)
+    WARN("SKIPPED under -ffast-math: bit-identity across paths is not promised there");
+    return;
+  }
   const SimdLimitReset reset;
   const hamilton::SimdLevel best = hamilton::simd_level();
   for (const hamilton::SimdLevel level :

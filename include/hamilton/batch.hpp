@@ -12,7 +12,7 @@
 // functions' (the same formulas, element by element): from_rotation_matrix bit for bit, the
 // others within 1 eps (multiply, to_rotation_matrix), 2 eps (rotate), 3 eps (slerp) and
 // 8 eps (rotate(q, v[]), through R(q)); in Clang's dispatched clones, which contract
-// multiplies and adds, 2 eps for the product and the matrix and 6 for rotate
+// multiplies and adds, 2 eps for the product and the matrix, 6 for rotate and 4 for slerp
 // (docs/conventions.md, tests/test_batch.cpp).
 //
 // Every loop runs under detail::batch_loop (hamilton/core/batch_loop.hpp): the few

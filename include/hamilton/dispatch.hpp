@@ -9,7 +9,7 @@
 // compiler-rt's CPU model). With GCC the clones round as the baseline code does (no FMA
 // contraction): results within the batch functions' bounds of the scalar functions
 // (batch.hpp: 1 eps for the product); Clang contracts inside them, up to 2 eps for the
-// product and 6 for rotate (batch.hpp; tests/test_batch.cpp, "every dispatch path …"). One kernel contracts by
+// product, 6 for rotate and 4 for slerp (batch.hpp; tests/test_batch.cpp, "every dispatch path …"). One kernel contracts by
 // design: georeference.hpp's fused loop on AVX-512 (kernels/georeference_avx512.hpp), within
 // 2 eps of the plain loop (1.2 measured, tests/test_georeference.cpp).
 //

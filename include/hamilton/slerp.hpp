@@ -246,4 +246,16 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> slerp(const Quaternion<T>& q1, const Quater
   return detail::slerp_on(detail::GreatCircle<T>(q1, q2), t);
 }
 
+namespace detail {
+
+/// slerp() compiled for the build's own target and never inlined: the batch kernels' per-element
+/// fallback, so that a dispatched clone returns slerp()'s own bits (inlined there, Clang would
+/// contract its multiplies and adds into the clone's FMA; GCC's clones do not contract).
+template <typename T>
+HAMILTON_NOINLINE Quaternion<T> slerp_out_of_line(const Quaternion<T>& q1, const Quaternion<T>& q2, T t) {
+  return hamilton::slerp(q1, q2, t);
+}
+
+}  // namespace detail
+
 }  // namespace hamilton

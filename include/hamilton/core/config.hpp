@@ -31,6 +31,16 @@
 #define HAMILTON_ALWAYS_INLINE inline
 #endif
 
+/// Keeps a function out of line: compiled for the build's own target even where a dispatched
+/// clone calls it.
+#if defined(__GNUC__) || defined(__clang__)
+#define HAMILTON_NOINLINE __attribute__((noinline))
+#elif defined(_MSC_VER)
+#define HAMILTON_NOINLINE __declspec(noinline)
+#else
+#define HAMILTON_NOINLINE
+#endif
+
 /// Marks the arrays of hamilton's batch loops as not overlapping.
 #if defined(__GNUC__) || defined(__clang__)
 #define HAMILTON_RESTRICT __restrict__

@@ -3,10 +3,11 @@
 // per thread (std::thread; header-only, no pool: a call starts its threads and joins them).
 //
 // Every parallel form computes each element as the serial form does, so the results are the
-// serial ones bit for bit: the ranges start at multiples of a grain that keeps the serial
-// form's own blocking (for to_mapping_frame its chunks of 2048 points; for the batch functions
-// 64 elements, which keeps every range's outputs at the serial form's 64-byte alignment).
-// Below min_parallel elements per thread the work stays on the calling thread.
+// serial ones bit for bit: the ranges start where the serial form's own blocks start (for
+// to_mapping_frame its chunks of 2048 points; for the batch functions multiples of 64 elements
+// from the output's first 64-byte boundary, where their vector loops start; for sorted
+// trajectory samples where a segment's run starts). Below min_parallel elements per thread,
+// fewer threads.
 #pragma once
 
 #include <algorithm>

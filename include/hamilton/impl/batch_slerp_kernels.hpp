@@ -150,7 +150,8 @@ HAMILTON_AVX2_KERNEL __attribute__((always_inline)) __m256d arc_dot4(const Quate
 }
 
 /// The elements j of the four at a, b, t with bit j of `which` set, by the far form
-/// (kernels/slerp_far_avx2.hpp; float in double, rounded once), or by slerp() outside its range.
+/// (kernels/slerp_far_avx2.hpp; float in double, rounded once), or by slerp() outside its range
+/// (out of line: slerp()'s own bits under Clang too).
 template <typename T>
 HAMILTON_AVX2_KERNEL __attribute__((always_inline)) void far_or_slerp(const Quaternion<T>* a, const Quaternion<T>* b,
                                                                       const T* t, Quaternion<T>* out,
@@ -164,7 +165,7 @@ HAMILTON_AVX2_KERNEL __attribute__((always_inline)) void far_or_slerp(const Quat
   alignas(32) Quaternion<T> far[4];
   if ((which & ~outside) != 0) store4(rw, rx, ry, rz, far);
   for (std::uint32_t j = 0; j < 4; ++j) {
-    if ((which >> j) & 1u) out[j] = ((outside >> j) & 1u) ? hamilton::slerp(a[j], b[j], t[j]) : far[j];
+    if ((which >> j) & 1u) out[j] = ((outside >> j) & 1u) ? slerp_out_of_line(a[j], b[j], t[j]) : far[j];
   }
 }
 

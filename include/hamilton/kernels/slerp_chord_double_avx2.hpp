@@ -4,7 +4,8 @@
 // w (θ/sin θ) S(w²θ²) by the sinc polynomial), across elements instead of across the two
 // coefficients, its operations in its order and without FMA: bit for bit slerp() in a
 // baseline x86-64 build, for t ∈ [0, 1] and attitudes within 90°. It reports the other
-// elements; the caller (impl/batch_slerp_kernels.hpp) computes those by slerp().
+// elements; the caller (impl/batch_slerp_kernels.hpp) computes those: on AVX2 by the far form
+// (kernels/slerp_far_avx2.hpp) or slerp(), on AVX-512 by the general form, vectorised.
 //
 // Compiled where the build targets AVX2 and FMA, or as a clone for run-time dispatch
 // (HAMILTON_AVX2_KERNELS, core/config.hpp); also called from the AVX-512 clone, two blocks at a
