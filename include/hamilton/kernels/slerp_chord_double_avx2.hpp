@@ -36,6 +36,21 @@ HAMILTON_AVX2_KERNEL __attribute__((always_inline)) void transpose4d(__m256d r0,
   o3 = _mm256_permute2f128_pd(t1, t3, 0x31);
 }
 
+/// |q1 − q2|² and |q1 + q2|² of four pairs from their components, as the SSE2 kernels sum them:
+/// (w² + y²) + (x² + z²). Shared by the chord and far kernels.
+HAMILTON_AVX2_KERNEL __attribute__((always_inline)) void chords4(__m256d aw, __m256d ax, __m256d ay, __m256d az,
+                                                                 __m256d bw, __m256d bx, __m256d by, __m256d bz,
+                                                                 __m256d& minus, __m256d& plus) {
+  const __m256d mw = _mm256_sub_pd(aw, bw), mx = _mm256_sub_pd(ax, bx);
+  const __m256d my = _mm256_sub_pd(ay, by), mz = _mm256_sub_pd(az, bz);
+  const __m256d sw = _mm256_add_pd(aw, bw), sx = _mm256_add_pd(ax, bx);
+  const __m256d sy = _mm256_add_pd(ay, by), sz = _mm256_add_pd(az, bz);
+  minus = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(mw, mw), _mm256_mul_pd(my, my)),
+                        _mm256_add_pd(_mm256_mul_pd(mx, mx), _mm256_mul_pd(mz, mz)));
+  plus = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(sw, sw), _mm256_mul_pd(sy, sy)),
+                       _mm256_add_pd(_mm256_mul_pd(sx, sx), _mm256_mul_pd(sz, sz)));
+}
+
 /// P(z) of core/fast_trig.hpp's atan_polynomial for four z, in its order.
 HAMILTON_AVX2_KERNEL __attribute__((always_inline)) __m256d atan_polynomial4(__m256d z) {
   const __m256d z2 = _mm256_mul_pd(z, z);
@@ -74,15 +89,8 @@ HAMILTON_AVX2_KERNEL __attribute__((always_inline)) std::uint32_t slerp4(const d
   transpose4d(_mm256_loadu_pd(b), _mm256_loadu_pd(b + 4), _mm256_loadu_pd(b + 8), _mm256_loadu_pd(b + 12), bw, bx,
               by, bz);
   const __m256d tv = _mm256_loadu_pd(t);
-  const __m256d mw = _mm256_sub_pd(aw, bw), mx = _mm256_sub_pd(ax, bx);
-  const __m256d my = _mm256_sub_pd(ay, by), mz = _mm256_sub_pd(az, bz);
-  const __m256d sw = _mm256_add_pd(aw, bw), sx = _mm256_add_pd(ax, bx);
-  const __m256d sy = _mm256_add_pd(ay, by), sz = _mm256_add_pd(az, bz);
-  // |q1 − q2|², |q1 + q2|² as the SSE2 kernel sums them: (w² + y²) + (x² + z²).
-  const __m256d minus = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(mw, mw), _mm256_mul_pd(my, my)),
-                                      _mm256_add_pd(_mm256_mul_pd(mx, mx), _mm256_mul_pd(mz, mz)));
-  const __m256d plus = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(sw, sw), _mm256_mul_pd(sy, sy)),
-                                     _mm256_add_pd(_mm256_mul_pd(sx, sx), _mm256_mul_pd(sz, sz)));
+  __m256d minus, plus;
+  chords4(aw, ax, ay, az, bw, bx, by, bz, minus, plus);
   const __m256d A = _mm256_min_pd(minus, plus);  // minus < plus ? minus : plus, as minsd
   const __m256d one = _mm256_set1_pd(1.0);
   const __m256d zero = _mm256_setzero_pd();

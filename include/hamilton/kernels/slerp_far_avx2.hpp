@@ -54,14 +54,8 @@ HAMILTON_AVX2_KERNEL __attribute__((always_inline)) std::uint32_t slerp_far4(
     __m256d dot, __m256d& rw, __m256d& rx, __m256d& ry, __m256d& rz) {
   const __m256d one = _mm256_set1_pd(1.0);
   const __m256d zero = _mm256_setzero_pd();
-  const __m256d mw = _mm256_sub_pd(aw, bw), mx = _mm256_sub_pd(ax, bx);
-  const __m256d my = _mm256_sub_pd(ay, by), mz = _mm256_sub_pd(az, bz);
-  const __m256d sw = _mm256_add_pd(aw, bw), sx = _mm256_add_pd(ax, bx);
-  const __m256d sy = _mm256_add_pd(ay, by), sz = _mm256_add_pd(az, bz);
-  const __m256d minus = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(mw, mw), _mm256_mul_pd(my, my)),
-                                      _mm256_add_pd(_mm256_mul_pd(mx, mx), _mm256_mul_pd(mz, mz)));
-  const __m256d plus = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(sw, sw), _mm256_mul_pd(sy, sy)),
-                                     _mm256_add_pd(_mm256_mul_pd(sx, sx), _mm256_mul_pd(sz, sz)));
+  __m256d minus, plus;
+  chords4(aw, ax, ay, az, bw, bx, by, bz, minus, plus);
   const __m256d A = _mm256_min_pd(minus, plus);
   // slerp_far_applies: t ∈ [−1, 2], A ∈ (2 − √2, 4] (false for NaN).
   const __m256d in_range = _mm256_and_pd(
