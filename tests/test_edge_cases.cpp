@@ -574,3 +574,39 @@ TEST_CASE("trajectories normalise huge and tiny attitudes by a scaled norm", "[e
                       Catch::Contains("has norm 3e+19"));
   }
 }
+
+namespace {
+/// A trajectory and a spline through ends a half turn apart return their stored attitudes
+/// at the sample times: the hemisphere between consecutive attitudes is chosen by slerp's
+/// own arc decision (detail::arc_dot), not by a dot product the compiler may contract.
+template <typename T>
+void check_keys_at_tie(const hamilton::Quaternion<T>& a, const hamilton::Quaternion<T>& b) {
+  INFO("a = " << a << ", b = " << b);
+  const hamilton::AttitudeTrajectory<T> traj({0.0, 2.8e-7}, {a, b});
+  for (std::size_t i = 0; i < 2; ++i) CHECK(traj.at(traj.times()[i]) == traj.attitudes()[i]);
+  CHECK(hamilton::detail::arc_dot(traj.attitudes()[0], traj.attitudes()[1]) >= T(0));
+  const hamilton::AttitudeSpline<T> spline({0.0, 1.0, 2.0}, {a, b, a});
+  for (std::size_t i = 0; i < 3; ++i) CHECK(spline.at(spline.times()[i]) == spline.attitudes()[i]);
+}
+}  // namespace
+
+TEST_CASE("fuzzing (fuzz_trajectory_native): consecutive attitudes a half turn apart keep their keys under FMA",
+          "[edge][trajectory]") {
+  if (fast_math) {  // docs/conventions.md: under -ffast-math the dot's order is the compiler's
+    WARN("SKIPPED under -ffast-math: the arc at a tie is not promised there");
+    return;
+  }
+  // The fuzzer's float case: q1·q2 ≈ −2.5e-8 left to right, the other sign contracted into
+  // FMA; the trajectory stored −q2 and its segment, evaluated at its end, gave q2 back.
+  check_keys_at_tie(Quaternionf(0.413434327f, 0.41835618f, 0.41835618f, 0.692118704f),
+                    Quaternionf(6.64960066e-38f, -0.707106829f, 0.707106769f, 1.54142831e-44f));
+  check_keys_at_tie(Quaterniond(0, 0.6, 0, 0.8), Quaterniond(0, 0.8, 0, -0.6));
+  std::mt19937_64 g(1512);
+  for (int n = 0; n < 300; ++n) {
+    const QuatL a = haar_quaternion(g);
+    const Vec3L axis = random_unit_vector(g);
+    const QuatL b = a * QuatL(0, axis(0), axis(1), axis(2));
+    check_keys_at_tie(to<double>(a), to<double>(b));
+    check_keys_at_tie(to<float>(a), to<float>(b));
+  }
+}

@@ -57,28 +57,6 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> times_pure(const Quaternion<T>& q, const T&
                        T(q.w() * y - q.x() * z + q.z() * x), T(q.w() * z + q.x() * y - q.y() * x));
 }
 
-/// q1·q2 for the arc: its sign is the one decision of the arc (q2 is negated when it is
-/// negative), made alike on every path (docs/conventions.md), and its magnitude is cos θ.
-/// Ends a half turn apart (q1·q2 = 0 exactly, both arcs equally short) leave a rounding
-/// residue whose sign decides, so the sum is formed here in one order and without
-/// contracting its multiplies and adds into FMA, whatever the path's target: Clang's
-/// dispatched clones contract by default where the baseline code cannot (`#pragma clang fp
-/// contract(off)`); GCC compiles the clones without contraction (core/dispatch.hpp). Under
-/// -ffast-math the order is the compiler's.
-template <typename T>
-HAMILTON_ALWAYS_INLINE T arc_dot(const Quaternion<T>& q1, const Quaternion<T>& q2) {
-  T d;
-  {
-#if defined(__clang__)
-#pragma clang fp contract(off)
-#endif
-    // (Left to right, as product_by_components sums the scalar part of q1* q2: the same bits
-    // as that where nothing contracts.)
-    d = T(T(T(q1.w() * q2.w() + q1.x() * q2.x()) + q1.y() * q2.y()) + q1.z() * q2.z());
-  }
-  return d;
-}
-
 /// Whether a per-element slerp is written for vectorised loops (|v| by sqrt_normal, which
 /// lets a loop vectorise under -fmath-errno; no branch) rather than for scalar code
 /// (std::sqrt; a predictable branch that spares t ∈ [0, 1] the angle reduction): vectorised

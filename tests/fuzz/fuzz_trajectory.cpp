@@ -56,7 +56,7 @@ void run(hamilton_fuzz::Input& in) {
     const std::vector<Q>& stored = traj.attitudes();
     for (std::size_t i = 0; i < stored.size(); ++i) {
       HAMILTON_FUZZ_CHECK(unit(stored[i], T(4)));
-      if (i > 0) HAMILTON_FUZZ_CHECK(hamilton::dot(stored[i - 1], stored[i]) >= T(0));
+      if (i > 0) HAMILTON_FUZZ_CHECK(hamilton::detail::arc_dot(stored[i - 1], stored[i]) >= T(0));
       HAMILTON_FUZZ_CHECK(traj.at(traj.times()[i]) == stored[i]);
     }
     const std::size_t m = in.index(40);

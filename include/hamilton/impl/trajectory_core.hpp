@@ -102,7 +102,9 @@ void validate_and_normalise_samples(const char* who, const std::vector<Time>& ti
       fail(os.str());
     }
     q = s / ns;
-    if (i > 0 && dot(attitudes[i - 1], q) < T(0)) q = -q;
+    // The hemisphere by slerp's own arc decision (detail::arc_dot), so that the segment
+    // evaluated at its end returns the stored attitude, not its negation, at a tie.
+    if (i > 0 && detail::arc_dot(attitudes[i - 1], q) < T(0)) q = -q;
   }
 }
 
