@@ -523,7 +523,8 @@ TEST_CASE("georeference: the fused loop refuses the first non-finite point, afte
 // of Q on one trajectory: the worst difference over the scale summed, in eps of double, less
 // for float outputs one float ulp of each output (their rounding may fall either side).
 template <typename S, typename Q>
-double kernel_against_plain_loop(const PoseTrajectory<double>& traj, const GeoreferenceParameters<double>& g) {
+double kernel_against_plain_loop(const PoseTrajectory<double>& traj, const GeoreferenceParameters<double>& g,
+                                 hamilton::SimdLevel kernel_level) {
   using VS = Eigen::Matrix<S, 3, 1>;
   using VQ = Eigen::Matrix<Q, 3, 1>;
   std::mt19937_64 rng(29);
@@ -544,9 +545,9 @@ double kernel_against_plain_loop(const PoseTrajectory<double>& traj, const Geore
       }
       const double* t = tb.data() + offset;
       const VS* pts = pb.data() + offset;
-      hamilton::set_simd_limit(hamilton::SimdLevel::avx2);
+      hamilton::set_simd_limit(hamilton::SimdLevel::baseline);
       hamilton::to_mapping_frame(traj, g, t, pts, n, plain.data() + offset);
-      hamilton::set_simd_limit(hamilton::SimdLevel::avx512);
+      hamilton::set_simd_limit(kernel_level);
       hamilton::to_mapping_frame(traj, g, t, pts, n, kernel.data() + offset);
       for (std::size_t i = 0; i < n; ++i) {
         const VQ& k = kernel[offset + i];
@@ -568,27 +569,39 @@ double kernel_against_plain_loop(const PoseTrajectory<double>& traj, const Geore
   return worst / std::numeric_limits<double>::epsilon();
 }
 
-TEST_CASE("georeference: the fused loop's AVX-512 kernel against its plain loop, at every length, offset and lane",
+TEST_CASE("georeference: the fused loop's AVX-512 and AVX2 kernels against its plain loop, at every length, offset and "
+          "lane",
           "[georeference]") {
-  // The kernel (kernels/georeference_avx512.hpp) contracts the plain loop's products and sums
-  // into FMA: within 2 eps of the scale summed (|R r + a| + |r_ins − o|) of the plain loop,
-  // which the AVX2 level (or the baseline) runs; float outputs within that and their own
-  // rounding. Float and double points and outputs; runs of every length from 1 to 80 (the
-  // kernel's groups of 16 and 8, the plain tail); arrays at every offset mod 64; prefetches
-  // bounded by the arrays; a run that crosses a key; both series classes; nothing written
-  // past n. Where the CPU has no AVX-512 (or the build compiled no kernel), or the build
-  // targets AVX-512 (no dispatch: the kernel is its only path), there is nothing to compare
-  // and the test says so (a visible SKIP) rather than compare a path with itself.
+  // The kernels (kernels/georeference_avx512.hpp, kernels/georeference_avx2.hpp) contract the
+  // plain loop's products and sums into FMA: within 2 eps of the scale summed
+  // (|R r + a| + |r_ins − o|) of the plain loop, which the baseline level runs; float outputs
+  // within that and their own rounding. Float and double points and outputs; runs of every
+  // length from 1 to 80 (the kernels' groups of 16, 8 and 4, the plain tail); arrays at every
+  // offset mod 64; prefetches bounded by the arrays; a run that crosses a key; both series
+  // classes; nothing written past n. A kernel that the CPU cannot run (or the build did not
+  // compile), or that is the build's only path (built for its target: no dispatch), has
+  // nothing to compare, and the test says so (a visible SKIP) rather than compare a path with
+  // itself.
+  std::vector<hamilton::SimdLevel> levels;
 #if defined(__AVX512F__)
-  WARN("SKIPPED: built for AVX-512, the kernel is this build's only path (test_georeference compares it with the "
-       "plain loop where it is dispatched)");
-  return;
+  WARN("SKIPPED for AVX-512: built for it, the kernel is this build's only path");
 #else
-  if (!HAMILTON_AVX512_KERNELS || !hamilton::detail::avx512_kernels_active()) {
-    WARN("SKIPPED: no AVX-512 kernel here (not compiled in, or the CPU has no AVX-512): nothing to compare");
-    return;
+  if (HAMILTON_AVX512_KERNELS && hamilton::detail::avx512_kernels_active()) {
+    levels.push_back(hamilton::SimdLevel::avx512);
+  } else {
+    WARN("SKIPPED for AVX-512: no AVX-512 kernel here (not compiled in, or the CPU has no AVX-512)");
   }
 #endif
+#if defined(__AVX2__) && defined(__FMA__)
+  WARN("SKIPPED for AVX2: built for it, the AVX2 kernel runs at every level");
+#else
+  if (HAMILTON_AVX2_KERNELS && hamilton::detail::avx2_kernels_active()) {
+    levels.push_back(hamilton::SimdLevel::avx2);
+  } else {
+    WARN("SKIPPED for AVX2: no AVX2 kernel here (not compiled in, or the CPU has no AVX2)");
+  }
+#endif
+  if (levels.empty()) return;
   struct RestoreLimit {
     ~RestoreLimit() { hamilton::set_simd_limit(hamilton::SimdLevel::avx512); }
   } restore;
@@ -610,17 +623,20 @@ TEST_CASE("georeference: the fused loop's AVX-512 kernel against its plain loop,
     g.lever_arm = mount.lever.cast<double>();
     g.navigation_to_mapping = hamilton::ned_to_grid_enu(0.02);
     g.origin = Vector3d(512000, 5412000, 0);
-    const double dd = kernel_against_plain_loop<double, double>(traj, g);
-    const double fd = kernel_against_plain_loop<float, double>(traj, g);
-    const double df = kernel_against_plain_loop<double, float>(traj, g);
-    const double ff = kernel_against_plain_loop<float, float>(traj, g);
-    INFO("rate " << rate << " rad/s, level " << static_cast<int>(hamilton::simd_level()) << ": kernel against the plain loop "
-                 << dd << " eps (double points and outputs), " << fd << " (float points), " << df << " (float outputs), "
-                 << ff << " (float both)");
-    CHECK(dd <= 2);
-    CHECK(fd <= 2);
-    CHECK(df <= 2);
-    CHECK(ff <= 2);
+    for (const hamilton::SimdLevel level : levels) {
+      const double dd = kernel_against_plain_loop<double, double>(traj, g, level);
+      const double fd = kernel_against_plain_loop<float, double>(traj, g, level);
+      const double df = kernel_against_plain_loop<double, float>(traj, g, level);
+      const double ff = kernel_against_plain_loop<float, float>(traj, g, level);
+      INFO("rate " << rate << " rad/s, level " << static_cast<int>(level) << ": kernel against the plain loop " << dd
+                   << " eps (double points and outputs), " << fd << " (float points), " << df << " (float outputs), "
+                   << ff << " (float both)");
+      CHECK(dd <= 2);
+      CHECK(fd <= 2);
+      CHECK(df <= 2);
+      CHECK(ff <= 2);
+      CHECK((dd > 0 || fd > 0 || df > 0 || ff > 0));  // the kernel ran: FMA moved some result
+    }
     // Float outputs beyond ±FLT_MAX are ±∞ on both paths (narrow_to), the finite ones equal.
     std::vector<double> t(40);
     std::vector<Vector3d> huge(40);
@@ -630,25 +646,53 @@ TEST_CASE("georeference: the fused loop's AVX-512 kernel against its plain loop,
       const double x = (i % 2 ? 1 : -1) * std::ldexp(1.0, 100 + static_cast<int>(i % 40));
       huge[i] = Vector3d(x, i % 3 ? x : 1.0, 3.0);
     }
-    hamilton::set_simd_limit(hamilton::SimdLevel::avx2);
+    hamilton::set_simd_limit(hamilton::SimdLevel::baseline);
     hamilton::to_mapping_frame(traj, g, t.data(), huge.data(), 40, plain.data());
-    hamilton::set_simd_limit(hamilton::SimdLevel::avx512);
-    hamilton::to_mapping_frame(traj, g, t.data(), huge.data(), 40, kernel.data());
     // (Compared by their bits: -ffast-math folds std::isinf and comparisons with ∞.)
     const auto bits = [](float x) {
       std::uint32_t b;
       std::memcpy(&b, &x, sizeof b);
       return b;
     };
-    int infinite = 0;
-    for (std::size_t i = 0; i < 40; ++i) {
-      for (Eigen::Index c = 0; c < 3; ++c) {
-        const bool inf = (bits(plain[i](c)) & 0x7FFFFFFFu) == 0x7F800000u;
-        infinite += inf ? 1 : 0;
-        if (inf) CHECK(bits(kernel[i](c)) == bits(plain[i](c)));
+    for (const hamilton::SimdLevel level : levels) {
+      hamilton::set_simd_limit(level);
+      hamilton::to_mapping_frame(traj, g, t.data(), huge.data(), 40, kernel.data());
+      int infinite = 0;
+      for (std::size_t i = 0; i < 40; ++i) {
+        for (Eigen::Index c = 0; c < 3; ++c) {
+          const bool inf = (bits(plain[i](c)) & 0x7FFFFFFFu) == 0x7F800000u;
+          infinite += inf ? 1 : 0;
+          if (inf) CHECK(bits(kernel[i](c)) == bits(plain[i](c)));
+        }
       }
+      CHECK(infinite > 20);
     }
-    CHECK(infinite > 20);
+  }
+  // Just beyond ±FLT_MAX, where rounding to float gives ±FLT_MAX but narrow_to ±∞ (and just
+  // below, where both give FLT_MAX): with the identity everywhere each output is its point.
+  const PoseTrajectory<double> still({0.0, 1.0}, {Quaterniond::identity(), Quaterniond::identity()},
+                                     {Vector3d::Zero(), Vector3d::Zero()}, hamilton::PoseOptions<double>());
+  const double top = double(std::numeric_limits<float>::max());
+  std::vector<double> t(40);
+  std::vector<Vector3d> edge(40);
+  for (std::size_t i = 0; i < 40; ++i) {
+    t[i] = 0.1 + static_cast<double>(i) / 100;
+    const double beyond = (i % 2 ? 1 : -1) * top * (1 + std::ldexp(1.0, -26 - static_cast<int>(i % 5)));
+    edge[i] = Vector3d(beyond, -beyond, top * (1 - std::ldexp(1.0, -30)));
+  }
+  std::vector<Vector3f> plain(40), kernel(40);
+  hamilton::set_simd_limit(hamilton::SimdLevel::baseline);
+  hamilton::to_mapping_frame(still, GeoreferenceParameters<double>(), t.data(), edge.data(), 40, plain.data());
+  for (std::size_t i = 0; i < 40; ++i) {
+    std::uint32_t b;  // (by its bits: -ffast-math folds std::isinf)
+    std::memcpy(&b, &plain[i].x(), sizeof b);
+    REQUIRE((b & 0x7FFFFFFFu) == 0x7F800000u);
+    REQUIRE(plain[i].z() == std::numeric_limits<float>::max());
+  }
+  for (const hamilton::SimdLevel level : levels) {
+    hamilton::set_simd_limit(level);
+    hamilton::to_mapping_frame(still, GeoreferenceParameters<double>(), t.data(), edge.data(), 40, kernel.data());
+    CHECK(std::memcmp(plain.data(), kernel.data(), sizeof(Vector3f) * plain.size()) == 0);
   }
 }
 

@@ -10,8 +10,9 @@
 // contraction): results within the batch functions' bounds of the scalar functions
 // (batch.hpp: 1 eps for the product); Clang contracts inside them, up to 2 eps for the
 // product, 6 for rotate and 4 for slerp (batch.hpp; tests/test_batch.cpp, "every dispatch path …"). One kernel contracts by
-// design: georeference.hpp's fused loop on AVX-512 (kernels/georeference_avx512.hpp), within
-// 2 eps of the plain loop (1.2 measured, tests/test_georeference.cpp).
+// design: georeference.hpp's fused loop on AVX-512 and AVX2 (kernels/georeference_avx512.hpp,
+// kernels/georeference_avx2.hpp), within 2 eps of the plain loop (1.2 measured,
+// tests/test_georeference.cpp).
 //
 // Compiled-in paths: those above what the build's own target already has (-march=native on
 // an AVX-512 CPU leaves nothing to dispatch to), on x86-64 with GCC or Clang.

@@ -1,7 +1,8 @@
 // hamilton/impl/georeference_batch.hpp — the batch behind georeference.hpp's
 // to_mapping_frame and to_sensor_frame: the parameters' checks, chunks of points with their
 // times checked, the fused loop per segment run for sorted double times (the forward
-// equation sampled and applied together, kernels/georeference_avx512.hpp on AVX-512), and
+// equation sampled and applied together, kernels/georeference_avx512.hpp on AVX-512 and
+// kernels/georeference_avx2.hpp on AVX2), and
 // the general form (sample, then apply) for everything else.
 #pragma once
 
@@ -10,6 +11,7 @@
 #include <hamilton/core/scalar.hpp>
 #include <hamilton/impl/sorted_queries.hpp>
 #include <hamilton/kernels/fused_segment.hpp>
+#include <hamilton/kernels/georeference_avx2.hpp>
 #include <hamilton/kernels/georeference_avx512.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation_matrix.hpp>
@@ -64,29 +66,40 @@ HAMILTON_ALWAYS_INLINE auto exponent_all_ones_flag(S x) {
 
 // The fused loop over m points of segment k (times t, sensor points as 3m scalars, outputs
 // as 3m scalars; `ahead` ≥ m points in the arrays from pts and out on, the bound of the
-// AVX-512 kernel's prefetches); whether some point had a non-finite component. On AVX-512,
-// float and double points and outputs take the kernel (kernels/georeference_avx512.hpp) for
-// all but the last m mod 8, which take the loop below.
+// kernels' prefetches); whether some point had a non-finite component. On AVX-512, float and
+// double points and outputs take the kernel (kernels/georeference_avx512.hpp) for all but the
+// last m mod 8, on AVX2 kernels/georeference_avx2.hpp for all but the last m mod 4; those
+// take the loop below.
 template <bool tiny, typename S, typename Q>
 bool fused_forward_run(const FusedSegment& k, const double* HAMILTON_RESTRICT t, const S* HAMILTON_RESTRICT pts,
                        Q* HAMILTON_RESTRICT out, std::size_t m, std::size_t ahead) {
   bool kernel_bad = false;
-#if HAMILTON_AVX512_KERNELS
   constexpr bool ieee_s = std::is_same_v<S, double> || std::is_same_v<S, float>;
   constexpr bool ieee_q = std::is_same_v<Q, double> || std::is_same_v<Q, float>;
+  std::size_t done = 0;
   if constexpr (ieee_s && ieee_q) {
+    bool kernel_ran = false;
+#if HAMILTON_AVX512_KERNELS
     if (avx512_kernels_active()) {
-      const std::size_t done = m - m % 8;
+      done = m - m % 8;
       kernel_bad = avx512_georeference::run<tiny, S, Q>(k, t, pts, out, done, ahead);
-      t += done;
-      pts += 3 * done;
-      out += 3 * done;
-      m -= done;
+      kernel_ran = true;
     }
-  }
-#else
-  (void)ahead;
 #endif
+#if HAMILTON_AVX2_KERNELS
+    if (!kernel_ran && avx2_kernels_active()) {
+      done = m - m % 4;
+      kernel_bad = avx2_georeference::run<tiny, S, Q>(k, t, pts, out, done, ahead);
+      kernel_ran = true;
+    }
+#endif
+    (void)kernel_ran;
+  }
+  (void)ahead;
+  t += done;
+  pts += 3 * done;
+  out += 3 * done;
+  m -= done;
   using Flag = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
   Flag bad = 0;
   dispatched([&, k]() HAMILTON_LAMBDA_INLINE {

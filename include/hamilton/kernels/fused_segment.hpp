@@ -1,5 +1,6 @@
 // hamilton/kernels/fused_segment.hpp — the constants of georeference.hpp's fused loop for one
-// segment of a trajectory, shared by the plain loop and the AVX-512 kernel.
+// segment of a trajectory, shared by the plain loop and the AVX-512 and AVX2 kernels, and the
+// kernels' formula.
 #pragma once
 
 namespace hamilton {
@@ -26,3 +27,55 @@ struct FusedSegment {
 
 }  // namespace detail
 }  // namespace hamilton
+
+/// The fused loop's formula on registers of points, for the kernels
+/// (kernels/georeference_avx512.hpp, kernels/georeference_avx2.hpp): defines, in the namespace
+/// where it is expanded, with the kernel's target ATTRIBUTE,
+///     template <bool tiny, typename L>
+///     void fused_points(const FusedSegment& k, const L& tv, const L& px, const L& py,
+///                       const L& pz, L& X, L& Y, L& Z)
+/// over that namespace's mul, add, sub, fma (a b + c) and fms (a b − c), whose operands are
+/// registers L or doubles (broadcast): the plain loop's formula (fused_forward_run,
+/// impl/georeference_batch.hpp) with each product that feeds a sum contracted into FMA. One
+/// text for every kernel, written as a macro because a function with one target cannot
+/// inline another target's intrinsics.
+#define HAMILTON_DEFINE_FUSED_POINTS(ATTRIBUTE)                                                                     \
+  template <bool tiny, typename L>                                                                                  \
+  ATTRIBUTE __attribute__((always_inline)) void fused_points(const ::hamilton::detail::FusedSegment& k, const L& tv, \
+                                                             const L& px, const L& py, const L& pz, L& X, L& Y,     \
+                                                             L& Z) {                                                \
+    const L s = mul(sub(tv, k.t0), k.inv);                                                                          \
+    const L ux = fma(k.m[0], px, fma(k.m[1], py, fma(k.m[2], pz, k.l[0])));                                         \
+    const L uy = fma(k.m[3], px, fma(k.m[4], py, fma(k.m[5], pz, k.l[1])));                                         \
+    const L uz = fma(k.m[6], px, fma(k.m[7], py, fma(k.m[8], pz, k.l[2])));                                         \
+    const L s2 = mul(s, s);                                                                                         \
+    const L rx = fma(fma(k.ra[0], s, k.rb[0]), s2, mul(k.rc[0], s));                                                \
+    const L ry = fma(fma(k.ra[1], s, k.rb[1]), s2, mul(k.rc[1], s));                                                \
+    const L rz = fma(fma(k.ra[2], s, k.rb[2]), s2, mul(k.rc[2], s));                                                \
+    const L z = fma(rx, rx, fma(ry, ry, mul(rz, rz)));                                                              \
+    L sa, sb; /* sin θ/θ − 1, (1 − cos θ)/θ² */                                                                     \
+    if constexpr (tiny) {                                                                                           \
+      sa = mul(fma(z, 1.0 / 120.0, -1.0 / 6.0), z);                                                                 \
+      sb = fma(mul(z, z), 1.0 / 720.0, fma(z, -1.0 / 24.0, 0.5));                                                   \
+    } else {                                                                                                        \
+      sa = fma(z, 1.0 / 6227020800.0, -1.0 / 39916800.0);                                                           \
+      sa = fma(sa, z, 1.0 / 362880.0);                                                                              \
+      sa = fma(sa, z, -1.0 / 5040.0);                                                                               \
+      sa = fma(sa, z, 1.0 / 120.0);                                                                                 \
+      sa = mul(fma(sa, z, -1.0 / 6.0), z);                                                                          \
+      sb = fma(z, -1.0 / 479001600.0, 1.0 / 3628800.0);                                                             \
+      sb = fma(sb, z, -1.0 / 40320.0);                                                                              \
+      sb = fma(sb, z, 1.0 / 720.0);                                                                                 \
+      sb = fma(sb, z, -1.0 / 24.0);                                                                                 \
+      sb = fma(sb, z, 0.5);                                                                                         \
+    }                                                                                                               \
+    const L cx = fms(ry, uz, mul(rz, uy)), cy = fms(rz, ux, mul(rx, uz)), cz = fms(rx, uy, mul(ry, ux));            \
+    const L dx = fms(ry, cz, mul(rz, cy)), dy = fms(rz, cx, mul(rx, cz)), dz = fms(rx, cy, mul(ry, cx));            \
+    const L gx = add(cx, fma(fma(k.pa[0], s, k.pb[0]), s2, mul(k.pc[0], s)));                                       \
+    const L gy = add(cy, fma(fma(k.pa[1], s, k.pb[1]), s2, mul(k.pc[1], s)));                                       \
+    const L gz = add(cz, fma(fma(k.pa[2], s, k.pb[2]), s2, mul(k.pc[2], s)));                                       \
+    const L hx = fma(sa, cx, mul(sb, dx)), hy = fma(sa, cy, mul(sb, dy)), hz = fma(sa, cz, mul(sb, dz));            \
+    X = add(k.base[0], add(add(ux, gx), hx));                                                                       \
+    Y = add(k.base[1], add(add(uy, gy), hy));                                                                       \
+    Z = add(k.base[2], add(add(uz, gz), hz));                                                                       \
+  }

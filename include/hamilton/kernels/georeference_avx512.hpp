@@ -86,6 +86,8 @@ HAMILTON_GEOREFERENCE_TERNARY(fms, _mm512_fmsub_pd)
 #undef HAMILTON_GEOREFERENCE_BINARY
 #undef HAMILTON_GEOREFERENCE_TERNARY
 
+HAMILTON_DEFINE_FUSED_POINTS(HAMILTON_AVX512_KERNEL)
+
 /// Eight doubles from p: loaded, or eight floats widened (exactly).
 template <typename S>
 HAMILTON_AVX512_KERNEL __attribute__((always_inline)) __m512d load8(const S* p) {
@@ -137,40 +139,8 @@ HAMILTON_AVX512_KERNEL __attribute__((always_inline)) void points8(const FusedSe
     bad = static_cast<__mmask8>(bad | _mm512_fpclass_pd_mask(px.v[i], 0x99) | _mm512_fpclass_pd_mask(py.v[i], 0x99) |
                                 _mm512_fpclass_pd_mask(pz.v[i], 0x99));
   }
-  const Lanes<G> s = mul(sub(tv, k.t0), k.inv);
-  const Lanes<G> ux = fma(k.m[0], px, fma(k.m[1], py, fma(k.m[2], pz, k.l[0])));
-  const Lanes<G> uy = fma(k.m[3], px, fma(k.m[4], py, fma(k.m[5], pz, k.l[1])));
-  const Lanes<G> uz = fma(k.m[6], px, fma(k.m[7], py, fma(k.m[8], pz, k.l[2])));
-  const Lanes<G> s2 = mul(s, s);
-  const Lanes<G> rx = fma(fma(k.ra[0], s, k.rb[0]), s2, mul(k.rc[0], s));
-  const Lanes<G> ry = fma(fma(k.ra[1], s, k.rb[1]), s2, mul(k.rc[1], s));
-  const Lanes<G> rz = fma(fma(k.ra[2], s, k.rb[2]), s2, mul(k.rc[2], s));
-  const Lanes<G> z = fma(rx, rx, fma(ry, ry, mul(rz, rz)));
-  Lanes<G> sa, sb;  // sin θ/θ − 1, (1 − cos θ)/θ²
-  if constexpr (tiny) {
-    sa = mul(fma(z, 1.0 / 120.0, -1.0 / 6.0), z);
-    sb = fma(mul(z, z), 1.0 / 720.0, fma(z, -1.0 / 24.0, 0.5));
-  } else {
-    sa = fma(z, 1.0 / 6227020800.0, -1.0 / 39916800.0);
-    sa = fma(sa, z, 1.0 / 362880.0);
-    sa = fma(sa, z, -1.0 / 5040.0);
-    sa = fma(sa, z, 1.0 / 120.0);
-    sa = mul(fma(sa, z, -1.0 / 6.0), z);
-    sb = fma(z, -1.0 / 479001600.0, 1.0 / 3628800.0);
-    sb = fma(sb, z, -1.0 / 40320.0);
-    sb = fma(sb, z, 1.0 / 720.0);
-    sb = fma(sb, z, -1.0 / 24.0);
-    sb = fma(sb, z, 0.5);
-  }
-  const Lanes<G> cx = fms(ry, uz, mul(rz, uy)), cy = fms(rz, ux, mul(rx, uz)), cz = fms(rx, uy, mul(ry, ux));
-  const Lanes<G> dx = fms(ry, cz, mul(rz, cy)), dy = fms(rz, cx, mul(rx, cz)), dz = fms(rx, cy, mul(ry, cx));
-  const Lanes<G> gx = add(cx, fma(fma(k.pa[0], s, k.pb[0]), s2, mul(k.pc[0], s)));
-  const Lanes<G> gy = add(cy, fma(fma(k.pa[1], s, k.pb[1]), s2, mul(k.pc[1], s)));
-  const Lanes<G> gz = add(cz, fma(fma(k.pa[2], s, k.pb[2]), s2, mul(k.pc[2], s)));
-  const Lanes<G> hx = fma(sa, cx, mul(sb, dx)), hy = fma(sa, cy, mul(sb, dy)), hz = fma(sa, cz, mul(sb, dz));
-  const Lanes<G> X = add(k.base[0], add(add(ux, gx), hx));
-  const Lanes<G> Y = add(k.base[1], add(add(uy, gy), hy));
-  const Lanes<G> Z = add(k.base[2], add(add(uz, gz), hz));
+  Lanes<G> X, Y, Z;
+  fused_points<tiny>(k, tv, px, py, pz, X, Y, Z);
   for (std::size_t i = 0; i < G; ++i) {
     // o0 = x0 y0 z0 x1 y1 z1 x2 y2, o1 = z2 x3 y3 z3 x4 y4 z4 x5, o2 = y5 z5 x6 y6 z6 x7 y7 z7.
     const __m512d xy0 = _mm512_permutex2var_pd(X.v[i], _mm512_setr_epi64(0, 8, 0, 1, 9, 1, 2, 10), Y.v[i]);
