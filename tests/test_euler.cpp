@@ -4,6 +4,7 @@
 #include <hamilton/rotation.hpp>
 #include <hamilton/rotation_matrix.hpp>
 
+#include "support/build_flags.hpp"
 #include "support/euler_reference.hpp"
 #include "support/tolerance.hpp"
 
@@ -120,7 +121,7 @@ TEST_CASE("near and at gimbal lock the angles reproduce the rotation: 4 eps, or 
   CHECK(splits > 0);
 }
 
-TEST_CASE("q -> Euler -> q near gimbal lock: 2.5 eps where the lock is reported, 2.75 elsewhere, against long double",
+TEST_CASE("q -> Euler -> q near gimbal lock: within 2.5 eps, lock reported or not, against long double",
           "[euler]") {
   // The middle angle 10^-1 … 10^-17 rad from lock and exactly at it, first and third angles
   // random (86 400 rotations): from_euler of to_euler's angles (
@@ -149,10 +150,14 @@ TEST_CASE("q -> Euler -> q near gimbal lock: 2.5 eps where the lock is reported,
   INFO("Eigen's eulerAngles: " << worst_eigen << " eps; hamilton where the lock is reported " << worst_flagged
                                  << " eps, elsewhere " << worst_unflagged << " eps");
   INFO("worst round trip " << worst << " eps over " << n << " rotations");
-  // Where the lock is reported, within 2.5 eps (2.15 measured); elsewhere near the lock the
-  // general angles reach 2.55 eps on these rotations (Clang 2.60; Eigen 2.03), hence 2.75 there.
-  CHECK(worst_flagged <= 2.5);
-  CHECK(worst_unflagged <= 2.75);
+  // Where the lock is reported 2.15 eps measured; elsewhere 2.29 (GCC), 2.30 (Clang), 2.32
+  // and 2.43 (-march=native, GCC and Clang), the angles' (sine, cosine) pairs formed with
+  // their roundings carried within 0.25 rad of the lock (detail::euler_sum_difference; as
+  // written, 2.55 and 2.60). Eigen: 2.03. Correctly rounded angles alone leave 2.04–2.12.
+  // Under -ffast-math the carried roundings fold to 0 (2.55–2.66: docs/input_policy.md).
+  const double bound = hamilton_test::fast_math ? 2.75 : 2.5;
+  CHECK(worst_flagged <= bound);
+  CHECK(worst_unflagged <= bound);
   CHECK(n > 80000);
 }
 

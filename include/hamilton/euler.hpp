@@ -158,6 +158,51 @@ Quaternion<T> axis_rotation(int axis, const T& angle) {
   return q;
 }
 
+/// The (sine, cosine) pairs of the angles s + d and s − d of the two points
+/// (x+, y+) = (xp, yp) and (x−, y−) = (xm, ym) of to_euler, scaled alike (by r+ r−):
+/// (y+ x− + x+ y−, x+ x− − y+ y−) and (y+ x− − x+ y−, x+ x− + y+ y−). `accurate` (double
+/// only): each pair formed to within a rounding of its own value, from the points'
+/// coordinates (Tait–Bryan: w ± q_j, q_i ± ε q_k) with their rounding errors, the products
+/// with theirs (Dekker's product, or an FMA), the sums with theirs, so that what reaches
+/// atan2 is its argument correctly rounded but for second-order terms. Near gimbal lock that
+/// takes the q → angles → q round trip from 2.55 to 2.3 eps (the angles' own roundings
+/// alone leave 2.04–2.12; tests/test_euler.cpp), for 4 products and 8 sums more: a quarter
+/// of to_euler's time without an FMA, which is why it is not done everywhere (on random
+/// rotations it would give 2.33 eps for 2.69). Otherwise: the pairs as written.
+template <typename T>
+void euler_sum_difference(bool accurate, bool proper, const T& w, const T& qi, const T& qj, const T& qk, const T& xp, const T& yp,
+                          const T& xm, const T& ym, T& sum_y, T& sum_x, T& diff_y, T& diff_x) {
+  if constexpr (std::is_same_v<T, double>) {
+    if (!accurate) {
+      sum_y = yp * xm + xp * ym;
+      sum_x = xp * xm - yp * ym;
+      diff_y = yp * xm - xp * ym;
+      diff_x = xp * xm + yp * ym;
+      return;
+    }
+    // The points' rounding errors (proper sequences: the coefficients themselves, exact).
+    const double xpe = proper ? 0.0 : sum_error(w, qj, xp), ype = proper ? 0.0 : sum_error(qi, qk, yp);
+    const double xme = proper ? 0.0 : sum_error(w, -qj, xm), yme = proper ? 0.0 : sum_error(qi, -qk, ym);
+    const double a = yp * xm, b = xp * ym, c = xp * xm, d = yp * ym;
+    // Each product's error: its rounding, and its factors' to first order.
+    const double ae = product_error(yp, xm, a) + (yp * xme + ype * xm);
+    const double be = product_error(xp, ym, b) + (xp * yme + xpe * ym);
+    const double ce = product_error(xp, xm, c) + (xp * xme + xpe * xm);
+    const double de = product_error(yp, ym, d) + (yp * yme + ype * ym);
+    const double sy = a + b, sx = c - d, dy = a - b, dx = c + d;
+    sum_y = sy + (sum_error(a, b, sy) + (ae + be));
+    sum_x = sx + (sum_error(c, -d, sx) + (ce - de));
+    diff_y = dy + (sum_error(a, -b, dy) + (ae - be));
+    diff_x = dx + (sum_error(c, d, dx) + (ce + de));
+  } else {
+    (void)accurate, (void)proper, (void)w, (void)qi, (void)qj, (void)qk;
+    sum_y = T(yp * xm + xp * ym);
+    sum_x = T(xp * xm - yp * ym);
+    diff_y = T(yp * xm - xp * ym);
+    diff_x = T(xp * xm + yp * ym);
+  }
+}
+
 }  // namespace detail
 
 /// The unit quaternion of the intrinsic rotation sequence: for XYZ, q = q_X(a) q_Y(b) q_Z(c),
@@ -258,8 +303,12 @@ EulerAngles<T> to_euler(EulerSequence seq, const Quaternion<T>& q_in) {
     out.angles[1] = ax.proper ? p : T(-half_pi);
     out.angles[2] = T(0);
   } else {
-    out.angles[0] = detail::arc_tangent2(T(yp * xm + xp * ym), T(xp * xm - yp * ym));  // s + d
-    const T diff = detail::arc_tangent2(T(yp * xm - xp * ym), T(xp * xm + yp * ym));  // s − d
+    // Within 0.25 rad of the lock (r−/r+ or r+/r− ≤ 1/8) the pairs carry their roundings.
+    const bool near_lock = T(64) * rm2 <= rp2 || T(64) * rp2 <= rm2;
+    T sum_y, sum_x, diff_y, diff_x;
+    detail::euler_sum_difference(near_lock, ax.proper, w, qi, qj, qk, xp, yp, xm, ym, sum_y, sum_x, diff_y, diff_x);
+    out.angles[0] = detail::arc_tangent2(sum_y, sum_x);  // s + d
+    const T diff = detail::arc_tangent2(diff_y, diff_x);  // s − d
     out.angles[2] = ax.proper ? diff : T(e * diff);
   }
   return out;

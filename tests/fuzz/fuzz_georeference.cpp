@@ -5,6 +5,7 @@
 // one-point form's to rounding; on moderate inputs they are finite and to_sensor_frame
 // brings them back. The frames: roll-pitch-heading and omega-phi-kappa round trips give the
 // same rotation for any finite angles.
+#include <hamilton/dispatch.hpp>
 #include <hamilton/georeference.hpp>
 #include <hamilton/navigation_frames.hpp>
 
@@ -61,6 +62,11 @@ void run(hamilton_fuzz::Input& in) {
     const Out sentinel = Out::Constant(P(-7));
     std::vector<Out> out(n + 2, sentinel);
     bool threw = false;
+    // A dispatch level (the fused loop's AVX-512 and AVX2 kernels, the baseline loop), from
+    // the input's last bytes: past its end, the machine's own.
+    constexpr hamilton::SimdLevel levels[] = {hamilton::SimdLevel::avx512, hamilton::SimdLevel::avx2,
+                                              hamilton::SimdLevel::baseline};
+    hamilton::set_simd_limit(levels[in.index(3)]);
     try {
       hamilton::to_mapping_frame(traj, g, qt.data(), points.data(), n, out.data());
     } catch (const std::out_of_range&) {
@@ -69,6 +75,7 @@ void run(hamilton_fuzz::Input& in) {
     } catch (const std::invalid_argument&) {
       threw = true;
     }
+    hamilton::set_simd_limit(hamilton::SimdLevel::avx512);
     HAMILTON_FUZZ_CHECK(out[n] == sentinel && out[n + 1] == sentinel);  // nothing past n
     if (threw) return;
     // Moderate: the inverse's cancellation (r_m − r_ins) leaves the point to rounding of

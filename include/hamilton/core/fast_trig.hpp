@@ -179,15 +179,7 @@ HAMILTON_ALWAYS_INLINE double fast_atan2_first_quadrant_accurate(double y, doubl
   // The quotient's rounding num − u·den1, exact: u·den1 by Dekker's product (the splitting by
   // 2^27 + 1; an FMA where the target has one), num − u·den1 by Sterbenz's lemma.
   const double prod = u * den1;
-#if defined(__FMA__)
-  const double prod_err = std::fma(u, den1, -prod);
-#else
-  constexpr double splitter = 134217729.0;
-  const double uc = splitter * u, dc = splitter * den1;
-  const double uh = uc - (uc - u), dh = dc - (dc - den1);
-  const double ul = u - uh, dl = den1 - dh;
-  const double prod_err = (((uh * dh - prod) + uh * dl) + ul * dh) + ul * dl;
-#endif
+  const double prod_err = product_error(u, den1, prod);
   const double residual = (num - prod) - prod_err;
   // (num + num_err)/(den + den_err) = u + (residual + num_err − u·den_err)/den to first order.
   const double u_err = ((residual + num_err) - u * den_err) / den1;

@@ -196,6 +196,29 @@ HAMILTON_ALWAYS_INLINE float sqrt_normal(float x) {
 #endif
 }
 
+/// The rounding error of p = fl(a·b), a·b − p, exactly (barring underflow): by an FMA where
+/// the target has one, otherwise Dekker's product (Veltkamp's splitting by 2^27 + 1; no FMA
+/// instruction exists there to contract it). Under -ffast-math reassociation may fold it to
+/// 0. Precondition: p = fl(a·b), |a|, |b| ≤ 2^995 (the splitting must not overflow).
+HAMILTON_ALWAYS_INLINE double product_error(double a, double b, double p) {
+#if defined(__FMA__)
+  return std::fma(a, b, -p);
+#else
+  constexpr double splitter = 134217729.0;
+  const double ac = splitter * a, bc = splitter * b;
+  const double ah = ac - (ac - a), bh = bc - (bc - b);
+  const double al = a - ah, bl = b - bh;
+  return (((ah * bh - p) + ah * bl) + al * bh) + al * bl;
+#endif
+}
+
+/// The rounding error of s = fl(a + b), a + b − s, exactly (Knuth's TwoSum: any order of
+/// magnitudes). Under -ffast-math reassociation may fold it to 0. Precondition: s = fl(a + b).
+HAMILTON_ALWAYS_INLINE double sum_error(double a, double b, double s) {
+  const double bb = s - a;
+  return (a - (s - bb)) + (b - bb);
+}
+
 /// x rounded to the narrower floating type T, values beyond T's range to ±∞ explicitly
 /// (converting them is undefined behaviour, which UBSan reports); NaN stays NaN.
 template <typename T, typename W>
