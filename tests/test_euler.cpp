@@ -124,9 +124,8 @@ TEST_CASE("near and at gimbal lock the angles reproduce the rotation: 4 eps, or 
 TEST_CASE("q -> Euler -> q near gimbal lock: within 2.5 eps, lock reported or not, against long double",
           "[euler]") {
   // The middle angle 10^-1 … 10^-17 rad from lock and exactly at it, first and third angles
-  // random (86 400 rotations): from_euler of to_euler's angles (
-  // trip's angles, evaluated in long double) against q: the angle of the rotation between
-  // them. The split rule, applied only within 2 eps of the lock, moves the rotation by at most
+  // random (101 520 rotations): from_euler of to_euler's angles, evaluated in long double,
+  // against q: the angle of the rotation between them. The split rule, applied only within 2 eps of the lock, moves the rotation by at most
   // 1 eps there; snapping over the whole 4-eps band measured 4.28 eps.
   // The angle of the rotation between the two, in long double.
   const auto rotation_angle_between = [](const QuatL& x, const Quaterniond& y) {
@@ -136,7 +135,7 @@ TEST_CASE("q -> Euler -> q near gimbal lock: within 2.5 eps, lock reported or no
   double worst = 0, worst_eigen = 0, worst_flagged = 0, worst_unflagged = 0;
   std::size_t n = 0;
   for (const EulerSequence s : all) {
-    for (const Quaterniond& q : near_lock_rotations(s, 400, 65)) {
+    for (const Quaterniond& q : near_lock_rotations(s, 470, 65)) {
       const hamilton::EulerAngles<double> r = hamilton::to_euler(s, q);
       const QuatL back = hamilton::from_euler(s, LD(r[0]), LD(r[1]), LD(r[2]));
       const double err = in_eps<double>(rotation_angle_between(back, q));
@@ -150,15 +149,15 @@ TEST_CASE("q -> Euler -> q near gimbal lock: within 2.5 eps, lock reported or no
   INFO("Eigen's eulerAngles: " << worst_eigen << " eps; hamilton where the lock is reported " << worst_flagged
                                  << " eps, elsewhere " << worst_unflagged << " eps");
   INFO("worst round trip " << worst << " eps over " << n << " rotations");
-  // Where the lock is reported 2.15 eps measured; elsewhere 2.29 (GCC), 2.30 (Clang), 2.32
-  // and 2.43 (-march=native, GCC and Clang), the angles' (sine, cosine) pairs formed with
+  // Where the lock is reported 2.06 eps measured (Clang 2.08); elsewhere 2.29 (GCC), 2.28
+  // (Clang), up to 2.43 with -march=native (measured on 86 400 of these), the angles' (sine, cosine) pairs formed with
   // their roundings carried within 0.25 rad of the lock (detail::euler_sum_difference; as
-  // written, 2.55 and 2.60). Eigen: 2.03. Correctly rounded angles alone leave 2.04–2.12.
+  // written, 2.55 and 2.60). Eigen: 2.03 (Clang 1.95). Correctly rounded angles alone leave 2.04–2.12.
   // Under -ffast-math the carried roundings fold to 0 (2.55–2.66: docs/input_policy.md).
   const double bound = hamilton_test::fast_math ? 2.75 : 2.5;
   CHECK(worst_flagged <= bound);
   CHECK(worst_unflagged <= bound);
-  CHECK(n > 80000);
+  CHECK(n > 100000);
 }
 
 TEST_CASE("away from lock the middle angle is within 2 eps", "[euler]") {
