@@ -150,9 +150,10 @@ TEST_CASE("q -> Euler -> q near gimbal lock: within 2.5 eps, lock reported or no
                                  << " eps, elsewhere " << worst_unflagged << " eps");
   INFO("worst round trip " << worst << " eps over " << n << " rotations");
   // Where the lock is reported 2.06 eps measured (Clang 2.08); elsewhere 2.29 (GCC), 2.28
-  // (Clang), up to 2.43 with -march=native (measured on 86 400 of these), the angles' (sine, cosine) pairs formed with
-  // their roundings carried within 0.25 rad of the lock (detail::euler_sum_difference; as
-  // written, 2.55 and 2.60). Eigen: 2.03 (Clang 1.95). Correctly rounded angles alone leave 2.04–2.12.
+  // (Clang), up to 2.43 with -march=native (measured on 86 400 of these): the angles'
+  // (sine, cosine) pairs formed with their roundings carried within 0.25 rad of the lock
+  // (detail::euler_sum_difference; as written, 2.55 and 2.60). Eigen: 2.03 (Clang 1.95).
+  // Correctly rounded angles alone leave 2.04–2.12.
   // Under -ffast-math the carried roundings fold to 0 (2.55–2.66: docs/input_policy.md).
   const double bound = hamilton_test::fast_math ? 2.75 : 2.5;
   CHECK(worst_flagged <= bound);
