@@ -7,8 +7,9 @@
 // x86-64, again for AVX2 + FMA and AVX-512 where those are above it; the CPU picks one at
 // run time (hamilton/dispatch.hpp), so a baseline build runs them with AVX2 or AVX-512 on CPUs
 // that have them, whatever its math flags. Checked with GCC 12 (-fopt-info-vec): multiply,
-// both rotates, slerp and the conversion step of from_rotation_matrix vectorise in the clones
-// at -O2 and -O3; to_rotation_matrix does not (nine-strided stores). Results equal the scalar
+// both rotates and slerp vectorise in the clones at -O2 and -O3; to_rotation_matrix does not
+// (nine-strided stores); from_rotation_matrix has its own AVX2 kernel (GCC kept the
+// branches of its choice of option). Results equal the scalar
 // functions' (the same formulas, element by element): from_rotation_matrix bit for bit, the
 // others within 1 eps (multiply, to_rotation_matrix), 2 eps (rotate), 3 eps (slerp) and
 // 8 eps (rotate(q, v[]), through R(q)); in Clang's dispatched clones, which contract
@@ -32,6 +33,7 @@
 // not checked here. Output arrays must not overlap the inputs.
 #pragma once
 
+#include <hamilton/kernels/from_rotation_matrix_batch_avx2.hpp>
 #include <hamilton/kernels/product_avx512.hpp>
 #include <hamilton/core/batch_loop.hpp>
 #include <hamilton/core/parallel.hpp>
@@ -136,33 +138,23 @@ void to_rotation_matrix(const Quaternion<T>* HAMILTON_RESTRICT q, std::size_t n,
   });
 }
 
-/// out[i] = the quaternion of rotation matrix R[i] (from_rotation_matrix(), w ≥ 0).
-/// Blocks of 16 matrices are first transposed into nine arrays (compilers do not vectorise
-/// loads with the matrices' stride of nine), then converted in one vectorisable loop.
+/// out[i] = the quaternion of rotation matrix R[i] (from_rotation_matrix(), w ≥ 0), bit for
+/// bit. Where the CPU has AVX2 (and at the AVX-512 level), four double or eight float
+/// matrices at a time without a branch (kernels/from_rotation_matrix_batch_avx2.hpp), the
+/// rest by from_rotation_matrix(), whose choice of option compiles into branches: fast where
+/// the predictor learns the inputs, slow where they come in no particular order.
 template <typename T>
 void from_rotation_matrix(const Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT R, std::size_t n,
                           Quaternion<T>* HAMILTON_RESTRICT out) {
-  detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
-    const auto fill = [&](Quaternion<T>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) HAMILTON_LAMBDA_INLINE {
-      constexpr std::size_t block = 16;
-      const std::size_t blocked = count - count % block;
-      for (std::size_t j0 = 0; j0 < blocked; j0 += block) {
-        T e[9][block];
-        for (std::size_t j = 0; j < block; ++j) {
-          const T* m = R[first + j0 + j].data();  // column-major: m[3c + r] = R(r, c)
-          for (int k = 0; k < 9; ++k) e[k][j] = m[k];
-        }
-        T w[block], x[block], y[block], z[block];
-        for (std::size_t j = 0; j < block; ++j) {
-          detail::quaternion_from_entries<T>(e[0][j], e[3][j], e[6][j], e[1][j], e[4][j], e[7][j], e[2][j], e[5][j],
-                                             e[8][j], w[j], x[j], y[j], z[j]);
-        }
-        for (std::size_t j = 0; j < block; ++j) dst[j0 + j] = Quaternion<T>(w[j], x[j], y[j], z[j]);
-      }
-      for (std::size_t j = blocked; j < count; ++j) dst[j] = hamilton::from_rotation_matrix(R[first + j]);
-    };
-    detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
-  });
+  std::size_t done = 0;
+#if HAMILTON_AVX2_KERNELS
+  if constexpr (std::is_same_v<T, double> || std::is_same_v<T, float>) {
+    static_assert(sizeof(Eigen::Matrix<T, 3, 3>) == 9 * sizeof(T) && sizeof(Quaternion<T>) == 4 * sizeof(T),
+                  "matrices and quaternions as arrays of their scalars");
+    if (n > 0 && detail::avx2_kernels_active()) done = detail::avx2_from_matrix::run(R[0].data(), n, out[0].data());
+  }
+#endif
+  for (std::size_t j = done; j < n; ++j) out[j] = hamilton::from_rotation_matrix(R[j]);
 }
 
 /// out[i] = slerp(a[i], b[i], t[i]).
