@@ -130,8 +130,22 @@ void rotate(const Quaternion<T>* HAMILTON_RESTRICT q, const Eigen::Matrix<T, 3, 
 template <typename T>
 void to_rotation_matrix(const Quaternion<T>* HAMILTON_RESTRICT q, std::size_t n,
                         Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT out) {
+  // At the baseline level of a baseline x86-64 build, double takes to_rotation_matrix()'s own
+  // SSE2 kernel (the same bits), as a loop of to_rotation_matrix() does: the plain formula
+  // there was 1.09-1.13x that loop.
+#if HAMILTON_SSE_PRODUCT
+  const bool by_sse_kernel = std::is_same_v<T, double> && simd_level() == SimdLevel::baseline;
+#endif
   detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
     const auto fill = [&](Eigen::Matrix<T, 3, 3>* HAMILTON_RESTRICT dst, std::size_t first, std::size_t count) HAMILTON_LAMBDA_INLINE {
+#if HAMILTON_SSE_PRODUCT
+      if constexpr (std::is_same_v<T, double>) {
+        if (by_sse_kernel) {
+          for (std::size_t j = 0; j < count; ++j) dst[j] = detail::scaled_rotation_matrix_sse2(q[first + j]);
+          return;
+        }
+      }
+#endif
       for (std::size_t j = 0; j < count; ++j) dst[j] = detail::scaled_rotation_matrix(q[first + j]);
     };
     detail::batch_loop<detail::keep_outputs_cached>(out, n, fill);
