@@ -1,8 +1,8 @@
 // hamilton/impl/batch_slerp_kernels.hpp — batch::slerp by the kernels of slerp()'s baseline
 // forms: float by the chord polynomial on AVX-512 in blocks of sixteen
 // (kernels/slerp_chord_avx512.hpp) and on AVX2 in blocks of eight (kernels/slerp_chord_avx2.hpp),
-// double by its A/B form four at a time (kernels/slerp_chord_double_avx2.hpp, also in the
-// AVX-512 clone, two blocks at a time); the elements outside their range (t ∉ [0, 1],
+// double by its A/B form four at a time on AVX2 (kernels/slerp_chord_double_avx2.hpp) and
+// eight at a time on AVX-512 (kernels/slerp_chord_double_avx512.hpp, two blocks at a time); the elements outside their range (t ∉ [0, 1],
 // attitudes more than 90° apart, non-finite input) by the general form (slerp_vectorisable)
 // on AVX-512 and by slerp() on AVX2. One driver, defined for each kernel by the
 // macro below (each definition carries its kernel's target attribute, which a template
@@ -14,6 +14,7 @@
 #include <hamilton/kernels/slerp_chord_avx2.hpp>
 #include <hamilton/kernels/slerp_chord_avx512.hpp>
 #include <hamilton/kernels/slerp_chord_double_avx2.hpp>
+#include <hamilton/kernels/slerp_chord_double_avx512.hpp>
 #include <hamilton/kernels/slerp_far_avx2.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/slerp.hpp>
@@ -76,14 +77,12 @@ namespace detail {
 namespace avx512_slerp {
 HAMILTON_DEFINE_SLERP_BATCH(HAMILTON_AVX512_KERNEL, float, slerp16, 16, 0xFFFFu, slerp_vectorisable, true)
 #if HAMILTON_AVX2_KERNELS
-/// Sixteen double slerps by the AVX2 double kernel, four times (kernels/slerp_chord_double_avx2.hpp):
+/// Sixteen double slerps by the AVX-512 double kernel, twice (kernels/slerp_chord_double_avx512.hpp):
 /// blocks of sixteen, so that the general form's loop for a block's other elements is long
 /// enough for GCC to vectorise (in blocks of eight it ran them one by one: 2.1x the time).
 HAMILTON_AVX512_KERNEL __attribute__((always_inline)) std::uint32_t slerp16d(const double* a, const double* b,
                                                                              const double* t, double* out) {
-  return avx2_slerp::slerp4(a, b, t, out) | (avx2_slerp::slerp4(a + 16, b + 16, t + 4, out + 16) << 4) |
-         (avx2_slerp::slerp4(a + 32, b + 32, t + 8, out + 32) << 8) |
-         (avx2_slerp::slerp4(a + 48, b + 48, t + 12, out + 48) << 12);
+  return slerp8d(a, b, t, out) | (slerp8d(a + 32, b + 32, t + 8, out + 32) << 8);
 }
 HAMILTON_DEFINE_SLERP_BATCH(HAMILTON_AVX512_KERNEL, double, slerp16d, 16, 0xFFFFu, slerp_vectorisable, true)
 #endif
