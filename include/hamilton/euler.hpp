@@ -170,8 +170,9 @@ Quaternion<T> axis_rotation(int axis, const T& angle) {
 /// of to_euler's time without an FMA, which is why it is not done everywhere (on random
 /// rotations it would give 2.33 eps for 2.69). Otherwise: the pairs as written.
 template <typename T>
-void euler_sum_difference(bool accurate, bool proper, const T& w, const T& qi, const T& qj, const T& qk, const T& xp, const T& yp,
-                          const T& xm, const T& ym, T& sum_y, T& sum_x, T& diff_y, T& diff_x) {
+void euler_sum_difference(bool accurate, bool proper, const T& w, const T& qi, const T& qj, const T& qk,
+                          const T& xp, const T& yp, const T& xm, const T& ym, T& sum_y, T& sum_x, T& diff_y,
+                          T& diff_x) {
   if constexpr (std::is_same_v<T, double>) {
     if (!accurate) {
       sum_y = yp * xm + xp * ym;

@@ -2,11 +2,11 @@
 // AVX-512 registers: kernels/slerp_chord_double_avx2.hpp's kernel (slerp()'s baseline A/B
 // form, its operations in its order and without FMA, so bit for bit slerp() in a baseline
 // x86-64 build for t ∈ [0, 1] and attitudes within 90°) in eight lanes, its selects as mask
-// operations (GCC 12's unmasked forms of insert, broadcast, extract (and the casts), min and max read _mm512_undefined_pd, which
-// it then warns about: bug 105593; the masked forms with every lane set are the same
-// instructions). It reports the other elements, which the caller (impl/batch_slerp_kernels.hpp)
+// operations. It reports the other elements, which the caller (impl/batch_slerp_kernels.hpp)
 // computes. Four lanes at a time on AVX-512 had taken 5.7 µs per 1024 elements, 0.18 of
-// Eigen's loop (bench_slerp, batch_slerp/double/1024).
+// Eigen's loop; eight, 4.3 µs and 0.14 (bench_slerp, batch_slerp/double/1024). GCC 12's
+// unmasked insert, broadcast, extract, cast, min and max read _mm512_undefined_pd and then
+// warn about it (bug 105593): the masked forms with every lane set, the same instructions.
 //
 // Compiled where the build targets AVX-512 (F, VL, DQ, BW), or as a clone for run-time
 // dispatch (HAMILTON_AVX512_KERNELS, core/config.hpp). GCC and Clang.
