@@ -154,8 +154,9 @@ TEST_CASE("q -> Euler -> q near gimbal lock: within 2.5 eps, lock reported or no
   // (sine, cosine) pairs formed with their roundings carried within 0.25 rad of the lock
   // (detail::euler_sum_difference; as written, 2.55 and 2.60). Eigen: 2.03 (Clang 1.95).
   // Correctly rounded angles alone leave 2.04–2.12.
-  // Under -ffast-math the carried roundings fold to 0 (2.55–2.66: docs/input_policy.md).
-  const double bound = hamilton_test::fast_math ? 2.75 : 2.5;
+  // Under -ffast-math the carried roundings fold to 0, and the rest is reassociated: GCC
+  // 3.15, Clang 2.77, as before they were carried (docs/input_policy.md).
+  const double bound = hamilton_test::fast_math ? 3.25 : 2.5;
   CHECK(worst_flagged <= bound);
   CHECK(worst_unflagged <= bound);
   CHECK(n > 100000);
