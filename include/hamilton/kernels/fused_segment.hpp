@@ -1,7 +1,10 @@
 // hamilton/kernels/fused_segment.hpp — the constants of georeference.hpp's fused loop for one
 // segment of a trajectory, shared by the plain loop and the AVX-512 and AVX2 kernels, and the
-// kernels' formula.
+// kernels' lane layer and formula, one text for both.
 #pragma once
+
+#include <algorithm>
+#include <cstddef>
 
 namespace hamilton {
 namespace detail {
@@ -27,6 +30,52 @@ struct FusedSegment {
 
 }  // namespace detail
 }  // namespace hamilton
+
+/// The kernels' lane layer (kernels/georeference_avx512.hpp, kernels/georeference_avx2.hpp):
+/// defines, in the namespace where it is expanded, with the kernel's target ATTRIBUTE,
+/// Lanes<G> (G registers REGISTER: G groups of points, each operation applied to every group
+/// before the next), lane(x, i) (group i of an operand: a register of Lanes, or a double
+/// broadcast by SET1), and the operations fused_points uses, on Lanes or doubles: mul, add,
+/// sub (MUL, ADD, SUB), fma (a b + c, FMADD) and fms (a b − c, FMSUB), each rounded once.
+#define HAMILTON_DEFINE_FUSED_LANES(ATTRIBUTE, REGISTER, SET1, MUL, ADD, SUB, FMADD, FMSUB)                          \
+  template <std::size_t G>                                                                                          \
+  struct Lanes {                                                                                                    \
+    REGISTER v[G];                                                                                                  \
+  };                                                                                                                \
+  template <std::size_t G>                                                                                          \
+  ATTRIBUTE __attribute__((always_inline)) REGISTER lane(const Lanes<G>& x, std::size_t i) {                        \
+    return x.v[i];                                                                                                  \
+  }                                                                                                                 \
+  ATTRIBUTE __attribute__((always_inline)) REGISTER lane(double x, std::size_t) { return SET1(x); }                 \
+  template <typename X>                                                                                             \
+  struct width_of {                                                                                                 \
+    static constexpr std::size_t value = 0;                                                                         \
+  };                                                                                                                \
+  template <std::size_t G>                                                                                          \
+  struct width_of<Lanes<G>> {                                                                                       \
+    static constexpr std::size_t value = G;                                                                         \
+  };                                                                                                                \
+  template <typename... X>                                                                                          \
+  inline constexpr std::size_t width = std::max({width_of<X>::value...});                                          \
+  HAMILTON_FUSED_LANES_BINARY(ATTRIBUTE, mul, MUL)                                                                  \
+  HAMILTON_FUSED_LANES_BINARY(ATTRIBUTE, add, ADD)                                                                  \
+  HAMILTON_FUSED_LANES_BINARY(ATTRIBUTE, sub, SUB)                                                                  \
+  HAMILTON_FUSED_LANES_TERNARY(ATTRIBUTE, fma, FMADD)                                                               \
+  HAMILTON_FUSED_LANES_TERNARY(ATTRIBUTE, fms, FMSUB)
+#define HAMILTON_FUSED_LANES_BINARY(ATTRIBUTE, name, intrinsic)                                                     \
+  template <typename A, typename B, std::size_t G = width<A, B>>                                                    \
+  ATTRIBUTE __attribute__((always_inline)) Lanes<G> name(A a, B b) {                                                \
+    Lanes<G> r;                                                                                                     \
+    for (std::size_t i = 0; i < G; ++i) r.v[i] = intrinsic(lane(a, i), lane(b, i));                                 \
+    return r;                                                                                                       \
+  }
+#define HAMILTON_FUSED_LANES_TERNARY(ATTRIBUTE, name, intrinsic)                                                    \
+  template <typename A, typename B, typename C, std::size_t G = width<A, B, C>>                                     \
+  ATTRIBUTE __attribute__((always_inline)) Lanes<G> name(A a, B b, C c) {                                           \
+    Lanes<G> r;                                                                                                     \
+    for (std::size_t i = 0; i < G; ++i) r.v[i] = intrinsic(lane(a, i), lane(b, i), lane(c, i));                    \
+    return r;                                                                                                       \
+  }
 
 /// The fused loop's formula on registers of points, for the kernels
 /// (kernels/georeference_avx512.hpp, kernels/georeference_avx2.hpp): defines, in the namespace

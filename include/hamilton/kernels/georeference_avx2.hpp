@@ -21,7 +21,6 @@
 #include <hamilton/core/config.hpp>
 #include <hamilton/kernels/fused_segment.hpp>
 
-#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -34,54 +33,10 @@ namespace hamilton {
 namespace detail {
 namespace avx2_georeference {
 
-/// G registers of four doubles: G groups of four points, each operation applied to every
-/// group before the next operation.
-template <std::size_t G>
-struct Lanes {
-  __m256d v[G];
-};
-
-/// Lane group i of an operand: a register of x, or the scalar x broadcast.
-template <std::size_t G>
-HAMILTON_AVX2_KERNEL __attribute__((always_inline)) __m256d lane(const Lanes<G>& x, std::size_t i) {
-  return x.v[i];
-}
-HAMILTON_AVX2_KERNEL __attribute__((always_inline)) __m256d lane(double x, std::size_t) { return _mm256_set1_pd(x); }
-template <typename X>
-struct width_of {
-  static constexpr std::size_t value = 0;
-};
-template <std::size_t G>
-struct width_of<Lanes<G>> {
-  static constexpr std::size_t value = G;
-};
-template <typename... X>
-inline constexpr std::size_t width = std::max({width_of<X>::value...});
-
-/// The operations, on Lanes or scalars (broadcast): a b, a + b, a − b, and a b + c and
-/// a b − c rounded once.
-#define HAMILTON_GEOREFERENCE_BINARY(name, intrinsic)                                 \
-  template <typename A, typename B, std::size_t G = width<A, B>>                      \
-  HAMILTON_AVX2_KERNEL __attribute__((always_inline)) Lanes<G> name(A a, B b) {      \
-    Lanes<G> r;                                                                       \
-    for (std::size_t i = 0; i < G; ++i) r.v[i] = intrinsic(lane(a, i), lane(b, i));  \
-    return r;                                                                         \
-  }
-#define HAMILTON_GEOREFERENCE_TERNARY(name, intrinsic)                                            \
-  template <typename A, typename B, typename C, std::size_t G = width<A, B, C>>                   \
-  HAMILTON_AVX2_KERNEL __attribute__((always_inline)) Lanes<G> name(A a, B b, C c) {             \
-    Lanes<G> r;                                                                                   \
-    for (std::size_t i = 0; i < G; ++i) r.v[i] = intrinsic(lane(a, i), lane(b, i), lane(c, i));  \
-    return r;                                                                                     \
-  }
-HAMILTON_GEOREFERENCE_BINARY(mul, _mm256_mul_pd)
-HAMILTON_GEOREFERENCE_BINARY(add, _mm256_add_pd)
-HAMILTON_GEOREFERENCE_BINARY(sub, _mm256_sub_pd)
-HAMILTON_GEOREFERENCE_TERNARY(fma, _mm256_fmadd_pd)
-HAMILTON_GEOREFERENCE_TERNARY(fms, _mm256_fmsub_pd)
-#undef HAMILTON_GEOREFERENCE_BINARY
-#undef HAMILTON_GEOREFERENCE_TERNARY
-
+/// Lanes<G> of __m256d (G groups of four points), their operations (kernels/fused_segment.hpp)
+/// and the fused loop's formula on them.
+HAMILTON_DEFINE_FUSED_LANES(HAMILTON_AVX2_KERNEL, __m256d, _mm256_set1_pd, _mm256_mul_pd, _mm256_add_pd, _mm256_sub_pd,
+                            _mm256_fmadd_pd, _mm256_fmsub_pd)
 HAMILTON_DEFINE_FUSED_POINTS(HAMILTON_AVX2_KERNEL)
 
 /// Four doubles from p: loaded, or four floats widened (exactly).
