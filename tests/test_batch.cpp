@@ -339,10 +339,10 @@ TEST_CASE("every dispatch path equals the scalar functions", "[batch][dispatch]"
 }
 
 // The batch SLERP kernels perform slerp()'s baseline operations (kernels/slerp_sse2.hpp): in a
-// baseline x86-64 build batch::slerp equals slerp() bit for bit at the baseline level, in double
-// at the AVX2 level too (its far form is slerp()'s), and elsewhere where its chord kernels apply
-// (t ∈ [0, 1], ends within 90°; the others take the far form in double for float on AVX2 and
-// the vectorised general form on AVX-512, within the batch bound).
+// baseline x86-64 build batch::slerp equals slerp() bit for bit at the baseline and AVX2 levels
+// (the AVX2 far forms, double's and float's wide form, are slerp()'s), and on AVX-512 where its
+// chord kernels apply (t ∈ [0, 1], ends within 90°; the others take the vectorised general form
+// there, within the batch bound).
 namespace {
 
 template <typename T>
@@ -368,9 +368,8 @@ void check_slerp_bits(hamilton::SimdLevel level) {
   for (std::size_t i = 0; i < n; ++i) {
     const hamilton::Quaternion<T> s = hamilton::slerp(a[i], b[i], t[i]);
     const bool kernel_range = t[i] >= T(0) && t[i] <= T(1) && std::abs(static_cast<double>(hamilton::dot(a[i], b[i]))) >= 0.7072;
-    // (Float's far elements take the far form in double on AVX2, the general form on AVX-512.)
-    const bool far_form_differs = level == hamilton::SimdLevel::avx512 ||
-                                  (level == hamilton::SimdLevel::avx2 && std::is_same_v<T, float>);
+    // (The far elements take the general form on AVX-512.)
+    const bool far_form_differs = level == hamilton::SimdLevel::avx512;
     if (far_form_differs && !kernel_range) continue;
     ++compared;
     INFO((std::is_same_v<T, float> ? "float" : "double") << " element " << i << ", t = " << t[i]);

@@ -2,6 +2,8 @@
 // q1 (q1* q2)^t, and the seed's properties of SLERP.
 #include <hamilton/batch.hpp>
 #include <hamilton/rotation.hpp>
+#include <hamilton/kernels/slerp_chord.hpp>
+#include <hamilton/kernels/slerp_wide.hpp>
 #include <hamilton/slerp.hpp>
 
 #include "support/build_flags.hpp"
@@ -11,6 +13,7 @@
 #include <Eigen/Geometry>
 #include <catch2/catch.hpp>
 
+#include <cstring>
 #include <limits>
 #include <random>
 #include <type_traits>
@@ -238,6 +241,59 @@ TEST_CASE("float slerp by the chord polynomial and batch::slerp, within 2 eps: t
   CHECK(in_eps<float>(worst_chord) <= (fast_math ? 2.5 : 2));
   CHECK(in_eps<float>(worst_norm) <= 2);
   CHECK(in_eps<float>(worst_batch) <= (fast_math ? 2.5 : 2));
+}
+
+// slerp() where float's chord kernel does not reach (kernels/slerp_far_sse2.hpp's wide form in
+// baseline x86-64 builds, the general form elsewhere): the adversarial pairs above with t over
+// [−1, 2] — the ends, just outside [0, 1], uniform — and equal and opposite ends.
+TEST_CASE("float slerp for turns beyond 90° and t in [-1, 2]: 2 eps on [0, 1], 5 beyond, exact ends, equal ends give q1",
+          "[slerp]") {
+  std::mt19937_64 g(48);
+  std::uniform_real_distribution<double> U(-1, 2);
+  const float ts[] = {-1.0f, -0.5f, -std::numeric_limits<float>::denorm_min(), 0.0f, 1.0f, std::nextafter(1.0f, 2.0f),
+                      1.5f, 2.0f};
+  LD worst_inside = 0, worst_outside = 0, worst_norm = 0, worst_wide = 0;
+  std::size_t far = 0, wide = 0;
+  for (std::size_t n = 0; n < 40000; ++n) {
+    const AdversarialSlerpCase<float> c = adversarial_slerp_case<float>(g, n);
+    const float t = n % 3 == 0 ? ts[(n / 3) % 8] : static_cast<float>(U(g));
+    INFO("pair " << n << ", t = " << t);
+    const Quaternionf r = hamilton::slerp(c.a, c.b, t);
+    const LD e = quaternion_error(r, reference_slerp(c.a.cast<LD>(), c.b.cast<LD>(), t, r.cast<LD>()));
+    // The wide form in plain C++ (kernels/slerp_wide.hpp), in every build; slerp()'s own bits where
+    // the baseline form takes it (beyond the chord polynomial's range), as the kernel's operations.
+    Quaternionf chord, w;
+    REQUIRE(hamilton::detail::slerp_wide_float(c.a.data(), c.b.data(), t, w.data()));
+    worst_wide = std::max(worst_wide, quaternion_error(w, reference_slerp(c.a.cast<LD>(), c.b.cast<LD>(), t, w.cast<LD>())));
+    if (HAMILTON_SSE_SLERP && !fast_math && !hamilton::detail::slerp_by_chord(c.a.data(), c.b.data(), t, chord.data())) {
+      ++wide;
+      REQUIRE(std::memcmp(r.data(), w.data(), sizeof(r)) == 0);
+    }
+    const bool inside = t >= 0.0f && t <= 1.0f;
+    (inside ? worst_inside : worst_outside) = std::max(inside ? worst_inside : worst_outside, e);
+    if (inside) worst_norm = std::max(worst_norm, norm_error(r));
+    if (hamilton::dot(c.a, c.b) * hamilton::dot(c.a, c.b) < 0.5f) ++far;
+    if (t == 0.0f) REQUIRE(r == c.a);
+    if (t == 1.0f) REQUIRE((r == c.b || r == -c.b));
+    if (inside) REQUIRE(hamilton::dot(c.a, r) >= 0.0f);
+    // Equal and opposite ends: q1 for every t — exactly where the baseline form serves; to rounding
+    // in the general form where the product q1* q1 contracts into FMA (its vector part a residue).
+    for (const Quaternionf& b : {c.a, Quaternionf(-c.a)}) {
+      const Quaternionf same = hamilton::slerp(c.a, b, t);
+      if (HAMILTON_SSE_SLERP) REQUIRE(same == c.a);
+      REQUIRE(in_eps<float>(quaternion_error(same, c.a.cast<LD>())) <= 1);
+    }
+  }
+  INFO("baseline SSE2 form compiled: " << HAMILTON_SSE_SLERP << "; " << far << " turns beyond 90°; t in [0, 1] "
+                                       << in_eps<float>(worst_inside) << " eps (norm " << in_eps<float>(worst_norm)
+                                       << "), t outside " << in_eps<float>(worst_outside) << " eps; the wide form "
+                                       << in_eps<float>(worst_wide) << " eps, slerp()'s bits on " << wide << " pairs");
+  CHECK(far > 1000);
+  CHECK(in_eps<float>(worst_wide) <= 5);
+  if (HAMILTON_SSE_SLERP && !fast_math) CHECK(wide > 10000);
+  CHECK(in_eps<float>(worst_inside) <= (fast_math ? 2.5 : 2));
+  CHECK(in_eps<float>(worst_norm) <= 2);
+  CHECK(in_eps<float>(worst_outside) <= 5);
 }
 
 TEST_CASE("slerp's baseline form and the general form, both within 2 eps: tiny angles, 90° turns, t next to 0 and 1 (double)",

@@ -1,13 +1,16 @@
 #!/usr/bin/env python3
 """Coefficients of the slerp kernels, fitted on exactly the ranges they evaluate and rounded to
 the kernel's type: double in include/hamilton/kernels/slerp_sse2.hpp, float (the chord polynomial
-of the SSE2 kernel and of batch::slerp's AVX-512 kernel) in include/hamilton/kernels/slerp_chord.hpp.
+of the SSE2 kernel and of batch::slerp's AVX-512 kernel) in include/hamilton/kernels/slerp_chord.hpp,
+and the double polynomials of float's wide form in include/hamilton/kernels/slerp_wide.hpp.
 
 Double: sin x / x = 1 + x² P(x²), a Chebyshev fit (mpmath's chebyfit, 40 digits).
 Float: sin(wθ)/sin θ = w + w (1 − u) A H(A, u) with u = w², A = 4 sin²(θ/2), and
 H = Σ_k A^k h_k(u), h_k of degrees 0, 1, 2, 2, 1: a least-squares fit (numpy) of the
 coefficient's relative error on a 60 × 60 Chebyshev grid of [0, 2 − √2] × [0, 1], reweighted
 (Lawson) towards the minimax fit, the function itself evaluated in mpmath.
+Wide form: F(z) = atan(√z)/√z on z ∈ [0, 1] (degree 11, printed as its even and odd coefficients)
+and S(x²) = sin x / x on x² ∈ [0, π²] (degree 7), Chebyshev fits (mpmath's chebyfit) in double.
 
 For each it prints the C++ literals and the largest relative error, in units of the type's
 epsilon, that the rounded coefficients leave in the function they feed, evaluated exactly
@@ -94,3 +97,40 @@ quarter_turn2 = (mp.pi / 4) ** 2
 max_chord2 = 2 - mp.sqrt(2)
 fit('double sinc, x² ≤ (π/4)²', sinc_tail, quarter_turn2, 5, float, mp.mpf(2) ** -52, '')
 fit_coefficient([0, 1, 2, 2, 1], max_chord2)
+
+
+def atan_ratio(z):  # F(z) = atan(√z)/√z
+    if z == 0:
+        return mp.mpf(1)
+    r = mp.sqrt(z)
+    return mp.atan(r) / r
+
+
+def sinc(x2):  # S(x²) = sin x / x
+    if x2 == 0:
+        return mp.mpf(1)
+    x = mp.sqrt(x2)
+    return mp.sin(x) / x
+
+
+def fit_wide(name, f, hi, degree, absolute):
+    coeffs = [float(c) for c in mp.chebyfit(f, [0, hi], degree + 1)]  # highest degree first
+    worst = mp.mpf(0)
+    for i in range(4001):
+        x = hi * i / 4000
+        p = mp.mpf(0)
+        for c in coeffs:
+            p = p * x + mp.mpf(c)
+        # F: relative error; S: the error of sin x = x S(x²), absolute (the coefficient's scale).
+        worst = max(worst, abs(p - f(x)) * (mp.sqrt(x) if absolute else 1 / f(x)))
+    low_first = list(reversed(coeffs))
+    if name == 'F':
+        print(f'wide form F (degree {degree} on [0, 1]): even {", ".join(repr(c) for c in low_first[0::2])}')
+        print(f'    odd {", ".join(repr(c) for c in low_first[1::2])}')
+    else:
+        print(f'wide form S (degree {degree} on [0, π²]): {", ".join(repr(c) for c in low_first)}')
+    print(f'    {"absolute" if absolute else "relative"} error: {mp.nstr(worst, 3)}')
+
+
+fit_wide('F', atan_ratio, mp.mpf(1), 11, False)
+fit_wide('S', sinc, mp.pi ** 2, 7, True)

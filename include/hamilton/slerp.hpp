@@ -207,8 +207,9 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_vectorisable(const Quaternion<T>& q1,
 /// - For t outside [0, 1] the result continues along the same great circle at the same
 ///   angular rate (extrapolation).
 /// - Baseline x86-64 builds (SSE2 without AVX) take a shorter form for t ∈ [0, 1] and
-///   attitudes within 90° of each other (kernels/slerp_sse2.hpp), and double a third for
-///   larger turns and t ∈ [−1, 2] (kernels/slerp_far_sse2.hpp), within the same bounds.
+///   attitudes within 90° of each other (kernels/slerp_sse2.hpp), and for t ∈ [−1, 2] otherwise
+///   a third (kernels/slerp_far_sse2.hpp: double's larger turns; float's larger turns and
+///   extrapolation, kernels/slerp_wide.hpp), within the same bounds.
 /// Precondition: q1 and q2 are unit (the result is then unit to rounding).
 template <typename T>
 HAMILTON_ALWAYS_INLINE Quaternion<T> slerp(const Quaternion<T>& q1, const Quaternion<T>& q2, const type_identity_t<T>& t) {

@@ -2,9 +2,10 @@
 // forms: float by the chord polynomial on AVX-512 in blocks of sixteen
 // (kernels/slerp_chord_avx512.hpp) and on AVX2 in blocks of eight (kernels/slerp_chord_avx2.hpp),
 // double by its A/B form four at a time on AVX2 (kernels/slerp_chord_double_avx2.hpp) and
-// eight at a time on AVX-512 (kernels/slerp_chord_double_avx512.hpp, two blocks at a time); the elements outside their range (t ∉ [0, 1],
-// attitudes more than 90° apart, non-finite input) by the general form (slerp_vectorisable)
-// on AVX-512 and by slerp() on AVX2. One driver, defined for each kernel by the
+// eight at a time on AVX-512 (kernels/slerp_chord_double_avx512.hpp, two blocks at a time); the
+// elements outside their range (t ∉ [0, 1], attitudes more than 90° apart, non-finite input) by
+// the general form (slerp_vectorisable) on AVX-512, and on AVX2 by the far forms four at a time
+// (kernels/slerp_far_avx2.hpp: double's far form, float's wide form), then slerp() for the rest. One driver, defined for each kernel by the
 // macro below (each definition carries its kernel's target attribute, which a template
 // could not).
 #pragma once
@@ -99,15 +100,6 @@ HAMILTON_AVX2_KERNEL __attribute__((always_inline)) void load4(const Quaternion<
   transpose4d(_mm256_loadu_pd(q[0].data()), _mm256_loadu_pd(q[1].data()), _mm256_loadu_pd(q[2].data()),
               _mm256_loadu_pd(q[3].data()), w, x, y, z);
 }
-HAMILTON_AVX2_KERNEL __attribute__((always_inline)) void load4(const Quaternion<float>* q, __m256d& w, __m256d& x,
-                                                               __m256d& y, __m256d& z) {
-  transpose4d(_mm256_cvtps_pd(_mm_loadu_ps(q[0].data())), _mm256_cvtps_pd(_mm_loadu_ps(q[1].data())),
-              _mm256_cvtps_pd(_mm_loadu_ps(q[2].data())), _mm256_cvtps_pd(_mm_loadu_ps(q[3].data())), w, x, y, z);
-}
-HAMILTON_AVX2_KERNEL __attribute__((always_inline)) __m256d load4(const double* t) { return _mm256_loadu_pd(t); }
-HAMILTON_AVX2_KERNEL __attribute__((always_inline)) __m256d load4(const float* t) {
-  return _mm256_cvtps_pd(_mm_loadu_ps(t));
-}
 HAMILTON_AVX2_KERNEL __attribute__((always_inline)) void store4(__m256d w, __m256d x, __m256d y, __m256d z,
                                                                 Quaternion<double>* q) {
   __m256d r0, r1, r2, r3;
@@ -117,54 +109,35 @@ HAMILTON_AVX2_KERNEL __attribute__((always_inline)) void store4(__m256d w, __m25
   _mm256_storeu_pd(q[2].data(), r2);
   _mm256_storeu_pd(q[3].data(), r3);
 }
-HAMILTON_AVX2_KERNEL __attribute__((always_inline)) void store4(__m256d w, __m256d x, __m256d y, __m256d z,
-                                                                Quaternion<float>* q) {
-  __m256d r0, r1, r2, r3;
-  transpose4d(w, x, y, z, r0, r1, r2, r3);
-  _mm_storeu_ps(q[0].data(), _mm256_cvtpd_ps(r0));
-  _mm_storeu_ps(q[1].data(), _mm256_cvtpd_ps(r1));
-  _mm_storeu_ps(q[2].data(), _mm256_cvtpd_ps(r2));
-  _mm_storeu_ps(q[3].data(), _mm256_cvtpd_ps(r3));
-}
 
-/// q1·q2 for the arc, as slerp() forms it in T: double from the components, float in float
-/// (detail::arc_dot's sum), widened exactly.
-HAMILTON_AVX2_KERNEL __attribute__((always_inline)) __m256d arc_dot4(const Quaternion<double>*, const Quaternion<double>*,
-                                                                     __m256d aw, __m256d ax, __m256d ay, __m256d az,
-                                                                     __m256d bw, __m256d bx, __m256d by, __m256d bz) {
-  return arc_dot4(aw, ax, ay, az, bw, bx, by, bz);
-}
-HAMILTON_AVX2_KERNEL __attribute__((always_inline)) __m256d arc_dot4(const Quaternion<float>* a, const Quaternion<float>* b,
-                                                                     __m256d, __m256d, __m256d, __m256d, __m256d,
-                                                                     __m256d, __m256d, __m256d) {
-  __m128 a0 = _mm_loadu_ps(a[0].data()), a1 = _mm_loadu_ps(a[1].data()), a2 = _mm_loadu_ps(a[2].data()),
-         a3 = _mm_loadu_ps(a[3].data());
-  __m128 b0 = _mm_loadu_ps(b[0].data()), b1 = _mm_loadu_ps(b[1].data()), b2 = _mm_loadu_ps(b[2].data()),
-         b3 = _mm_loadu_ps(b[3].data());
-  _MM_TRANSPOSE4_PS(a0, a1, a2, a3);  // w, x, y, z
-  _MM_TRANSPOSE4_PS(b0, b1, b2, b3);
-  const __m128 d = _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(a0, b0), _mm_mul_ps(a1, b1)), _mm_mul_ps(a2, b2)),
-                              _mm_mul_ps(a3, b3));
-  return _mm256_cvtps_pd(d);
-}
-
-/// The elements j of the four at a, b, t with bit j of `which` set, by the far form
-/// (kernels/slerp_far_avx2.hpp; float in double, rounded once), or by slerp() outside its range
-/// (out of line: slerp()'s own bits under Clang too).
-template <typename T>
-HAMILTON_AVX2_KERNEL __attribute__((always_inline)) void far_or_slerp(const Quaternion<T>* a, const Quaternion<T>* b,
-                                                                      const T* t, Quaternion<T>* out,
-                                                                      std::uint32_t which) {
+/// The double elements j of the four at a, b, t with bit j of `which` set, by the far form
+/// (kernels/slerp_far_avx2.hpp), or by slerp() outside its range (out of line: slerp()'s own bits
+/// under Clang too).
+HAMILTON_AVX2_KERNEL __attribute__((always_inline)) void far_or_slerp(const Quaternion<double>* a,
+                                                                      const Quaternion<double>* b, const double* t,
+                                                                      Quaternion<double>* out, std::uint32_t which) {
   __m256d aw, ax, ay, az, bw, bx, by, bz;
   __m256d rw = _mm256_setzero_pd(), rx = rw, ry = rw, rz = rw;  // (set by slerp_far4 where it applies)
   load4(a, aw, ax, ay, az);
   load4(b, bw, bx, by, bz);
-  const std::uint32_t outside =
-      slerp_far4(aw, ax, ay, az, bw, bx, by, bz, load4(t), arc_dot4(a, b, aw, ax, ay, az, bw, bx, by, bz), rw, rx, ry, rz);
-  alignas(32) Quaternion<T> far[4];
+  const std::uint32_t outside = slerp_far4(aw, ax, ay, az, bw, bx, by, bz, _mm256_loadu_pd(t),
+                                           arc_dot4(aw, ax, ay, az, bw, bx, by, bz), rw, rx, ry, rz);
+  alignas(32) Quaternion<double> far[4];
   if ((which & ~outside) != 0) store4(rw, rx, ry, rz, far);
   for (std::uint32_t j = 0; j < 4; ++j) {
     if ((which >> j) & 1u) out[j] = ((outside >> j) & 1u) ? slerp_out_of_line(a[j], b[j], t[j]) : far[j];
+  }
+}
+
+/// The float elements j of the four at a, b, t with bit j of `which` set, by the wide form
+/// (kernels/slerp_far_avx2.hpp: slerp()'s baseline bits), or by slerp() outside its range.
+HAMILTON_AVX2_KERNEL __attribute__((always_inline)) void far_or_slerp(const Quaternion<float>* a,
+                                                                      const Quaternion<float>* b, const float* t,
+                                                                      Quaternion<float>* out, std::uint32_t which) {
+  alignas(32) Quaternion<float> wide[4];
+  const std::uint32_t outside = slerp_wide4(a[0].data(), b[0].data(), t, wide[0].data());
+  for (std::uint32_t j = 0; j < 4; ++j) {
+    if ((which >> j) & 1u) out[j] = ((outside >> j) & 1u) ? slerp_out_of_line(a[j], b[j], t[j]) : wide[j];
   }
 }
 

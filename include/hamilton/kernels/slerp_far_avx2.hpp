@@ -1,9 +1,9 @@
-// hamilton/kernels/slerp_far_avx2.hpp — the far form of slerp() (kernels/slerp_far_sse2.hpp:
-// attitudes more than 90° apart, t ∈ [−1, 2]) four double elements at a time in AVX2 registers,
-// its operations in its order and without FMA: bit for bit slerp() in a baseline x86-64 build.
-// batch::slerp takes it on AVX2 for the elements the chord kernels leave (float widened to
-// double, rounded once: within the batch bound of slerp()'s general float form). It reports the
-// elements outside its range; the caller computes those by slerp().
+// hamilton/kernels/slerp_far_avx2.hpp — the far forms of slerp() (kernels/slerp_far_sse2.hpp)
+// four elements at a time in AVX2 registers, their operations in their order and without FMA:
+// bit for bit slerp() in a baseline x86-64 build. Double: attitudes more than 90° apart with
+// t ∈ [−1, 2] (slerp_far4); float: the wide form (kernels/slerp_wide.hpp, slerp_wide4), every
+// angle with t ∈ [−1, 2]. batch::slerp takes them on AVX2 for the elements the chord kernels
+// leave. Each reports the elements outside its range; the caller computes those by slerp().
 //
 // Compiled where the build targets AVX2 and FMA, or as a clone for run-time dispatch
 // (HAMILTON_AVX2_KERNELS, core/config.hpp). GCC and Clang.
@@ -11,6 +11,7 @@
 
 #include <hamilton/core/config.hpp>
 #include <hamilton/kernels/slerp_chord_double_avx2.hpp>
+#include <hamilton/kernels/slerp_wide.hpp>
 
 #include <cstdint>
 
@@ -131,6 +132,88 @@ HAMILTON_AVX2_KERNEL __attribute__((always_inline)) std::uint32_t slerp_far4(
   rx = select4(at_end, _mm256_xor_pd(bx, negate), _mm256_add_pd(_mm256_mul_pd(cos_x, ax), _mm256_mul_pd(s, px)));
   ry = select4(at_end, _mm256_xor_pd(by, negate), _mm256_add_pd(_mm256_mul_pd(cos_x, ay), _mm256_mul_pd(s, py)));
   rz = select4(at_end, _mm256_xor_pd(bz, negate), _mm256_add_pd(_mm256_mul_pd(cos_x, az), _mm256_mul_pd(s, pz)));
+  return ~lanes_in & 0xFu;
+}
+
+/// ((k0 + y k1) + y2 (k2 + y k3)) + y4 (k4 + y k5): half of the wide form's F (slerp_wide_atan_ratio).
+HAMILTON_AVX2_KERNEL __attribute__((always_inline)) __m256d wide_half4(__m256d y, __m256d y2, __m256d y4,
+                                                                       const double* k) {
+  return _mm256_add_pd(
+      _mm256_add_pd(_mm256_add_pd(_mm256_set1_pd(k[0]), _mm256_mul_pd(y, _mm256_set1_pd(k[1]))),
+                    _mm256_mul_pd(y2, _mm256_add_pd(_mm256_set1_pd(k[2]), _mm256_mul_pd(y, _mm256_set1_pd(k[3]))))),
+      _mm256_mul_pd(y4, _mm256_add_pd(_mm256_set1_pd(k[4]), _mm256_mul_pd(y, _mm256_set1_pd(k[5])))));
+}
+
+/// S(x²) = sin x / x, four lanes (slerp_wide_sinc).
+HAMILTON_AVX2_KERNEL __attribute__((always_inline)) __m256d wide_sinc4(__m256d x2) {
+  const double* S = SlerpWideFloat::S;
+  const __m256d x4 = _mm256_mul_pd(x2, x2), x8 = _mm256_mul_pd(x4, x4);
+  const __m256d low = _mm256_add_pd(_mm256_add_pd(_mm256_set1_pd(S[0]), _mm256_mul_pd(x2, _mm256_set1_pd(S[1]))),
+                                    _mm256_mul_pd(x4, _mm256_add_pd(_mm256_set1_pd(S[2]), _mm256_mul_pd(x2, _mm256_set1_pd(S[3])))));
+  const __m256d high = _mm256_add_pd(_mm256_add_pd(_mm256_set1_pd(S[4]), _mm256_mul_pd(x2, _mm256_set1_pd(S[5]))),
+                                     _mm256_mul_pd(x4, _mm256_add_pd(_mm256_set1_pd(S[6]), _mm256_mul_pd(x2, _mm256_set1_pd(S[7])))));
+  return _mm256_add_pd(low, _mm256_mul_pd(x8, high));
+}
+
+/// k0 a + k1 b of one component (float lanes widened), rounded to float once.
+HAMILTON_AVX2_KERNEL __attribute__((always_inline)) __m128 wide_component4(__m256d k0, __m256d k1, __m128 a, __m128 b) {
+  return _mm256_cvtpd_ps(_mm256_add_pd(_mm256_mul_pd(k0, _mm256_cvtps_pd(a)), _mm256_mul_pd(k1, _mm256_cvtps_pd(b))));
+}
+
+/// Four float slerps by the wide form (kernels/slerp_wide.hpp: t ∈ [−1, 2], any angle, in double
+/// from the float components), slerp_wide_float's operations in its order and without FMA: bit for
+/// bit slerp() in a baseline x86-64 build, which takes the same form there (kernels/slerp_far_sse2.hpp).
+/// From the four quaternions at a and b (sixteen floats each, w x y z) and the four t, into out
+/// (sixteen floats). Returns the mask of the elements outside its range (t ∉ [−1, 2], non-finite
+/// input), whose results are not meaningful.
+HAMILTON_AVX2_KERNEL __attribute__((always_inline)) std::uint32_t slerp_wide4(const float* a, const float* b,
+                                                                              const float* t, float* out) {
+  using C = SlerpWideFloat;
+  __m128 aw = _mm_loadu_ps(a), ax = _mm_loadu_ps(a + 4), ay = _mm_loadu_ps(a + 8), az = _mm_loadu_ps(a + 12);
+  __m128 bw = _mm_loadu_ps(b), bx = _mm_loadu_ps(b + 4), by = _mm_loadu_ps(b + 8), bz = _mm_loadu_ps(b + 12);
+  _MM_TRANSPOSE4_PS(aw, ax, ay, az);  // lane j: element j
+  _MM_TRANSPOSE4_PS(bw, bx, by, bz);
+  // |q1 ∓ q2|² and q1·q2 in float, as slerp_wide_float forms them.
+  const __m128 mw = _mm_sub_ps(aw, bw), mx = _mm_sub_ps(ax, bx), my = _mm_sub_ps(ay, by), mz = _mm_sub_ps(az, bz);
+  const __m128 sw = _mm_add_ps(aw, bw), sx = _mm_add_ps(ax, bx), sy = _mm_add_ps(ay, by), sz = _mm_add_ps(az, bz);
+  const __m128 minus = _mm_add_ps(_mm_add_ps(_mm_mul_ps(mw, mw), _mm_mul_ps(my, my)),
+                                  _mm_add_ps(_mm_mul_ps(mx, mx), _mm_mul_ps(mz, mz)));
+  const __m128 plus = _mm_add_ps(_mm_add_ps(_mm_mul_ps(sw, sw), _mm_mul_ps(sy, sy)),
+                                 _mm_add_ps(_mm_mul_ps(sx, sx), _mm_mul_ps(sz, sz)));
+  const __m128 dot =
+      _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(aw, bw), _mm_mul_ps(ax, bx)), _mm_mul_ps(ay, by)), _mm_mul_ps(az, bz));
+  const __m128 tf = _mm_loadu_ps(t);
+  // slerp_wide_applies: t ∈ [−1, 2] and min(minus, plus) ≤ 4 (min as the ternary: false for NaN).
+  const __m128 in_range = _mm_and_ps(
+      _mm_and_ps(_mm_cmp_ps(tf, _mm_set1_ps(-1.0f), _CMP_GE_OQ), _mm_cmp_ps(tf, _mm_set1_ps(2.0f), _CMP_LE_OQ)),
+      _mm_cmp_ps(_mm_min_ps(minus, plus), _mm_set1_ps(4.0f), _CMP_LE_OQ));
+  const auto lanes_in = static_cast<std::uint32_t>(_mm_movemask_ps(in_range));
+  if (lanes_in == 0) return 0xFu;
+  // z = A/B of the arc that the float dot decides (the mask widened to 64 bits a lane).
+  const __m256d flip =
+      _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm_castps_si128(_mm_cmp_ps(dot, _mm_setzero_ps(), _CMP_LT_OQ))));
+  const __m256d minus_d = _mm256_cvtps_pd(minus), plus_d = _mm256_cvtps_pd(plus);
+  const __m256d z = _mm256_div_pd(select4(flip, plus_d, minus_d), select4(flip, minus_d, plus_d));
+  // slerp_wide_coefficients.
+  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d y = _mm256_mul_pd(z, z);
+  const __m256d y2 = _mm256_mul_pd(y, y), y4 = _mm256_mul_pd(y2, y2);
+  const __m256d F = _mm256_add_pd(wide_half4(y, y2, y4, C::F_even), _mm256_mul_pd(z, wide_half4(y, y2, y4, C::F_odd)));
+  const __m256d theta2 = _mm256_mul_pd(_mm256_mul_pd(_mm256_mul_pd(_mm256_set1_pd(4.0), z), F), F);
+  const __m256d g = _mm256_mul_pd(F, _mm256_add_pd(one, z));
+  const __m256d t1 = _mm256_cvtps_pd(tf);
+  const __m256d t0 = _mm256_sub_pd(one, t1);
+  const __m256d k0 = _mm256_mul_pd(_mm256_mul_pd(t0, g), wide_sinc4(_mm256_mul_pd(_mm256_mul_pd(t0, t0), theta2)));
+  const __m256d k1 = _mm256_mul_pd(_mm256_mul_pd(t1, g), wide_sinc4(_mm256_mul_pd(_mm256_mul_pd(t1, t1), theta2)));
+  // r = k0 q1 + k1 e, e = ±q2: k1 (−q2) as (−k1) q2, the same products.
+  const __m256d k1e = _mm256_xor_pd(k1, _mm256_and_pd(flip, _mm256_set1_pd(-0.0)));
+  __m128 rw = wide_component4(k0, k1e, aw, bw), rx = wide_component4(k0, k1e, ax, bx);
+  __m128 ry = wide_component4(k0, k1e, ay, by), rz = wide_component4(k0, k1e, az, bz);
+  _MM_TRANSPOSE4_PS(rw, rx, ry, rz);  // back to one quaternion a register
+  _mm_storeu_ps(out, rw);
+  _mm_storeu_ps(out + 4, rx);
+  _mm_storeu_ps(out + 8, ry);
+  _mm_storeu_ps(out + 12, rz);
   return ~lanes_in & 0xFu;
 }
 

@@ -1,6 +1,7 @@
-// hamilton/kernels/slerp_far_sse2.hpp — the far form of slerp() for baseline x86-64 builds
-// (double): attitudes more than 90° apart (θ ∈ (π/4, π/2]) with t ∈ [−1, 2], where the chord
-// polynomial of kernels/slerp_sse2.hpp does not reach. The general form's circle,
+// hamilton/kernels/slerp_far_sse2.hpp — the far forms of slerp() for baseline x86-64 builds, where
+// the chord polynomials of kernels/slerp_sse2.hpp do not reach.
+//
+// Double: attitudes more than 90° apart (θ ∈ (π/4, π/2]) with t ∈ [−1, 2]. The general form's circle,
 //     q(t) = cos(tθ) q1 + sin(tθ) p/|v|,   p = q1 (0; v),   (q1·e; v) = q1* e,   e = ±q2,
 // with a shorter dependency chain than the general form's (slerp.hpp): no libm call, no
 // branch, one Cody–Waite step instead of the general reduction, and 1/|v| formed beside θ
@@ -11,18 +12,22 @@
 // tθ = kπ/2 + y, |y| ≤ π/4, by the polynomials of sin_cos_kernel in two lanes.
 // The arc's sign is the general form's, q1·q2 < 0 summed as detail::arc_dot sums it, so that
 // ends a half turn apart take the same arc on every path; t = 0 gives q1 and t = 1 gives ±q2
-// exactly. Here 35 ns per element against the general form's 45 and Eigen's 31
-// (`slerp_far/double`, -O3).
+// exactly. Here 33 ns per element against the general form's 45 and Eigen's 30
+// (`slerp_far/double`, -O3). Accuracy (tests/test_slerp.cpp, against long double by a different
+// formula): ≤ 2 eps for t ∈ [0, 1] (1.73 measured: θ from A and B carries one rounding more than
+// atan2(|v|, q1·e), which would put the square root and a division back on the chain) and ≤ 5 eps
+// for |t| ≤ 2.
 //
-// Double only: in float the general form is faster than this chain in double (26 against 35 ns
-// per element here), and a float chain of its own is still to be written.
-// Accuracy (tests/test_slerp.cpp, against long double by a different formula): ≤ 2 eps for
-// t ∈ [0, 1] (1.73 measured: θ from A and B carries one rounding more than atan2(|v|, q1·e),
-// which would put the square root and a division back on the chain) and ≤ 5 eps for |t| ≤ 2.
+// Float: every angle with t ∈ [−1, 2] outside the chord polynomial's range (turns beyond 90°, and
+// extrapolation): the wide form of kernels/slerp_wide.hpp, in double from the float components
+// and rounded once — no square root, no reduction, one division, the two sines in two lanes.
+// `slerp_far/float` 16.0 ns per element against 31.8 by the general form and Eigen's 17.0 (-O3;
+// independent random ends, t ∈ [−0.25, 1.25]); 1.19 eps on the accuracy table's pairs.
 #pragma once
 
 #include <hamilton/core/config.hpp>
 #include <hamilton/core/fast_trig.hpp>
+#include <hamilton/kernels/slerp_wide.hpp>
 
 #if HAMILTON_SSE_SLERP
 #include <emmintrin.h>
@@ -120,11 +125,56 @@ HAMILTON_ALWAYS_INLINE void slerp_far_sse2(const double* q1, const double* q2, _
   r23 = _mm_or_pd(_mm_and_pd(at_end, e23), _mm_andnot_pd(at_end, q23));
 }
 
+/// The wide form of float slerp() (kernels/slerp_wide.hpp: t ∈ [−1, 2], any angle, in double from
+/// the float components), slerp_wide_float's operations in its order, from the components widened
+/// (a01, a23, b01, b23), minus_plus = (|q1 − q2|², |q1 + q2|²) as float forms them, widened, and
+/// q1·q2 in lane 0 of dot (arc_dot's sum in float), into r (four floats, 16-byte aligned). Both
+/// ratios A/B and B/A in one division, then the one of the arc that dot decides, so that the dot and
+/// its mask are formed off the chain; the two sines in two lanes.
+HAMILTON_ALWAYS_INLINE void slerp_wide_sse2(__m128d a01, __m128d a23, __m128d b01, __m128d b23, __m128d minus_plus,
+                                            __m128 dot, float t, float* r) {
+  using C = SlerpWideFloat;
+  const __m128d ratios = _mm_div_pd(minus_plus, _mm_shuffle_pd(minus_plus, minus_plus, 1));
+  const __m128 negative = _mm_cmplt_ss(dot, _mm_setzero_ps());
+  const __m128d flip = _mm_castsi128_pd(_mm_shuffle_epi32(_mm_castps_si128(negative), 0));
+  const double z =
+      _mm_cvtsd_f64(_mm_or_pd(_mm_and_pd(flip, _mm_unpackhi_pd(ratios, ratios)), _mm_andnot_pd(flip, ratios)));
+  // F(z) = E(z²) + z O(z²), E in lane 0 and O in lane 1.
+  const auto eo = [](int k) { return _mm_set_pd(C::F_odd[k], C::F_even[k]); };
+  const __m128d y = _mm_set1_pd(z * z);
+  const __m128d y2 = _mm_mul_pd(y, y), y4 = _mm_mul_pd(y2, y2);
+  const __m128d p01 = _mm_add_pd(eo(0), _mm_mul_pd(y, eo(1)));
+  const __m128d p23 = _mm_add_pd(eo(2), _mm_mul_pd(y, eo(3)));
+  const __m128d p45 = _mm_add_pd(eo(4), _mm_mul_pd(y, eo(5)));
+  const __m128d even_odd = _mm_add_pd(_mm_add_pd(p01, _mm_mul_pd(y2, p23)), _mm_mul_pd(y4, p45));
+  const double F = _mm_cvtsd_f64(even_odd) + z * _mm_cvtsd_f64(_mm_unpackhi_pd(even_odd, even_odd));
+  // Lanes w = 1 − t and w = t (both exact): x² = w²θ², w θ/sin θ, S(x²), their product.
+  const double td = static_cast<double>(t);
+  const __m128d w = _mm_set_pd(td, 1.0 - td);
+  const __m128d x2 = _mm_mul_pd(_mm_mul_pd(w, w), _mm_set1_pd(((4.0 * z) * F) * F));
+  const __m128d wg = _mm_mul_pd(w, _mm_set1_pd(F * (1.0 + z)));
+  const auto s = [](int k) { return _mm_set1_pd(C::S[k]); };
+  const __m128d x4 = _mm_mul_pd(x2, x2), x8 = _mm_mul_pd(x4, x4);
+  const __m128d S = _mm_add_pd(
+      _mm_add_pd(_mm_add_pd(s(0), _mm_mul_pd(x2, s(1))), _mm_mul_pd(x4, _mm_add_pd(s(2), _mm_mul_pd(x2, s(3))))),
+      _mm_mul_pd(x8, _mm_add_pd(_mm_add_pd(s(4), _mm_mul_pd(x2, s(5))), _mm_mul_pd(x4, _mm_add_pd(s(6), _mm_mul_pd(x2, s(7)))))));
+  const __m128d k = _mm_mul_pd(wg, S);
+  const __m128d k0 = _mm_unpacklo_pd(k, k), k1 = _mm_unpackhi_pd(k, k);
+  const __m128d sign = _mm_and_pd(flip, _mm_set1_pd(-0.0));
+  const __m128d r01 = _mm_add_pd(_mm_mul_pd(k0, a01), _mm_mul_pd(k1, _mm_xor_pd(b01, sign)));
+  const __m128d r23 = _mm_add_pd(_mm_mul_pd(k0, a23), _mm_mul_pd(k1, _mm_xor_pd(b23, sign)));
+  _mm_store_ps(r, _mm_movelh_ps(_mm_cvtpd_ps(r01), _mm_cvtpd_ps(r23)));
+}
+
 /// Whether slerp()'s far form applies: t ∈ [−1, 2] and the chord A of the shorter arc
 /// beyond the chord polynomial's range (and finite: false for NaN).
 HAMILTON_ALWAYS_INLINE bool slerp_far_applies(double A, double max_chord2, double t) {
   return t >= -1.0 && t <= 2.0 && A > max_chord2 && A <= 4.0;
 }
+
+/// Whether the wide form applies: t ∈ [−1, 2] and finite ends (A = min(|q1 ∓ q2|²) ≤ 4; false for
+/// NaN and infinities).
+HAMILTON_ALWAYS_INLINE bool slerp_wide_applies(float A, float t) { return t >= -1.0f && t <= 2.0f && A <= 4.0f; }
 
 }  // namespace detail
 }  // namespace hamilton

@@ -15,8 +15,8 @@
 // Taken for t ∈ [0, 1] and ends at most π/4 apart on the unit sphere (θ ≤ π/4: attitudes within
 // 90°, A ≤ 2 − √2), which covers interpolation between samples of any real trajectory. Double
 // turns beyond 90° with t ∈ [−1, 2] take the far form of kernels/slerp_far_sse2.hpp from the same
-// A and B; other t, float's larger turns and non-finite input return false and slerp() takes the
-// general form (slerp.hpp). The polynomials are fits on exactly those ranges, computed for hamilton by
+// A and B, float's other elements with t ∈ [−1, 2] (larger turns, extrapolation) its wide form;
+// other t and non-finite input return false and slerp() takes the general form (slerp.hpp). The polynomials are fits on exactly those ranges, computed for hamilton by
 // tools/fit_slerp_polynomials.py (mpmath, numpy), each below 0.1 eps before the kernel's rounding.
 //
 // Accuracy (tests/test_slerp.cpp, against long double by a different formula): ≤ 2 eps in
@@ -39,6 +39,14 @@ namespace detail {
 /// The largest A = |q1 − q2|² that the SSE2 kernels take: 2 − √2, ends θ = π/4 apart (90°).
 template <typename T>
 inline constexpr T slerp_sse2_max_chord2 = T(0.58578643762690495119831127579030192143);
+
+/// slerp_arc_dot of the float quaternions in a and b, in lane 0: the same products and sums.
+HAMILTON_ALWAYS_INLINE __m128 slerp_arc_dot_ps(__m128 a, __m128 b) {
+  const __m128 p = _mm_mul_ps(a, b);
+  const __m128 wx = _mm_add_ss(p, _mm_shuffle_ps(p, p, _MM_SHUFFLE(1, 1, 1, 1)));
+  const __m128 wxy = _mm_add_ss(wx, _mm_shuffle_ps(p, p, _MM_SHUFFLE(2, 2, 2, 2)));
+  return _mm_add_ss(wxy, _mm_shuffle_ps(p, p, _MM_SHUFFLE(3, 3, 3, 3)));
+}
 
 HAMILTON_ALWAYS_INLINE __m128d select_pd(__m128d mask, __m128d yes, __m128d no) {
   return _mm_or_pd(_mm_and_pd(mask, yes), _mm_andnot_pd(mask, no));
@@ -132,10 +140,28 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const double* q1, const double* q2, doubl
 /// is twice as long: 0.64× Eigen's time against 0.51×).
 /// Precondition: q1 and q2 unit, each four floats (w, x, y, z) 16-byte aligned, as is r.
 HAMILTON_ALWAYS_INLINE bool slerp_sse2(const float* q1, const float* q2, float t, float* r) {
+  using C = SlerpChordFloat;
+  // A = min(|q1 − q2|², |q1 + q2|²), in all four lanes.
+  const __m128 a = _mm_load_ps(q1);
+  const __m128 b = _mm_load_ps(q2);
+  const __m128 m = _mm_sub_ps(a, b), s = _mm_add_ps(a, b);
+  const __m128 mm = _mm_mul_ps(m, m), ss = _mm_mul_ps(s, s);
+  const __m128 h = _mm_add_ps(_mm_unpacklo_ps(mm, ss), _mm_unpackhi_ps(mm, ss));
+  const __m128 minus_plus = _mm_add_ps(h, _mm_movehl_ps(h, h));  // lanes |q1 − q2|², |q1 + q2|²
+  const __m128 Av = _mm_min_ps(float_lanes<_MM_SHUFFLE(1, 0, 1, 0)>(minus_plus),
+                               float_lanes<_MM_SHUFFLE(0, 1, 0, 1)>(minus_plus));
+  if (!(t >= 0.0f && t <= 1.0f && _mm_cvtss_f32(Av) <= C::max_chord2)) {  // NaN as well
+    // Attitudes more than 90° apart, or t ∈ [−1, 0) ∪ (1, 2]: the wide form
+    // (kernels/slerp_far_sse2.hpp); else the general one.
+    if (!slerp_wide_applies(_mm_cvtss_f32(Av), t)) return false;
+    const __m128d a01 = _mm_cvtps_pd(a), a23 = _mm_cvtps_pd(_mm_movehl_ps(a, a));
+    const __m128d b01 = _mm_cvtps_pd(b), b23 = _mm_cvtps_pd(_mm_movehl_ps(b, b));
+    slerp_wide_sse2(a01, a23, b01, b23, _mm_cvtps_pd(minus_plus), slerp_arc_dot_ps(a, b), t, r);
+    return true;
+  }
   // The constants in lanes (w = 1 − t, w = t, w = 1 − t, w = t): lanes 0 and 1 carry h_0, h_1
   // and h_4, lanes 2 and 3 h_2 and h_3, so that one multiply-add by A gives both h_0 + A h_1
   // and h_2 + A h_3. (Not _mm_set1_ps: GCC loads a uniform constant as a scalar and broadcasts.)
-  using C = SlerpChordFloat;
   const auto c = [](float lo, float hi) { return _mm_setr_ps(lo, lo, hi, hi); };
   const __m128 tv = _mm_set1_ps(t);
   const __m128 w = _mm_add_ps(_mm_setr_ps(1.0f, 0.0f, 1.0f, 0.0f), _mm_mul_ps(_mm_setr_ps(-1.0f, 1.0f, -1.0f, 1.0f), tv));
@@ -150,16 +176,6 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const float* q1, const float* q2, float t
   const __m128 h4 = _mm_add_ps(c(C::h4[0], 0.0f), _mm_mul_ps(u, c(C::h4[1], 0.0f)));
   const __m128 one = c(1.0f, 0.0f);  // (lanes 0 and 1 are the ones used below)
   const __m128 w1u = _mm_mul_ps(w, _mm_sub_ps(one, u));
-  // A = min(|q1 − q2|², |q1 + q2|²), in all four lanes.
-  const __m128 a = _mm_load_ps(q1);
-  const __m128 b = _mm_load_ps(q2);
-  const __m128 m = _mm_sub_ps(a, b), s = _mm_add_ps(a, b);
-  const __m128 mm = _mm_mul_ps(m, m), ss = _mm_mul_ps(s, s);
-  const __m128 h = _mm_add_ps(_mm_unpacklo_ps(mm, ss), _mm_unpackhi_ps(mm, ss));
-  const __m128 minus_plus = _mm_add_ps(h, _mm_movehl_ps(h, h));  // lanes |q1 − q2|², |q1 + q2|²
-  const __m128 Av = _mm_min_ps(float_lanes<_MM_SHUFFLE(1, 0, 1, 0)>(minus_plus),
-                               float_lanes<_MM_SHUFFLE(0, 1, 0, 1)>(minus_plus));
-  if (!(t >= 0.0f && t <= 1.0f && _mm_cvtss_f32(Av) <= C::max_chord2)) return false;  // NaN as well
   const __m128 flip = _mm_cmpgt_ps(float_lanes<0x00>(minus_plus), float_lanes<0x55>(minus_plus));
   // (The sign bits as the mask shifted, one instruction: GCC broadcasts _mm_set1_ps(-0.0f).)
   const __m128 e = _mm_xor_ps(b, _mm_castsi128_ps(_mm_slli_epi32(_mm_castps_si128(flip), 31)));
