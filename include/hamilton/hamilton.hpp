@@ -23,5 +23,7 @@
 #include <hamilton/pose_trajectory.hpp>
 #include <hamilton/navigation_frames.hpp>
 #include <hamilton/georeference.hpp>
+#include <hamilton/geodesy.hpp>
+#include <hamilton/transverse_mercator.hpp>
 #include <hamilton/batch.hpp>
 #include <hamilton/dispatch.hpp>

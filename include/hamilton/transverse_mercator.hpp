@@ -1,0 +1,262 @@
+// hamilton/transverse_mercator.hpp — the transverse Mercator projection by Krüger's series to
+// sixth order in the third flattening n, and UTM (zones 1–60, north and south) on it: grid
+// coordinates with the point's meridian convergence γ and scale k, and back.
+//
+// Conventions (docs/geodesy.md): latitude and longitude in radians; easting and northing in
+// metres; γ, the meridian convergence, is the bearing of grid north measured clockwise from
+// true north (GeographicLib's definition: positive east of the central meridian in the northern
+// hemisphere), radians; k is the point scale (grid distance over ellipsoid distance). UTM: scale
+// 0.9996 on the central meridian λ0 = 6°·zone − 183°, false easting 500 000 m, false northing
+// 0 (north) or 10 000 000 m (south). Zones and their Norway and Svalbard exceptions: utm_zone.
+// UPS (the polar caps beyond 84° N and 80° S) is not provided: utm_zone refuses those latitudes.
+//
+// Method (Krüger 1912, in the form of Karney 2011, "Transverse Mercator with an accuracy of a few
+// nanometers", J. Geodesy 85): the conformal latitude τ' = sinh(asinh τ − e atanh(e τ/√(1+τ²)))
+// (τ = tan φ), the spherical transverse Mercator (ξ', η') of (τ', λ − λ0), then
+// ξ + iη = ζ' + Σ α_j sin(2j ζ'), ζ' = ξ' + iη', the sum by Clenshaw's recurrence in complex
+// arithmetic; inverse by the β_j series and Newton's method for τ from τ'. The series' truncation
+// error is below 5 nm within 3900 km of the central meridian (Karney 2011).
+// Accuracy (tests/test_transverse_mercator.cpp, against GeographicLib's UTMUPS and
+// TransverseMercator): within 1e-8 m, γ within 1e-14 rad and k within 1e-14 over each zone ±3.5°
+// and all latitudes of UTM; the round trip within 1e-8 m.
+#pragma once
+
+#include <hamilton/geodesy.hpp>
+
+#include <cmath>
+#include <complex>
+#include <stdexcept>
+#include <string>
+
+namespace hamilton {
+
+/// A point in a transverse Mercator grid, with the grid's convergence and scale there.
+template <typename T = double>
+struct GridPoint {
+  T easting = T(0);      ///< metres (false easting included)
+  T northing = T(0);     ///< metres (false northing included)
+  T convergence = T(0);  ///< γ: bearing of grid north clockwise from true north, radians
+  T scale = T(1);        ///< k: grid distance / ellipsoid distance
+};
+
+/// The transverse Mercator projection of an ellipsoid with central scale k0, about a central
+/// meridian given per call, without false easting or northing (see the header for the method).
+template <typename T = double>
+class TransverseMercator {
+ public:
+  /// UTM's: WGS 84, k0 = 0.9996.
+  static TransverseMercator utm() { return TransverseMercator(Ellipsoid<T>::wgs84(), T(0.9996)); }
+
+  /// The projection of `ellipsoid` with scale `central_scale` on the central meridian
+  /// (precondition, checked: std::invalid_argument, 0 < k0 finite).
+  explicit TransverseMercator(const Ellipsoid<T>& ellipsoid, const T& central_scale = T(0.9996))
+      : ellipsoid_(ellipsoid), k0_(central_scale) {
+    if (!(k0_ > T(0)) || !detail::is_finite(k0_)) {
+      throw std::invalid_argument("hamilton::TransverseMercator: the central scale must be positive and finite, got " +
+                                  std::to_string(static_cast<double>(k0_)));
+    }
+    const T n = ellipsoid.third_flattening();
+    const T n2 = n * n, n3 = n2 * n, n4 = n3 * n, n5 = n4 * n, n6 = n5 * n;
+    // The rectifying radius A = a/(1 + n) (1 + n²/4 + n⁴/64 + n⁶/256).
+    A_ = ellipsoid.semi_major_axis() / (T(1) + n) * (T(1) + n2 / T(4) + n4 / T(64) + n6 / T(256));
+    // Krüger's α_j (forward) and β_j (inverse) to n⁶ (Karney 2011, eqs. 35 and 36).
+    alpha_[0] = n / T(2) - T(2) * n2 / T(3) + T(5) * n3 / T(16) + T(41) * n4 / T(180) - T(127) * n5 / T(288) +
+                T(7891) * n6 / T(37800);
+    alpha_[1] = T(13) * n2 / T(48) - T(3) * n3 / T(5) + T(557) * n4 / T(1440) + T(281) * n5 / T(630) -
+                T(1983433) * n6 / T(1935360);
+    alpha_[2] = T(61) * n3 / T(240) - T(103) * n4 / T(140) + T(15061) * n5 / T(26880) + T(167603) * n6 / T(181440);
+    alpha_[3] = T(49561) * n4 / T(161280) - T(179) * n5 / T(168) + T(6601661) * n6 / T(7257600);
+    alpha_[4] = T(34729) * n5 / T(80640) - T(3418889) * n6 / T(1995840);
+    alpha_[5] = T(212378941) * n6 / T(319334400);
+    beta_[0] = n / T(2) - T(2) * n2 / T(3) + T(37) * n3 / T(96) - n4 / T(360) - T(81) * n5 / T(512) +
+               T(96199) * n6 / T(604800);
+    beta_[1] = n2 / T(48) + n3 / T(15) - T(437) * n4 / T(1440) + T(46) * n5 / T(105) - T(1118711) * n6 / T(3870720);
+    beta_[2] = T(17) * n3 / T(480) - T(37) * n4 / T(840) - T(209) * n5 / T(4480) + T(5569) * n6 / T(90720);
+    beta_[3] = T(4397) * n4 / T(161280) - T(11) * n5 / T(504) - T(830251) * n6 / T(7257600);
+    beta_[4] = T(4583) * n5 / T(161280) - T(108847) * n6 / T(3991680);
+    beta_[5] = T(20648693) * n6 / T(638668800);
+    e_ = std::sqrt(ellipsoid.eccentricity_squared());
+  }
+
+  const Ellipsoid<T>& ellipsoid() const { return ellipsoid_; }  ///< the ellipsoid
+  const T& central_scale() const { return k0_; }                ///< k0
+  const T& rectifying_radius() const { return A_; }             ///< A
+
+  /// Grid coordinates (x east, y north, metres, no false origin) of (latitude, longitude) about
+  /// central_meridian, with the convergence and scale there. Precondition: finite input,
+  /// |latitude| ≤ π/2; accurate to nanometres within 3900 km of the central meridian.
+  GridPoint<T> forward(const T& central_meridian, const T& latitude, const T& longitude) const {
+    const T lam = std::remainder(longitude - central_meridian, T(2) * pi());
+    const T cl = std::cos(lam), sl = std::sin(lam);
+    const T tau = std::tan(latitude);
+    const T sec = std::hypot(T(1), tau);  // √(1 + τ²)
+    const T taup = conformal(tau, sec);
+    const T secp = std::hypot(T(1), taup);
+    // The spherical transverse Mercator of the conformal sphere.
+    const T xip = std::atan2(taup, cl);
+    const T etap = std::asinh(sl / std::hypot(taup, cl));
+    // ζ = ζ' + Σ α_j sin(2j ζ') and dζ/dζ' = 1 + Σ 2j α_j cos(2j ζ') by Clenshaw's recurrence.
+    const std::complex<T> zp(xip, etap);
+    const std::complex<T> two_zp = T(2) * zp;
+    const std::complex<T> s2 = std::sin(two_zp), c2 = std::cos(two_zp);
+    const std::complex<T> r = T(2) * c2;
+    std::complex<T> y0(0), y1(0), z0(0), z1(0);  // sums of the sines; of the derivative's cosines
+    for (int j = 6; j >= 1; --j) {
+      const std::complex<T> y = alpha_[j - 1] + r * y0 - y1;
+      y1 = y0;
+      y0 = y;
+      const std::complex<T> z = T(2 * j) * alpha_[j - 1] + r * z0 - z1;
+      z1 = z0;
+      z0 = z;
+    }
+    const std::complex<T> zeta = zp + s2 * y0;
+    const std::complex<T> dzeta = T(1) + (c2 * z0 - z1);
+    GridPoint<T> g;
+    g.easting = k0_ * A_ * zeta.imag();
+    g.northing = k0_ * A_ * zeta.real();
+    // γ: the sphere's γ' = atan(tan λ sin χ) less the series' rotation (dζ/dζ' = p − iq).
+    const T gamma_sphere = std::atan2(sl * taup, cl * secp);
+    g.convergence = gamma_sphere - std::arg(dzeta);
+    // k: k0 (A/a) |dζ/dζ'| √(1 − e² sin²φ) √(1 + τ²) / √(τ'² + cos²λ).
+    const T sphi = tau / sec;
+    g.scale = k0_ * (A_ / ellipsoid_.semi_major_axis()) * std::abs(dzeta) *
+              std::sqrt(T(1) - ellipsoid_.eccentricity_squared() * sphi * sphi) * sec / std::hypot(taup, cl);
+    return g;
+  }
+
+  /// Latitude and longitude (height 0) of grid coordinates (x east, y north, metres, no false
+  /// origin) about central_meridian. Precondition: finite input.
+  Geodetic<T> inverse(const T& central_meridian, const T& x, const T& y) const {
+    const std::complex<T> zeta(y / (k0_ * A_), x / (k0_ * A_));
+    const std::complex<T> two_z = T(2) * zeta;
+    const std::complex<T> s2 = std::sin(two_z), r = T(2) * std::cos(two_z);
+    std::complex<T> y0(0), y1(0);
+    for (int j = 6; j >= 1; --j) {
+      const std::complex<T> v = beta_[j - 1] + r * y0 - y1;
+      y1 = y0;
+      y0 = v;
+    }
+    const std::complex<T> zp = zeta - s2 * y0;
+    const T xip = zp.real(), etap = zp.imag();
+    const T she = std::sinh(etap), cxi = std::cos(xip);
+    const T taup = std::sin(xip) / std::hypot(she, cxi);
+    Geodetic<T> g;
+    g.latitude = std::atan(geodetic_tau(taup));
+    g.longitude = central_meridian + std::atan2(she, cxi);
+    return g;
+  }
+
+ private:
+  static T pi() { return T(3.14159265358979323846264338327950288L); }
+
+  /// τ' = τ √(1 + σ²) − σ √(1 + τ²), σ = sinh(e atanh(e τ/√(1 + τ²))): the conformal latitude's
+  /// tangent from the geodetic one (sec = √(1 + τ²)).
+  T conformal(const T& tau, const T& sec) const {
+    const T sig = std::sinh(e_ * std::atanh(e_ * tau / sec));
+    return tau * std::hypot(T(1), sig) - sig * sec;
+  }
+
+  /// τ from τ' by Newton's method (dτ'/dτ = (1 − e²) √(1 + τ'²) √(1 + τ²) / (1 + (1 − e²) τ²)),
+  /// from τ'/(1 − e²); a few steps converge to rounding.
+  T geodetic_tau(const T& taup) const {
+    const T one_e2 = T(1) - ellipsoid_.eccentricity_squared();
+    T tau = taup / one_e2;
+    for (int i = 0; i < 6; ++i) {
+      const T sec = std::hypot(T(1), tau);
+      const T tp = conformal(tau, sec);
+      const T d = (taup - tp) * (T(1) + one_e2 * tau * tau) / (one_e2 * std::hypot(T(1), tp) * sec);
+      tau += d;
+      if (!(std::abs(d) > std::abs(tau) * T(1e-17))) break;
+    }
+    return tau;
+  }
+
+  Ellipsoid<T> ellipsoid_;
+  T k0_;
+  T A_;
+  T alpha_[6];
+  T beta_[6];
+  T e_;
+};
+
+namespace detail {
+
+/// A UTM zone's central meridian (radians): 6°·zone − 183°; checks the zone (1–60).
+template <typename T>
+T utm_central_meridian(int zone) {
+  if (zone < 1 || zone > 60) {
+    throw std::invalid_argument("hamilton: UTM zone " + std::to_string(zone) + " is outside 1-60");
+  }
+  return T(6 * zone - 183) * T(0.0174532925199432957692369076848861271L);
+}
+
+}  // namespace detail
+
+/// The standard UTM zone of a geodetic position (radians): 1 + ⌊(λ + 180°)/6°⌋, with the
+/// exceptions of southwest Norway (56°–64° N, 3°–12° E: zone 32) and Svalbard (72°–84° N:
+/// zones 31, 33, 35, 37 for 0°–9°, 9°–21°, 21°–33°, 33°–42° E). A position within 1e-10° of a
+/// boundary (a whole degree, which no radian value hits exactly) counts as on it.
+/// Throws std::domain_error for latitudes beyond 84° N or 80° S (UPS, not provided) and
+/// std::invalid_argument for non-finite input.
+template <typename T>
+int utm_zone(const T& latitude, const type_identity_t<T>& longitude) {
+  const double lat = static_cast<double>(latitude) * 57.295779513082320876798154814105;
+  double lon = static_cast<double>(longitude) * 57.295779513082320876798154814105;
+  if (!detail::is_finite(lat) || !detail::is_finite(lon)) throw std::invalid_argument("hamilton::utm_zone: non-finite position");
+  if (lat > 84 || lat < -80) {
+    throw std::domain_error("hamilton::utm_zone: latitude " + std::to_string(lat) +
+                            "° is in a polar cap (UPS beyond 84° N and 80° S), which hamilton does not project");
+  }
+  lon = std::remainder(lon, 360.0);  // [−180, 180]
+  // Every boundary is a whole degree, which no radian value hits exactly: within 1e-10° (11 µm) of
+  // one, the position counts as on it (the east side of a meridian, the north side of a parallel).
+  const auto snap = [](double d) { return std::abs(d - std::round(d)) < 1e-10 ? std::round(d) : d; };
+  lon = snap(lon);
+  const double lat_snapped = snap(lat);
+  if (lon >= 180) lon -= 360;
+  int zone = 1 + static_cast<int>(std::floor((lon + 180) / 6));
+  if (zone > 60) zone = 60;
+  if (lat_snapped >= 56 && lat_snapped < 64 && lon >= 3 && lon < 12) zone = 32;
+  if (lat_snapped >= 72) {
+    if (lon >= 0 && lon < 9) zone = 31;
+    else if (lon >= 9 && lon < 21) zone = 33;
+    else if (lon >= 21 && lon < 33) zone = 35;
+    else if (lon >= 33 && lon < 42) zone = 37;
+  }
+  return zone;
+}
+
+/// UTM grid coordinates of a geodetic position (radians; the height is not used) in `zone`
+/// (1–60) of the northern (north = true) or southern grid, with the convergence and scale there.
+/// Throws std::invalid_argument for a zone outside 1–60, a latitude outside ±90° or non-finite
+/// input. Any zone may be asked for (a neighbour's, for a survey that crosses a boundary);
+/// accurate to nanometres within 3900 km of its central meridian.
+template <typename T>
+GridPoint<T> utm_forward(const Geodetic<T>& g, int zone, bool north,
+                         const TransverseMercator<T>& tm = TransverseMercator<T>::utm()) {
+  const T lambda0 = detail::utm_central_meridian<T>(zone);
+  if (!detail::is_finite(g.latitude) || !detail::is_finite(g.longitude) ||
+      std::abs(static_cast<double>(g.latitude)) > 1.5707963267948966192313216916397514) {
+    throw std::invalid_argument("hamilton::utm_forward: latitude " + std::to_string(static_cast<double>(g.latitude)) +
+                                " rad, longitude " + std::to_string(static_cast<double>(g.longitude)) +
+                                " rad is not a finite position with |latitude| <= pi/2");
+  }
+  GridPoint<T> p = tm.forward(lambda0, g.latitude, g.longitude);
+  p.easting += T(500000);
+  if (!north) p.northing += T(10000000);
+  return p;
+}
+
+/// The geodetic position (radians, height 0) of UTM grid coordinates in `zone` of the northern
+/// or southern grid. Throws std::invalid_argument for a zone outside 1–60 or non-finite input.
+template <typename T>
+Geodetic<T> utm_inverse(const T& easting, const type_identity_t<T>& northing, int zone, bool north,
+                        const TransverseMercator<T>& tm = TransverseMercator<T>::utm()) {
+  const T lambda0 = detail::utm_central_meridian<T>(zone);
+  if (!detail::is_finite(easting) || !detail::is_finite(northing)) {
+    throw std::invalid_argument("hamilton::utm_inverse: non-finite easting or northing");
+  }
+  return tm.inverse(lambda0, T(easting - T(500000)), north ? northing : T(northing - T(10000000)));
+}
+
+}  // namespace hamilton
