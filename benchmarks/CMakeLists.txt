@@ -23,6 +23,7 @@ set(HAMILTON_BENCHMARKS
   bench_tangent
   bench_estimation
   bench_parallel
+  bench_sbet
 )
 foreach(name IN LISTS HAMILTON_BENCHMARKS)
   foreach(variant IN LISTS HAMILTON_BENCH_VARIANTS)

@@ -493,3 +493,52 @@ TEST_CASE("policy: batch functions: n = 0 writes nothing; elements as the scalar
   hamilton::batch::slerp(unit_q, unit_q, t.data(), 1, out.data());
   CHECK_NAN_PROPAGATES(any_nan(out[0]));
 }
+
+TEST_CASE("policy: geodesy: NaN in, NaN out; infinities non-finite; finite positions finite geodetic", "[policy]") {
+  const hamilton::Geodetic<double> bad{nan_, 0.2, 10.0};
+  const Eigen::Vector3d x = hamilton::to_ecef(bad);
+  CHECK_NAN_PROPAGATES(is_nan(x.x()));
+  CHECK_NAN_PROPAGATES(is_nan(hamilton::to_geodetic(Eigen::Vector3d(nan_, 0, 0)).latitude));
+  CHECK_NAN_PROPAGATES(any_nan(hamilton::ned_to_ecef(nan_, 0.0)));
+  CHECK_NAN_PROPAGATES(any_nan(hamilton::enu_to_ecef(0.0, nan_)));
+  if (!fast_math) {
+    const hamilton::Geodetic<double> far = hamilton::to_geodetic(Eigen::Vector3d(inf_, 0, 0));
+    CHECK(!(is_finite(far.latitude) && is_finite(far.height)));
+    CHECK(!is_finite(hamilton::to_ecef(hamilton::Geodetic<double>{0.1, 0.2, inf_}).x()));
+  }
+  // Every finite position gives finite coordinates: the centre (the axis rule), huge ones.
+  const hamilton::Geodetic<double> centre = hamilton::to_geodetic(Eigen::Vector3d(0, 0, 0));
+  CHECK(centre.latitude == atan2_pi / 2);
+  CHECK(centre.height == -hamilton::Ellipsoid<>::wgs84().semi_minor_axis());
+  const hamilton::Geodetic<double> h = hamilton::to_geodetic(Eigen::Vector3d(1e12, -3e12, 2e12));
+  CHECK((is_finite(h.latitude) && is_finite(h.longitude) && is_finite(h.height)));
+  const hamilton::LocalFrame<double> frame(hamilton::Geodetic<double>{0.8, 0.1, 0.0});
+  CHECK_NAN_PROPAGATES(is_nan(frame.to_local(Eigen::Vector3d(nan_, 0, 0)).x()));
+}
+
+TEST_CASE("policy: utm and ellipsoid parameters out of range throw std::invalid_argument with a message", "[policy]") {
+  const hamilton::Geodetic<double> p{0.8, 0.15, 0.0};
+  CHECK_THROWS_AS(hamilton::utm_forward(p, 0, true), std::invalid_argument);
+  CHECK_THROWS_AS(hamilton::utm_forward(p, 61, true), std::invalid_argument);
+  CHECK_THROWS_AS(hamilton::utm_forward(hamilton::Geodetic<double>{nan_, 0.15, 0.0}, 33, true), std::invalid_argument);
+  CHECK_THROWS_AS(hamilton::utm_forward(hamilton::Geodetic<double>{0.2, inf_, 0.0}, 33, true), std::invalid_argument);
+  CHECK_THROWS_AS(hamilton::utm_forward(hamilton::Geodetic<double>{1.6, 0.15, 0.0}, 33, true), std::invalid_argument);
+  CHECK_THROWS_AS(hamilton::utm_inverse(inf_, 0.0, 33, true), std::invalid_argument);
+  CHECK_THROWS_AS(hamilton::utm_zone(nan_, 0.0), std::invalid_argument);
+  CHECK_THROWS_WITH(hamilton::utm_zone(1.5, 0.0), Catch::Contains("hamilton::utm_zone") && Catch::Contains("UPS"));
+  CHECK_THROWS_AS(hamilton::TransverseMercator<double>(hamilton::Ellipsoid<>::wgs84(), -1.0), std::invalid_argument);
+  CHECK_THROWS_WITH(hamilton::Ellipsoid<double>(6378137.0, nan_), Catch::Contains("hamilton::Ellipsoid"));
+  CHECK_THROWS_AS(hamilton::Ellipsoid<double>(0.0, 0.003), std::invalid_argument);
+}
+
+TEST_CASE("policy: sbet readers throw std::runtime_error naming the file and the record", "[policy]") {
+  const std::string dir = std::string(HAMILTON_TEST_DATA_DIR) + "/pdal/";
+  CHECK_THROWS_WITH(hamilton::read_sbet(dir + "badfile.sbet"),
+                    Catch::StartsWith("hamilton::read_sbet") && Catch::Contains("badfile.sbet"));
+  CHECK_THROWS_AS(hamilton::read_smrmsg(dir + "missing.smrmsg"), std::runtime_error);
+  std::size_t blocks = 0;
+  CHECK_THROWS_AS(hamilton::read_sbet_blocks(dir + "badfile.sbet", [&](const hamilton::SbetRecord*, std::size_t) { ++blocks; }),
+                  std::runtime_error);
+  CHECK(blocks == 0);  // (the size is checked before any record is read)
+  CHECK(hamilton::read_sbet(dir + "2-points.sbet").size() == 2);
+}

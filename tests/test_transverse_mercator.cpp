@@ -124,7 +124,7 @@ TEST_CASE("utm_zone: GeographicLib's standard zone, with southwest Norway and Sv
   CHECK(hamilton::utm_zone(60 * deg, 5 * deg) == 32);   // Bergen
   CHECK(hamilton::utm_zone(78 * deg, 15 * deg) == 33);  // Longyearbyen
   CHECK(hamilton::utm_zone(0.0, 180 * deg) == 1);
-  CHECK_THROWS_AS(hamilton::utm_zone(85 * deg, 0.0), std::domain_error);
+  CHECK_THROWS_AS(hamilton::utm_zone(85 * deg, 0.0), std::invalid_argument);
   CHECK_THROWS_WITH(hamilton::utm_zone(-81 * deg, 0.0), Catch::Contains("UPS"));
 }
 

@@ -25,5 +25,6 @@
 #include <hamilton/georeference.hpp>
 #include <hamilton/geodesy.hpp>
 #include <hamilton/transverse_mercator.hpp>
+#include <hamilton/sbet.hpp>
 #include <hamilton/batch.hpp>
 #include <hamilton/dispatch.hpp>

@@ -196,15 +196,15 @@ T utm_central_meridian(int zone) {
 /// exceptions of southwest Norway (56°–64° N, 3°–12° E: zone 32) and Svalbard (72°–84° N:
 /// zones 31, 33, 35, 37 for 0°–9°, 9°–21°, 21°–33°, 33°–42° E). A position within 1e-10° of a
 /// boundary (a whole degree, which no radian value hits exactly) counts as on it.
-/// Throws std::domain_error for latitudes beyond 84° N or 80° S (UPS, not provided) and
-/// std::invalid_argument for non-finite input.
+/// Throws std::invalid_argument for latitudes beyond 84° N or 80° S (UPS, not provided) and for
+/// non-finite input.
 template <typename T>
 int utm_zone(const T& latitude, const type_identity_t<T>& longitude) {
   const double lat = static_cast<double>(latitude) * 57.295779513082320876798154814105;
   double lon = static_cast<double>(longitude) * 57.295779513082320876798154814105;
   if (!detail::is_finite(lat) || !detail::is_finite(lon)) throw std::invalid_argument("hamilton::utm_zone: non-finite position");
   if (lat > 84 || lat < -80) {
-    throw std::domain_error("hamilton::utm_zone: latitude " + std::to_string(lat) +
+    throw std::invalid_argument("hamilton::utm_zone: latitude " + std::to_string(lat) +
                             "° is in a polar cap (UPS beyond 84° N and 80° S), which hamilton does not project");
   }
   lon = std::remainder(lon, 360.0);  // [−180, 180]
