@@ -144,7 +144,7 @@ set(hamilton_unit_tests
   test_quaternion test_product_matrices test_generic_scalars test_rotation test_trajectory
   test_attitude_spline test_pose_trajectory test_sorted_queries test_navigation_frames
   test_tangent test_jacobians test_mean test_alignment test_random test_conventions
-  test_euler test_input_policy test_sbet)
+  test_euler test_input_policy test_sbet test_gps_time test_geodetic_trajectory)
 hamilton_add_test(test_tolerance)
 foreach(name IN LISTS hamilton_unit_tests)
   hamilton_add_test(${name} VARIANTS plain fast_math)

@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -45,11 +46,12 @@ std::vector<double> fields(const hamilton::SmrmsgRecord& r) {
           r.velocity_rms.y(), r.velocity_rms.z(), r.roll_rms,      r.pitch_rms,        r.heading_rms};
 }
 
-// A file of little-endian doubles (this host is little-endian: x86-64, ARM), removed on scope exit.
+// A file of little-endian doubles (this host is little-endian: x86-64, ARM), removed on scope exit;
+// named apart for each process (ctest runs this test's builds side by side in one directory).
 struct TempFile {
   std::string path;
   TempFile(const std::string& name, const std::vector<double>& values, std::size_t extra_bytes = 0)
-      : path("hamilton_test_sbet_" + name) {
+      : path("hamilton_test_sbet_" + std::to_string(std::random_device{}()) + "_" + name) {
     std::ofstream out(path, std::ios::binary);
     out.write(reinterpret_cast<const char*>(values.data()), static_cast<std::streamsize>(values.size() * sizeof(double)));
     for (std::size_t i = 0; i < extra_bytes; ++i) out.put('\0');

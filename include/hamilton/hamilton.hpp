@@ -25,6 +25,8 @@
 #include <hamilton/georeference.hpp>
 #include <hamilton/geodesy.hpp>
 #include <hamilton/transverse_mercator.hpp>
+#include <hamilton/gps_time.hpp>
 #include <hamilton/sbet.hpp>
+#include <hamilton/geodetic_trajectory.hpp>
 #include <hamilton/batch.hpp>
 #include <hamilton/dispatch.hpp>

@@ -16,13 +16,15 @@
 // a size that is not a whole number of records (a truncated file), a missing or unreadable file,
 // non-finite values, latitude outside ±90°, times that do not increase — except a GPS week
 // rollover (seconds of week dropping by about 604 800 s), which is unwrapped by adding 604 800 s
-// to the rest of the file (SbetReadOptions::unwrap_week_rollover; tests/test_sbet.cpp).
+// to the rest of the file, as gps_time.hpp's unwrap_week_rollover does (SbetReadOptions;
+// tests/test_sbet.cpp).
 // Files are read in 1 MiB blocks: read_sbet_blocks streams them (3.0 GB/s from the page cache, a
 // 54 MB file: benchmarks/bench_sbet.cpp); read_sbet into one vector runs at the speed the system
 // gives fresh pages (0.39 GB/s in the virtual machine of that measurement).
 #pragma once
 
 #include <hamilton/core/scalar.hpp>
+#include <hamilton/gps_time.hpp>
 #include <hamilton/navigation_frames.hpp>
 #include <hamilton/quaternion.hpp>
 
@@ -158,9 +160,9 @@ class RecordTimes {
       if (!is_finite(values[k])) fail(index, "field " + std::to_string(k) + " is not finite");
     }
     double t = values[0] + offset_;
-    if (index > 0 && options_.unwrap_week_rollover && t < previous_ - 302400.0) {  // a new week
-      offset_ += 604800.0;
-      t += 604800.0;
+    if (index > 0 && options_.unwrap_week_rollover && t < previous_ - gps_week_seconds / 2) {  // a new week
+      offset_ += gps_week_seconds;
+      t += gps_week_seconds;
     }
     if (index > 0 && options_.require_increasing_time && !(t > previous_)) {
       fail(index, "time " + number(values[0]) + " s is not after the previous record's " + number(previous_raw_) +

@@ -1,0 +1,153 @@
+// Tests of hamilton/geodetic_trajectory.hpp on a synthetic 200 Hz flight with analytic truth: an
+// S-turn (latitude swinging, longitude advancing, height undulating), banking into the turns, the
+// wander angle drifting and the SBET's velocities written in the wander-azimuth frame; between the
+// records, the ECEF pose against the truth, and returns 3.5 km below and beside the aircraft against
+// the truth in ECEF, geodetic coordinates and UTM.
+#include <hamilton/geodetic_trajectory.hpp>
+#include <hamilton/georeference.hpp>
+#include <hamilton/transverse_mercator.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+using Eigen::Vector3d;
+using hamilton::Geodetic;
+using hamilton::Quaterniond;
+
+namespace {
+
+const double pi = 3.14159265358979323846;
+const double deg = pi / 180;
+
+// The flight: 120 s at 70–100 m/s, 47° N, 2° east of zone 32's central meridian (9° E).
+struct Flight {
+  const hamilton::Ellipsoid<double> e = hamilton::Ellipsoid<double>::wgs84();
+  double lat(double t) const { return 47 * deg + 0.0002 * std::sin(0.05 * t); }
+  double lon(double t) const { return 11 * deg + 1.6e-5 * t; }
+  double height(double t) const { return 1500 + 20 * std::sin(0.1 * t); }
+  double dlat(double t) const { return 0.0002 * 0.05 * std::cos(0.05 * t); }
+  double dlon(double) const { return 1.6e-5; }
+  double dheight(double t) const { return 2 * std::cos(0.1 * t); }
+  double wander(double t) const { return 0.3 + 0.002 * t; }  // drifting, as a wander azimuth does
+  Vector3d velocity_ned(double t) const {
+    const double s = std::sin(lat(t));
+    const double w = 1 - e.eccentricity_squared() * s * s;
+    const double n = e.semi_major_axis() / std::sqrt(w);
+    const double m = n * (1 - e.eccentricity_squared()) / w;
+    return Vector3d((m + height(t)) * dlat(t), (n + height(t)) * std::cos(lat(t)) * dlon(t), -dheight(t));
+  }
+  double heading(double t) const {
+    const Vector3d v = velocity_ned(t);
+    return std::atan2(v.y(), v.x());
+  }
+  double roll(double t) const { return 0.2 * std::sin(0.05 * t); }
+  double pitch(double t) const { return 0.02 + 0.01 * std::cos(0.1 * t); }
+  Quaterniond attitude_ecef(double t) const {
+    return hamilton::ned_to_ecef(lat(t), lon(t)) * hamilton::from_roll_pitch_heading(roll(t), pitch(t), heading(t));
+  }
+  Vector3d position_ecef(double t) const { return hamilton::to_ecef(Geodetic<double>{lat(t), lon(t), height(t)}); }
+  // The record an SBET would hold at t: platform heading = true heading + α, velocity in the
+  // wander-azimuth frame (the inverse of velocity_ned's relation, which is its own inverse).
+  hamilton::SbetRecord record(double t) const {
+    hamilton::SbetRecord r;
+    r.time = 345600 + t;
+    r.latitude = lat(t);
+    r.longitude = lon(t);
+    r.height = height(t);
+    const double a = wander(t), c = std::cos(a), s = std::sin(a);
+    const Vector3d v = velocity_ned(t);
+    r.velocity = Vector3d(c * v.x() - s * v.y(), -s * v.x() - c * v.y(), -v.z());
+    r.roll = roll(t);
+    r.pitch = pitch(t);
+    r.heading = heading(t) + a;
+    r.wander = a;
+    return r;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("ecef_pose_trajectory: a synthetic S-turn flight, the pose between records against the truth",
+          "[geodetic_trajectory]") {
+  const Flight f;
+  std::vector<hamilton::SbetRecord> records;
+  for (int i = 0; i <= 24000; ++i) records.push_back(f.record(i / 200.0));
+  // The records' own velocities and attitudes convert back to the truth.
+  CHECK((hamilton::velocity_ned(records[1234]) - f.velocity_ned(1234 / 200.0)).norm() < 1e-9);
+  const hamilton::PoseTrajectory<double> traj = hamilton::ecef_pose_trajectory(records);
+  double worst_position = 0, worst_angle = 0;
+  for (int i = 0; i < 24000; i += 7) {
+    const double t = (i + 0.37) / 200.0;
+    const hamilton::Pose<double> p = traj.pose(345600 + t);
+    worst_position = std::max(worst_position, (p.position - f.position_ecef(t)).norm());
+    worst_angle = std::max(worst_angle, hamilton::angular_distance(p.attitude, f.attitude_ecef(t)));
+  }
+  INFO("between records: position " << worst_position << " m, attitude " << worst_angle << " rad");
+  CHECK(worst_position < 1e-6);
+  CHECK(worst_angle < 1e-8);
+}
+
+TEST_CASE("ecef_pose_trajectory and to_mapping_frame: returns up to 3.5 km away within 1 mm of the truth in ECEF, "
+          "geodetic and UTM",
+          "[geodetic_trajectory]") {
+  const Flight f;
+  std::vector<hamilton::SbetRecord> records;
+  for (int i = 0; i <= 24000; ++i) records.push_back(f.record(i / 200.0));
+  const hamilton::PoseTrajectory<double> traj = hamilton::ecef_pose_trajectory(records);
+  hamilton::GeoreferenceParameters<double> g;  // scanner = body, no lever arm; navigation = mapping (ECEF)
+  std::vector<double> times;
+  std::vector<Vector3d> scanner;  // returns in the body frame: below, ahead and to the side, 3.5 km away
+  for (int i = 0; i < 20000; ++i) {
+    times.push_back(345600 + 0.5 + i * 0.005);
+    const double a = 0.9 * std::sin(0.37 * i), b = 0.9 * std::cos(0.53 * i);
+    scanner.push_back(3500.0 * Vector3d(std::sin(a) * std::cos(b), std::sin(b), std::cos(a) * std::cos(b)));
+  }
+  std::vector<Vector3d> out(times.size());
+  hamilton::to_mapping_frame(traj, g, times.data(), scanner.data(), times.size(), out.data());
+  double worst_ecef = 0, worst_geodetic = 0, worst_utm = 0;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const double t = times[i] - 345600;
+    const Vector3d truth = f.position_ecef(t) + hamilton::rotate(f.attitude_ecef(t), scanner[i]);
+    worst_ecef = std::max(worst_ecef, (out[i] - truth).norm());
+    const Geodetic<double> a = hamilton::to_geodetic(out[i]), b = hamilton::to_geodetic(truth);
+    worst_geodetic = std::max({worst_geodetic, std::abs(a.latitude - b.latitude) * 6.4e6,
+                               std::abs(a.longitude - b.longitude) * 6.4e6 * std::cos(b.latitude),
+                               std::abs(a.height - b.height)});
+    const hamilton::GridPoint<double> ua = hamilton::utm_forward(a, 32, true), ub = hamilton::utm_forward(b, 32, true);
+    worst_utm = std::max({worst_utm, std::abs(ua.easting - ub.easting), std::abs(ua.northing - ub.northing)});
+  }
+  // The shortcut beside it: the trajectory in UTM (easting, northing, height) with NED attitudes,
+  // the grid taken as Cartesian and one convergence, the first record's (ned_to_grid_enu).
+  std::vector<double> ts;
+  std::vector<Quaterniond> q_ned;
+  std::vector<Vector3d> p_grid;
+  for (const hamilton::SbetRecord& r : records) {
+    ts.push_back(r.time);
+    q_ned.push_back(hamilton::attitude_ned(r));
+    const hamilton::GridPoint<double> u = hamilton::utm_forward(Geodetic<double>{r.latitude, r.longitude, 0}, 32, true);
+    p_grid.emplace_back(u.easting, u.northing, r.height);
+  }
+  const double gamma0 = hamilton::utm_forward(Geodetic<double>{records[0].latitude, records[0].longitude, 0}, 32, true).convergence;
+  const hamilton::PoseTrajectory<double> grid(ts, q_ned, p_grid);
+  hamilton::GeoreferenceParameters<double> shortcut;
+  shortcut.navigation_to_mapping = hamilton::ned_to_grid_enu(gamma0);
+  std::vector<Vector3d> out_grid(times.size());
+  hamilton::to_mapping_frame(grid, shortcut, times.data(), scanner.data(), times.size(), out_grid.data());
+  double worst_shortcut = 0;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const double t = times[i] - 345600;
+    const Vector3d truth = f.position_ecef(t) + hamilton::rotate(f.attitude_ecef(t), scanner[i]);
+    const hamilton::GridPoint<double> u = hamilton::utm_forward(hamilton::to_geodetic(truth), 32, true);
+    const double horizontal = std::hypot(out_grid[i].x() - u.easting, out_grid[i].y() - u.northing);
+    worst_shortcut = std::max(worst_shortcut, horizontal);
+  }
+  INFO("returns: ECEF " << worst_ecef << " m, geodetic " << worst_geodetic << " m, UTM " << worst_utm
+                        << " m; the single-convergence shortcut in UTM: " << worst_shortcut << " m horizontally at 3.5 km");
+  CHECK(worst_ecef < 1e-5);
+  CHECK(worst_geodetic < 1e-5);
+  CHECK(worst_utm < 1e-5);
+  CHECK(worst_shortcut > 1);  // metres off (4.0 m measured) where the rigorous chain is within 1e-5 m
+}
