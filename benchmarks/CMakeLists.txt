@@ -14,6 +14,9 @@
 set(HAMILTON_BENCH_VARIANTS "release" CACHE STRING
     "Flag sets to build the benchmarks at: any of release, o2, native, native_fast")
 find_package(glm QUIET)
+# GeographicLib beside hamilton's geodesy (bench_geodesy), where installed (libgeographiclib-dev).
+find_library(HAMILTON_BENCH_GEOGRAPHICLIB NAMES Geographic GeographicLib)
+find_path(HAMILTON_BENCH_GEOGRAPHICLIB_INCLUDE GeographicLib/UTMUPS.hpp)
 
 set(HAMILTON_BENCHMARKS
   bench_core
@@ -24,6 +27,7 @@ set(HAMILTON_BENCHMARKS
   bench_estimation
   bench_parallel
   bench_sbet
+  bench_geodesy
 )
 foreach(name IN LISTS HAMILTON_BENCHMARKS)
   foreach(variant IN LISTS HAMILTON_BENCH_VARIANTS)
@@ -46,6 +50,11 @@ foreach(name IN LISTS HAMILTON_BENCHMARKS)
     target_link_libraries(${target} PRIVATE hamilton::hamilton benchmark::benchmark)
     # After the build type's own flags, so that these win (-O2 over Release's -O3).
     target_compile_options(${target} PRIVATE ${flags})
+    if(HAMILTON_BENCH_GEOGRAPHICLIB AND HAMILTON_BENCH_GEOGRAPHICLIB_INCLUDE)
+      target_link_libraries(${target} PRIVATE ${HAMILTON_BENCH_GEOGRAPHICLIB})
+      target_include_directories(${target} SYSTEM PRIVATE ${HAMILTON_BENCH_GEOGRAPHICLIB_INCLUDE})
+      target_compile_definitions(${target} PRIVATE HAMILTON_BENCH_HAVE_GEOGRAPHICLIB)
+    endif()
     if(glm_FOUND)
       target_link_libraries(${target} PRIVATE glm::glm)
       target_compile_definitions(${target} PRIVATE HAMILTON_BENCH_HAVE_GLM)

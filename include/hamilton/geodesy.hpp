@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -142,20 +143,24 @@ void geodetic_foot_near_centre(const T& p, const T& z, const T& a, const T& b, c
 }  // namespace detail
 
 /// Geodetic coordinates of an ECEF position (metres): the foot of the normal on the meridian
-/// ellipse by Newton's method in the parametric latitude β from Bowring's start (four steps:
-/// quadratic convergence from a start within 1e-5 rad for every height above −6000 km; near the
-/// centre a bracketed Newton iteration, geodetic_foot_near_centre), then
+/// ellipse by Newton's method in the parametric latitude β from Bowring's start (two steps for
+/// every height above −3000 km, four below; near the centre a bracketed Newton iteration,
+/// geodetic_foot_near_centre), then
 /// φ = atan2(a sin β, b cos β) and h = the distance along the normal, signed.
 /// Finite for every finite x: on the axis φ = ±π/2 (+π/2 at the centre, h = −b) and λ = 0; within
 /// the evolute (less than a e² ≈ 43 km from the centre for WGS 84), where several normals pass
-/// through a point, one of them. NaN gives NaN.
+/// through a point, one of them. A NaN or infinite coordinate gives NaN.
 template <typename T>
 Geodetic<T> to_geodetic(const Eigen::Matrix<T, 3, 1>& x, const Ellipsoid<T>& e = Ellipsoid<T>::wgs84()) {
   const T a = e.semi_major_axis(), b = e.semi_minor_axis();
   const T c2 = (a - b) * (a + b);  // a² − b²
+  Geodetic<T> g;
+  if (!detail::is_finite(x.x()) || !detail::is_finite(x.y()) || !detail::is_finite(x.z())) {
+    g.latitude = g.longitude = g.height = std::numeric_limits<T>::quiet_NaN();  // (no position)
+    return g;
+  }
   const T p = std::hypot(x.x(), x.y());
   const T z = x.z();
-  Geodetic<T> g;
   g.longitude = (p == T(0)) ? T(0) : std::atan2(x.y(), x.x());
   // Bowring's start: β0 from the geocentric direction, then one substitution (within 1e-5 rad
   // of the foot for points outside the evolute, |p| > a e² or |z| > (a² − b²)/b).
@@ -176,7 +181,10 @@ Geodetic<T> to_geodetic(const Eigen::Matrix<T, 3, 1>& x, const Ellipsoid<T>& e =
     }
   }
   if (p > T(2) * c2 / a || std::abs(z) > T(2) * c2 / b) {
-    for (int i = 0; i < 4; ++i) detail::geodetic_foot_step(p, z, a, b, c2, c, s);
+    // Two steps from more than a/2 from the centre (every height above −3000 km), where Bowring's
+    // start is within 1e-7 rad; four below.
+    const int steps = p * p + z * z > a * a / T(4) ? 2 : 4;
+    for (int i = 0; i < steps; ++i) detail::geodetic_foot_step(p, z, a, b, c2, c, s);
   } else {
     detail::geodetic_foot_near_centre(p, z, a, b, c2, c, s);
   }
