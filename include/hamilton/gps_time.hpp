@@ -12,6 +12,8 @@
 // been announced since, IERS Bulletin C); a later one needs a new entry.
 #pragma once
 
+#include <hamilton/core/scalar.hpp>
+
 #include <cmath>
 #include <cstddef>
 #include <stdexcept>
@@ -88,7 +90,7 @@ inline constexpr int leap_seconds = static_cast<int>(sizeof(leap_second_posix) /
 /// GPS − UTC in whole seconds at GPS seconds since the epoch (0 before the first leap second,
 /// 18 from 2017-01-01). Throws std::invalid_argument for a non-finite time.
 inline int gps_minus_utc(double gps_seconds_since_epoch) {
-  if (!(std::abs(gps_seconds_since_epoch) < 1e15)) {
+  if (!detail::is_finite(gps_seconds_since_epoch)) {  // (a bit test: holds under -ffast-math too)
     throw std::invalid_argument("hamilton::gps_minus_utc: GPS time " + std::to_string(gps_seconds_since_epoch) +
                                 " s is not a finite time");
   }
@@ -112,7 +114,7 @@ inline double gps_to_posix_utc(double gps_seconds_since_epoch) {
 /// GPS seconds since the epoch of UTC as POSIX time. Throws std::invalid_argument for a non-finite
 /// time.
 inline double posix_utc_to_gps(double posix_seconds) {
-  if (!(std::abs(posix_seconds) < 1e15)) {
+  if (!detail::is_finite(posix_seconds)) {
     throw std::invalid_argument("hamilton::posix_utc_to_gps: POSIX time " + std::to_string(posix_seconds) +
                                 " s is not a finite time");
   }
