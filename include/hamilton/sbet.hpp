@@ -139,15 +139,6 @@ void read_records(const std::string& path, const char* reader, std::size_t field
   }
 }
 
-/// How many whole records of record_bytes the file holds (0 if it cannot be opened: the reading
-/// itself reports that).
-inline std::size_t whole_records(const std::string& path, std::size_t record_bytes) {
-  BinaryFile file(path);
-  if (file.f == nullptr || std::fseek(file.f, 0, SEEK_END) != 0) return 0;
-  const long size = std::ftell(file.f);
-  return size > 0 ? static_cast<std::size_t>(size) / record_bytes : 0;
-}
-
 /// The checks and the rollover unwrapping shared by both readers (see the header).
 class RecordTimes {
  public:
@@ -194,6 +185,30 @@ class RecordTimes {
 
 }  // namespace detail
 
+namespace detail {
+
+/// Record `index` of an SBET from its 17 values, checked (see the header).
+inline SbetRecord sbet_record(std::size_t index, const double* v, RecordTimes& times) {
+  SbetRecord r;
+  r.time = times.next(index, v, 17);
+  if (!(std::abs(v[1]) <= 1.5707963267948966)) {
+    times.fail(index, "latitude " + RecordTimes::number(v[1]) + " rad is outside ±pi/2");
+  }
+  r.latitude = v[1];
+  r.longitude = v[2];
+  r.height = v[3];
+  r.velocity = Eigen::Vector3d(v[4], v[5], v[6]);
+  r.roll = v[7];
+  r.pitch = v[8];
+  r.heading = v[9];
+  r.wander = v[10];
+  r.acceleration = Eigen::Vector3d(v[11], v[12], v[13]);
+  r.angular_rate = Eigen::Vector3d(v[14], v[15], v[16]);
+  return r;
+}
+
+}  // namespace detail
+
 /// The SBET file at `path` streamed: fn(records, count) for each block of up to 7710 records
 /// (1 MiB of the file) in order, the block's storage reused, with the checks and the week-rollover
 /// unwrapping of the header; throws std::runtime_error naming the file (and the record) — the
@@ -207,21 +222,7 @@ void read_sbet_blocks(const std::string& path, Fn&& fn, const SbetReadOptions& o
   detail::read_records(
       path, "hamilton::read_sbet", 17, [](std::size_t) {},
       [&](std::size_t index, const double* v) {
-        SbetRecord& r = block.emplace_back();
-        r.time = times.next(index, v, 17);
-        if (!(std::abs(v[1]) <= 1.5707963267948966)) {
-          times.fail(index, "latitude " + detail::RecordTimes::number(v[1]) + " rad is outside ±pi/2");
-        }
-        r.latitude = v[1];
-        r.longitude = v[2];
-        r.height = v[3];
-        r.velocity = Eigen::Vector3d(v[4], v[5], v[6]);
-        r.roll = v[7];
-        r.pitch = v[8];
-        r.heading = v[9];
-        r.wander = v[10];
-        r.acceleration = Eigen::Vector3d(v[11], v[12], v[13]);
-        r.angular_rate = Eigen::Vector3d(v[14], v[15], v[16]);
+        block.push_back(detail::sbet_record(index, v, times));
         if (block.size() == block_records) {
           fn(static_cast<const SbetRecord*>(block.data()), block.size());
           block.clear();
@@ -234,9 +235,10 @@ void read_sbet_blocks(const std::string& path, Fn&& fn, const SbetReadOptions& o
 /// unwrapping of the header; throws std::runtime_error naming the file (and the record).
 inline std::vector<SbetRecord> read_sbet(const std::string& path, const SbetReadOptions& options = {}) {
   std::vector<SbetRecord> out;
-  out.reserve(detail::whole_records(path, 136));
-  read_sbet_blocks(
-      path, [&](const SbetRecord* records, std::size_t n) { out.insert(out.end(), records, records + n); }, options);
+  detail::RecordTimes times(path, "hamilton::read_sbet", options);
+  detail::read_records(
+      path, "hamilton::read_sbet", 17, [&](std::size_t count) { out.reserve(count); },
+      [&](std::size_t index, const double* v) { out.push_back(detail::sbet_record(index, v, times)); });
   return out;
 }
 

@@ -21,6 +21,7 @@
 // and all latitudes of UTM; the round trip within 1e-8 m.
 #pragma once
 
+#include <hamilton/core/scalar.hpp>
 #include <hamilton/geodesy.hpp>
 
 #include <cmath>
@@ -86,7 +87,7 @@ class TransverseMercator {
   /// central_meridian, with the convergence and scale there. Precondition: finite input,
   /// |latitude| ≤ π/2; accurate to nanometres within 3900 km of the central meridian.
   GridPoint<T> forward(const T& central_meridian, const T& latitude, const T& longitude) const {
-    const T lam = std::remainder(longitude - central_meridian, T(2) * pi());
+    const T lam = std::remainder(longitude - central_meridian, T(2) * detail::pi<T>());
     const T cl = std::cos(lam), sl = std::sin(lam);
     const T tau = std::tan(latitude);
     const T sec = std::hypot(T(1), tau);  // √(1 + τ²)
@@ -147,8 +148,6 @@ class TransverseMercator {
   }
 
  private:
-  static T pi() { return T(3.14159265358979323846264338327950288L); }
-
   /// τ' = τ √(1 + σ²) − σ √(1 + τ²), σ = sinh(e atanh(e τ/√(1 + τ²))): the conformal latitude's
   /// tangent from the geodetic one (sec = √(1 + τ²)).
   T conformal(const T& tau, const T& sec) const {
@@ -187,7 +186,7 @@ T utm_central_meridian(int zone) {
   if (zone < 1 || zone > 60) {
     throw std::invalid_argument("hamilton: UTM zone " + std::to_string(zone) + " is outside 1-60");
   }
-  return T(6 * zone - 183) * T(0.0174532925199432957692369076848861271L);
+  return T(6 * zone - 183) * detail::pi<T>() / T(180);
 }
 
 }  // namespace detail
@@ -200,8 +199,9 @@ T utm_central_meridian(int zone) {
 /// non-finite input.
 template <typename T>
 int utm_zone(const T& latitude, const type_identity_t<T>& longitude) {
-  const double lat = static_cast<double>(latitude) * 57.295779513082320876798154814105;
-  double lon = static_cast<double>(longitude) * 57.295779513082320876798154814105;
+  const double to_degrees = 180 / detail::pi<double>();
+  const double lat = static_cast<double>(latitude) * to_degrees;
+  double lon = static_cast<double>(longitude) * to_degrees;
   if (!detail::is_finite(lat) || !detail::is_finite(lon)) throw std::invalid_argument("hamilton::utm_zone: non-finite position");
   if (lat > 84 || lat < -80) {
     throw std::invalid_argument("hamilton::utm_zone: latitude " + std::to_string(lat) +
