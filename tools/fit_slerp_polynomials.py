@@ -48,16 +48,23 @@ def coefficient_tail(A, u):  # H(A, u) = (sin(wθ)/(w sin θ) − 1)/(A (1 − u
     return (F - 1) / (A * (1 - u)), F
 
 
-def fit(name, f, hi, degree, rounding, eps, suffix):
-    coeffs = [rounding(c) for c in mp.chebyfit(f, [0, hi], degree + 1)]  # highest degree first
+def worst_on_grid(coeffs, f, hi, error):
+    """The largest error(x, p(x), f(x)) on 4001 points of [0, hi], p the rounded polynomial
+    (coefficients highest degree first), evaluated exactly."""
     worst = mp.mpf(0)
     for i in range(4001):
         x = hi * i / 4000
         p = mp.mpf(0)
         for c in coeffs:
             p = p * x + mp.mpf(c)
-        full = 1 + x * f(x)  # the function the tail feeds: 1 + x·tail
-        worst = max(worst, abs(x * (p - f(x))) / full)
+        worst = max(worst, error(x, p, f(x)))
+    return worst
+
+
+def fit(name, f, hi, degree, rounding, eps, suffix):
+    coeffs = [rounding(c) for c in mp.chebyfit(f, [0, hi], degree + 1)]  # highest degree first
+    # Relative to the function the tail feeds, 1 + x·tail.
+    worst = worst_on_grid(coeffs, f, hi, lambda x, p, fx: abs(x * (p - fx)) / (1 + x * fx))
     literals = ', '.join(repr(c) + suffix for c in reversed(coeffs))
     print(f'{name} (degree {degree} on [0, {mp.nstr(hi, 6)}]): {literals}')
     print(f'    relative error of 1 + x·P: {mp.nstr(worst / eps, 3)} eps')
@@ -115,14 +122,8 @@ def sinc(x2):  # S(x²) = sin x / x
 
 def fit_wide(name, f, hi, degree, absolute):
     coeffs = [float(c) for c in mp.chebyfit(f, [0, hi], degree + 1)]  # highest degree first
-    worst = mp.mpf(0)
-    for i in range(4001):
-        x = hi * i / 4000
-        p = mp.mpf(0)
-        for c in coeffs:
-            p = p * x + mp.mpf(c)
-        # F: relative error; S: the error of sin x = x S(x²), absolute (the coefficient's scale).
-        worst = max(worst, abs(p - f(x)) * (mp.sqrt(x) if absolute else 1 / f(x)))
+    # F: relative error; S: the error of sin x = x S(x²), absolute (the coefficient's scale).
+    worst = worst_on_grid(coeffs, f, hi, lambda x, p, fx: abs(p - fx) * (mp.sqrt(x) if absolute else 1 / fx))
     low_first = list(reversed(coeffs))
     if name == 'F':
         print(f'wide form F (degree {degree} on [0, 1]): even {", ".join(repr(c) for c in low_first[0::2])}')
