@@ -1,6 +1,8 @@
 // Geodesy per point, hamilton beside GeographicLib (where installed) on the same 4096 points of a
 // survey block (47° N ± 1°, zone 32 ± 3°, heights to 3 km): geodetic → ECEF, ECEF → geodetic, UTM
-// forward with convergence and scale, UTM inverse.
+// forward with convergence and scale, UTM inverse (per point, and the batch forms at each SIMD
+// level).
+#include <hamilton/dispatch.hpp>
 #include <hamilton/geodesy.hpp>
 #include <hamilton/transverse_mercator.hpp>
 
@@ -61,6 +63,40 @@ void utm_forward_hamilton(benchmark::State& state) {
   for (auto _ : state) {
     for (const auto& g : p.geodetic) benchmark::DoNotOptimize(hamilton::utm_forward(g, 32, true, tm));
   }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * 4096);
+}
+
+// batch::utm_forward over the 4096 points at the SIMD level state.range(0) (0 baseline, 1 avx2,
+// 2 avx512; capped by the CPU).
+void utm_forward_batch_hamilton(benchmark::State& state) {
+  const Points& p = points();
+  std::vector<hamilton::GridPoint<double>> out(p.geodetic.size());
+  hamilton::set_simd_limit(static_cast<hamilton::SimdLevel>(state.range(0)));
+  for (auto _ : state) {
+    hamilton::batch::utm_forward(p.geodetic.data(), p.geodetic.size(), 32, true, out.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  hamilton::set_simd_limit(hamilton::SimdLevel::avx512);
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * 4096);
+}
+
+// batch::utm_inverse over the 4096 grid points at the SIMD level state.range(0).
+void utm_inverse_batch_hamilton(benchmark::State& state) {
+  const Points& p = points();
+  std::vector<double> easting, northing;
+  for (const auto& u : p.utm) {
+    easting.push_back(u.easting);
+    northing.push_back(u.northing);
+  }
+  std::vector<hamilton::Geodetic<double>> out(easting.size());
+  hamilton::set_simd_limit(static_cast<hamilton::SimdLevel>(state.range(0)));
+  for (auto _ : state) {
+    hamilton::batch::utm_inverse(easting.data(), northing.data(), easting.size(), 32, true, out.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  hamilton::set_simd_limit(hamilton::SimdLevel::avx512);
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * 4096);
 }
 
@@ -132,7 +168,13 @@ void utm_inverse_geographiclib(benchmark::State& state) {
 BENCHMARK(to_ecef_hamilton)->Name("to_ecef/hamilton");
 BENCHMARK(to_geodetic_hamilton)->Name("to_geodetic/hamilton");
 BENCHMARK(utm_forward_hamilton)->Name("utm_forward/hamilton");
+BENCHMARK(utm_forward_batch_hamilton)->Name("utm_forward_batch/hamilton/baseline")->Arg(0);
+BENCHMARK(utm_forward_batch_hamilton)->Name("utm_forward_batch/hamilton/avx2")->Arg(1);
+BENCHMARK(utm_forward_batch_hamilton)->Name("utm_forward_batch/hamilton/avx512")->Arg(2);
 BENCHMARK(utm_inverse_hamilton)->Name("utm_inverse/hamilton");
+BENCHMARK(utm_inverse_batch_hamilton)->Name("utm_inverse_batch/hamilton/baseline")->Arg(0);
+BENCHMARK(utm_inverse_batch_hamilton)->Name("utm_inverse_batch/hamilton/avx2")->Arg(1);
+BENCHMARK(utm_inverse_batch_hamilton)->Name("utm_inverse_batch/hamilton/avx512")->Arg(2);
 #ifdef HAMILTON_BENCH_HAVE_GEOGRAPHICLIB
 BENCHMARK(to_ecef_geographiclib)->Name("to_ecef/GeographicLib");
 BENCHMARK(to_geodetic_geographiclib)->Name("to_geodetic/GeographicLib");

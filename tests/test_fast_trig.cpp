@@ -1,5 +1,6 @@
-// Tests of hamilton/core/fast_trig.hpp against long double: the kernels SLERP and the
-// trajectory use for float and double.
+// Tests of hamilton/core/fast_trig.hpp and core/fast_log.hpp against long double: the kernels
+// SLERP, the trajectory and the batch transverse Mercator use for float and double.
+#include <hamilton/core/fast_log.hpp>
 #include <hamilton/core/fast_trig.hpp>
 
 #include "support/build_flags.hpp"
@@ -127,6 +128,86 @@ TEST_CASE("fast first-quadrant atan2: absolute error <= 1.1 eps (1.25 under -ffa
   CHECK(hamilton::detail::fast_atan2_first_quadrant(0.0, 1.0) == 0.0);
   CHECK_THAT(hamilton::detail::fast_atan2_first_quadrant(1.0, 0.0), within_rel(1.5707963267948966, 1e-16));
   CHECK_THAT(hamilton::detail::atan2_first_quadrant(1.0f, 1.0f), within_rel(0.785398163f, 1e-7));
+}
+
+TEST_CASE("fast atan2 in every quadrant: absolute error <= 2.5 eps, the signs of zeros as atan2's", "[fast_trig]") {
+  // π − a adds the first-quadrant kernel's error to π's rounding in two parts: 2.2 eps
+  // measured (2.1 under -ffast-math), results up to π (whose ulp is 2 eps).
+  std::mt19937_64 g(85);
+  std::uniform_real_distribution<double> u(-1, 1);
+  long double worst = 0;
+  for (int n = 0; n < 1000000; ++n) {
+    double y = u(g), x = u(g);
+    if (n % 5 == 0) y *= 1e-10;
+    if (n % 7 == 0) x *= 1e-10;
+    if (n % 11 == 0) y = std::copysign(0.0, y);
+    if (n % 13 == 0) x = std::copysign(0.0, x);
+    const double a = hamilton::detail::fast_atan2(y, x);
+    worst = std::max(worst, std::abs(a - std::atan2(static_cast<long double>(y), static_cast<long double>(x))));
+  }
+  INFO("worst absolute error " << static_cast<double>(worst / eps) << " eps");
+  CHECK(worst <= 2.5 * eps);
+  CHECK(hamilton::detail::fast_atan2(0.0, 0.0) == 0.0);
+  if (!hamilton_test::fast_math) CHECK(std::signbit(hamilton::detail::fast_atan2(-0.0, 1.0)));  // (-fno-signed-zeros)
+  CHECK_THAT(hamilton::detail::fast_atan2(0.0, -1.0), within_rel(3.141592653589793, 1e-16));
+  CHECK_THAT(hamilton::detail::fast_atan2(-0.0, -1.0), within_rel(-3.141592653589793, 1e-16));
+  CHECK_THAT(hamilton::detail::fast_atan2(-1.0, 0.0), within_rel(-1.5707963267948966, 1e-16));
+  CHECK_THAT(hamilton::detail::fast_atan2(1.0, -1.0), within_rel(2.356194490192345, 1e-16));
+}
+
+TEST_CASE("fast log1p: within 1 ulp of log1p over every binade (2.5 ulp + 0.6 eps absolute under -ffast-math)",
+          "[fast_trig]") {
+  // Under -ffast-math the rounding of 1 + x, carried as a correction, may be folded away
+  // (core/fast_log.hpp): then the error is that rounding, up to 0.5 eps absolutely; and the
+  // final sum may be reassociated (Clang: 2.2 ulp beyond that, measured).
+  std::mt19937_64 g(86);
+  std::uniform_real_distribution<double> u(0.5, 1);
+  long double worst_ulp = 0;
+  for (int n = 0; n < 1000000; ++n) {
+    double x;
+    switch (n % 5) {
+      case 0: x = std::ldexp(u(g), -(n % 61)); break;        // 2^-61 … 1
+      case 1: x = std::ldexp(u(g), n % 64); break;           // 0.5 … 2^63
+      case 2: x = -std::ldexp(u(g), -(n % 61) - 1); break;   // −0.5 … −2^-62
+      case 3: x = 0.41421356237309503 + 1e-3 * (u(g) - 0.75); break;  // about the √2 boundary of m
+      default: x = -0.999999 * u(g); break;                  // down to −0.999999
+    }
+    const double l = hamilton::detail::fast_log1p(x);
+    const long double ref = std::log1p(static_cast<long double>(x));
+    const double r = static_cast<double>(ref);
+    const long double ulp = std::nextafter(std::abs(r), std::numeric_limits<double>::infinity()) - std::abs(r);
+    const long double allowed_abs = hamilton_test::fast_math ? 0.6L * eps : 0.0L;
+    worst_ulp = std::max(worst_ulp, (std::abs(l - ref) - allowed_abs) / ulp);
+  }
+  INFO("worst error " << static_cast<double>(worst_ulp) << " ulp beyond the absolute allowance");
+  CHECK(worst_ulp <= (hamilton_test::fast_math ? 2.5 : 1.0));
+  CHECK(hamilton::detail::fast_log1p(0.0) == 0.0);
+  CHECK_THAT(hamilton::detail::fast_log1p(1.0), within_rel(0.6931471805599453, 1e-16));
+  CHECK_THAT(hamilton::detail::fast_log1p(1e300), within_rel(690.7755278982137, hamilton_test::fast_math ? 4e-16 : 1e-16));
+}
+
+TEST_CASE("fast exp: within 1.5 ulp of exp on |x| <= 700 (0.98 measured); 2.5 ulp on |x| <= 3 under -ffast-math",
+          "[fast_trig]") {
+  // Under -ffast-math the compiler may join ln 2's two parts in the reduction, an error of
+  // |k|·2^-53 ln 2 in r (up to ~240 ulp at |x| = 700, measured), and flush the ulps of the
+  // smallest results to zero: there the bound is 2.5 ulp (2.1 measured, GCC and Clang) for
+  // |x| ≤ 3, the transverse Mercator's range.
+  std::mt19937_64 g(87);
+  std::uniform_real_distribution<double> u(-1, 1);
+  long double worst_ulp = 0;
+  for (int n = 0; n < 1000000; ++n) {
+    const double x = n % 3 == 0 ? (hamilton_test::fast_math ? 3 : 700) * u(g) : (n % 3 == 1 ? 3 * u(g) : std::ldexp(u(g), -(n % 60)));
+    const double v = hamilton::detail::fast_exp(x);
+    const long double ref = std::exp(static_cast<long double>(x));
+    const double r = static_cast<double>(ref);
+    const long double ulp = std::nextafter(r, std::numeric_limits<double>::infinity()) - r;
+    worst_ulp = std::max(worst_ulp, std::abs(v - ref) / ulp);
+  }
+  INFO("worst error " << static_cast<double>(worst_ulp) << " ulp");
+  CHECK(worst_ulp <= (hamilton_test::fast_math ? 2.5 : 1.5));
+  CHECK(hamilton::detail::fast_exp(0.0) == 1.0);
+  CHECK_THAT(hamilton::detail::fast_exp(1.0), within_rel(2.718281828459045, 2.3e-16));
+  if (!hamilton_test::fast_math) CHECK_THAT(hamilton::detail::fast_exp(-700.0), within_rel(9.85967654375977e-305, 4e-16));
 }
 
 // sqrt_normal (core/scalar.hpp): √x without errno, for SLERP's |v|. Under -fmath-errno

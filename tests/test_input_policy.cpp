@@ -524,6 +524,13 @@ TEST_CASE("policy: utm and ellipsoid parameters out of range throw std::invalid_
   CHECK_THROWS_AS(hamilton::utm_forward(hamilton::Geodetic<double>{0.2, inf_, 0.0}, 33, true), std::invalid_argument);
   CHECK_THROWS_AS(hamilton::utm_forward(hamilton::Geodetic<double>{1.6, 0.15, 0.0}, 33, true), std::invalid_argument);
   CHECK_THROWS_AS(hamilton::utm_inverse(inf_, 0.0, 33, true), std::invalid_argument);
+  const hamilton::Geodetic<double> batch[3] = {p, {0.8, nan_, 0.0}, p};
+  hamilton::GridPoint<double> out[3];
+  CHECK_THROWS_WITH(hamilton::batch::utm_forward(batch, 3, 33, true, out), Catch::Contains("point 1"));
+  CHECK_THROWS_AS(hamilton::batch::utm_forward(batch, 1, 0, true, out), std::invalid_argument);
+  const double easting[2] = {500000.0, nan_}, northing[2] = {5e6, 5e6};
+  hamilton::Geodetic<double> back[2];
+  CHECK_THROWS_WITH(hamilton::batch::utm_inverse(easting, northing, 2, 33, true, back), Catch::Contains("point 1"));
   CHECK_THROWS_AS(hamilton::utm_zone(nan_, 0.0), std::invalid_argument);
   CHECK_THROWS_WITH(hamilton::utm_zone(1.5, 0.0), Catch::Contains("hamilton::utm_zone") && Catch::Contains("UPS"));
   CHECK_THROWS_AS(hamilton::TransverseMercator<double>(hamilton::Ellipsoid<>::wgs84(), -1.0), std::invalid_argument);

@@ -149,7 +149,10 @@ void geodetic_foot_near_centre(const T& p, const T& z, const T& a, const T& b, c
 /// φ = atan2(a sin β, b cos β) and h = the distance along the normal, signed.
 /// Finite for every finite x: on the axis φ = ±π/2 (+π/2 at the centre, h = −b) and λ = 0; within
 /// the evolute (less than a e² ≈ 43 km from the centre for WGS 84), where several normals pass
-/// through a point, one of them. A NaN or infinite coordinate gives NaN.
+/// through a point, one of them; beyond √(largest value)/1000 (1.3e151 m in double), where the
+/// iteration's squares would overflow, the geocentric direction and h = (|x|/a − 1) a (the normal's
+/// direction is within e² a/|x| < 1e-144 rad of it), h = +∞ only where |x| itself exceeds the
+/// largest value. A NaN or infinite coordinate gives NaN.
 template <typename T>
 Geodetic<T> to_geodetic(const Eigen::Matrix<T, 3, 1>& x, const Ellipsoid<T>& e = Ellipsoid<T>::wgs84()) {
   const T a = e.semi_major_axis(), b = e.semi_minor_axis();
@@ -157,6 +160,15 @@ Geodetic<T> to_geodetic(const Eigen::Matrix<T, 3, 1>& x, const Ellipsoid<T>& e =
   Geodetic<T> g;
   if (!detail::is_finite(x.x()) || !detail::is_finite(x.y()) || !detail::is_finite(x.z())) {
     g.latitude = g.longitude = g.height = std::numeric_limits<T>::quiet_NaN();  // (no position)
+    return g;
+  }
+  const T far = std::sqrt(std::numeric_limits<T>::max()) / T(1000);
+  if (std::abs(x.x()) > far || std::abs(x.y()) > far || std::abs(x.z()) > far) {
+    const T xs = x.x() / a, ys = x.y() / a, zs = x.z() / a;  // (no overflow: |x|/a ≪ the largest value)
+    const T ps = std::hypot(xs, ys);
+    g.longitude = std::atan2(ys, xs);
+    g.latitude = std::atan2(zs, ps);
+    g.height = (std::hypot(ps, zs) - T(1)) * a;
     return g;
   }
   const T p = std::hypot(x.x(), x.y());

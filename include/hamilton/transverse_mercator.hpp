@@ -18,16 +18,23 @@
 // error is below 5 nm within 3900 km of the central meridian (Karney 2011).
 // Accuracy (tests/test_transverse_mercator.cpp, against GeographicLib's UTMUPS and
 // TransverseMercator): within 1e-8 m, γ within 1e-14 rad and k within 1e-14 over each zone ±3.5°
-// and all latitudes of UTM; the round trip within 1e-8 m.
+// and all latitudes of UTM; the round trip within 1e-8 m. The same for the batch forms,
+// batch::utm_forward and batch::utm_inverse, TransverseMercator::forward and inverse over arrays
+// (the methods rearranged for vectors: hamilton/impl/transverse_mercator_batch.hpp), at every
+// SIMD level.
 #pragma once
 
+#include <hamilton/core/dispatch.hpp>
 #include <hamilton/core/scalar.hpp>
 #include <hamilton/geodesy.hpp>
+#include <hamilton/impl/transverse_mercator_batch.hpp>
 
 #include <cmath>
 #include <complex>
+#include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace hamilton {
 
@@ -125,6 +132,78 @@ class TransverseMercator {
     return g;
   }
 
+  /// forward() for n points at once, with a false origin added: out[i] is forward(central_meridian,
+  /// points[i].latitude, points[i].longitude) plus (false_easting, false_northing); the heights are
+  /// not used. For double on an ellipsoid with e ≤ 0.1 (every Earth ellipsoid) a loop that the
+  /// compiler vectorises, compiled for AVX2 and AVX-512 too and chosen per CPU as
+  /// hamilton/batch.hpp's are (the method: hamilton/impl/transverse_mercator_batch.hpp); otherwise
+  /// a loop of forward().
+  /// Its results agree with forward()'s to 1e-8 m, 1e-15 rad in γ and 2e-15 relative in k within
+  /// 60° of the central meridian, poles included (tests/test_transverse_mercator.cpp); γ is
+  /// reduced to (−π, π]; λ − λ0 is reduced exactly up to 1.6e6 rad (core/fast_trig.hpp's
+  /// fast_sin_cos; beyond, a longitude is no angle).
+  /// Throws std::invalid_argument, naming the index, for a non-finite position or |latitude| > π/2,
+  /// before writing anything. Output must not overlap the input.
+  void forward(const T& central_meridian, const Geodetic<T>* HAMILTON_RESTRICT points, std::size_t n,
+               GridPoint<T>* HAMILTON_RESTRICT out, const T& false_easting = T(0),
+               const T& false_northing = T(0)) const {
+    check_positions(points, n);
+    if constexpr (std::is_same_v<T, double>) {
+      if (e_ <= 0.1) {
+        detail::TransverseMercatorSeries s;
+        for (int j = 0; j < 6; ++j) s.alpha[j] = alpha_[j];
+        s.e = e_;
+        s.e2 = ellipsoid_.eccentricity_squared();
+        s.k0A = k0_ * A_;
+        s.k0A_over_a = k0_ * A_ / ellipsoid_.semi_major_axis();
+        s.central_meridian = central_meridian;
+        s.false_easting = false_easting;
+        s.false_northing = false_northing;
+        detail::dispatched(
+            [&]() HAMILTON_LAMBDA_INLINE { detail::transverse_mercator_forward_loop(s, points, n, out); });
+        return;
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      out[i] = forward(central_meridian, points[i].latitude, points[i].longitude);
+      out[i].easting += false_easting;
+      out[i].northing += false_northing;
+    }
+  }
+
+  /// inverse() for n points at once, the false origin (false_easting, false_northing) taken off
+  /// first: out[i] is inverse(central_meridian, easting[i] − false_easting, northing[i] −
+  /// false_northing), height 0. For double on an ellipsoid with e ≤ 0.1 a loop that the compiler
+  /// vectorises and dispatches as forward()'s batch form does
+  /// (hamilton/impl/transverse_mercator_batch.hpp); otherwise a loop of inverse(). Within 1e-8 m of inverse()'s results within 3900 km of the
+  /// central meridian, poles included (tests/test_transverse_mercator.cpp). Throws
+  /// std::invalid_argument, naming the index, for a non-finite coordinate, before writing
+  /// anything. Output must not overlap the input.
+  void inverse(const T& central_meridian, const T* HAMILTON_RESTRICT easting, const T* HAMILTON_RESTRICT northing,
+               std::size_t n, Geodetic<T>* HAMILTON_RESTRICT out, const T& false_easting = T(0),
+               const T& false_northing = T(0)) const {
+    check_grid_coordinates(easting, northing, n);
+    if constexpr (std::is_same_v<T, double>) {
+      if (e_ <= 0.1) {
+        detail::TransverseMercatorInverseSeries s;
+        for (int j = 0; j < 6; ++j) s.beta[j] = beta_[j];
+        s.e = e_;
+        s.one_minus_e2 = 1 - ellipsoid_.eccentricity_squared();
+        s.inv_k0A = 1 / (k0_ * A_);
+        s.central_meridian = central_meridian;
+        s.false_easting = false_easting;
+        s.false_northing = false_northing;
+        detail::dispatched([&]() HAMILTON_LAMBDA_INLINE {
+          detail::transverse_mercator_inverse_loop(s, easting, northing, n, out);
+        });
+        return;
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      out[i] = inverse(central_meridian, T(easting[i] - false_easting), T(northing[i] - false_northing));
+    }
+  }
+
   /// Latitude and longitude (height 0) of grid coordinates (x east, y north, metres, no false
   /// origin) about central_meridian. Precondition: finite input.
   Geodetic<T> inverse(const T& central_meridian, const T& x, const T& y) const {
@@ -168,6 +247,40 @@ class TransverseMercator {
       if (!(std::abs(d) > std::abs(tau) * T(1e-17))) break;
     }
     return tau;
+  }
+
+  /// Throws std::invalid_argument naming the first of points[0 .. n) that is not finite or has
+  /// |latitude| > π/2 (a pass that vectorises, then a search only when one is found).
+  static void check_positions(const Geodetic<T>* points, std::size_t n) {
+    const auto bad = [](const Geodetic<T>& g) {
+      return !(detail::is_finite(g.latitude) && detail::is_finite(g.longitude) &&
+               std::abs(static_cast<double>(g.latitude)) <= 1.5707963267948966192313216916397514);
+    };
+    bool any = false;
+    for (std::size_t i = 0; i < n; ++i) any |= bad(points[i]);
+    if (!any) return;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (bad(points[i])) {
+        throw std::invalid_argument("hamilton::TransverseMercator::forward: point " + std::to_string(i) +
+                                    " (latitude " + std::to_string(static_cast<double>(points[i].latitude)) +
+                                    " rad, longitude " + std::to_string(static_cast<double>(points[i].longitude)) +
+                                    " rad) is not a finite position with |latitude| <= pi/2");
+      }
+    }
+  }
+
+  /// Throws std::invalid_argument naming the first i < n whose easting or northing is not finite.
+  static void check_grid_coordinates(const T* easting, const T* northing, std::size_t n) {
+    bool any = false;
+    for (std::size_t i = 0; i < n; ++i) any |= !(detail::is_finite(easting[i]) && detail::is_finite(northing[i]));
+    if (!any) return;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!(detail::is_finite(easting[i]) && detail::is_finite(northing[i]))) {
+        throw std::invalid_argument("hamilton::TransverseMercator::inverse: point " + std::to_string(i) +
+                                    " (easting " + std::to_string(static_cast<double>(easting[i])) + ", northing " +
+                                    std::to_string(static_cast<double>(northing[i])) + ") is not finite");
+      }
+    }
   }
 
   Ellipsoid<T> ellipsoid_;
@@ -259,4 +372,30 @@ Geodetic<T> utm_inverse(const T& easting, const type_identity_t<T>& northing, in
   return tm.inverse(lambda0, T(easting - T(500000)), north ? northing : T(northing - T(10000000)));
 }
 
+namespace batch {
+
+/// UTM grid coordinates of n geodetic positions (radians; heights not used) in `zone` (1–60)
+/// of the northern or southern grid: out[i] = utm_forward(points[i], zone, north), by
+/// TransverseMercator::forward's vectorised loop (its accuracy against the scalar form there).
+/// Throws std::invalid_argument for a zone outside 1–60 and, naming the index, for a position
+/// that is not finite or has |latitude| > π/2, before writing anything.
+template <typename T>
+void utm_forward(const Geodetic<T>* HAMILTON_RESTRICT points, std::size_t n, int zone, bool north,
+                 GridPoint<T>* HAMILTON_RESTRICT out, const TransverseMercator<T>& tm = TransverseMercator<T>::utm()) {
+  tm.forward(detail::utm_central_meridian<T>(zone), points, n, out, T(500000), north ? T(0) : T(10000000));
+}
+
+/// The geodetic positions (radians, height 0) of n UTM grid coordinates in `zone` of the
+/// northern or southern grid: out[i] = utm_inverse(easting[i], northing[i], zone, north), by
+/// TransverseMercator::inverse's vectorised loop (its accuracy against the scalar form there).
+/// Throws std::invalid_argument for a zone outside 1–60 and, naming the index, for a coordinate
+/// that is not finite, before writing anything.
+template <typename T>
+void utm_inverse(const T* HAMILTON_RESTRICT easting, const T* HAMILTON_RESTRICT northing, std::size_t n, int zone,
+                 bool north, Geodetic<T>* HAMILTON_RESTRICT out,
+                 const TransverseMercator<T>& tm = TransverseMercator<T>::utm()) {
+  tm.inverse(detail::utm_central_meridian<T>(zone), easting, northing, n, out, T(500000), north ? T(0) : T(10000000));
+}
+
+}  // namespace batch
 }  // namespace hamilton

@@ -192,6 +192,22 @@ def estimation_seeds():
         yield f"random_{size}", bytes(rng.randrange(256) for _ in range(size))
 
 
+def geodesy_seeds():
+    # The first index picks the projections (0), ECEF (1) or the kernels (2).
+    yield "poles", index(0) + index(3) + index(31) + index(0) + (raw(math.pi / 2) + raw(0.0) + raw(0.0)) + (
+        raw(-math.pi / 2) + raw(0.1) + raw(0.0)) + raw(0.0) + raw(0.0) * 5
+    yield "bad_latitude", index(0) + index(2) + index(31) + index(1) + raw(1.6) + raw(0.0) + raw(0.0) + raw(NAN)
+    yield "equator_quarter_turn", index(0) + index(1) + index(0) + index(0) + raw(0.0) + raw(math.pi / 2) + raw(0.0)
+    yield "centre", index(1) + raw(1.0) + raw(-2.0) + raw(3.0)
+    yield "huge", index(1) + raw(DBL_MAX) + raw(-DBL_MAX) + raw(DENORM_MIN)
+    yield "kernels_special", index(2) + any_double(-0.99) + any_double(-0.0)
+    yield "kernels_huge", index(2) + any_double(1e300) + any_double(DBL_MAX)
+    rng = random.Random(17)
+    for kind in (0, 1, 2):
+        for size in (64, 400, 1500):
+            yield f"kind{kind}_{size}", index(kind) + bytes(rng.randrange(256) for _ in range(size))
+
+
 def main():
     rng = random.Random(15)
     harnesses = {
@@ -203,6 +219,7 @@ def main():
         "batch": batch_seeds,
         "georeference": georeference_seeds,
         "estimation": estimation_seeds,
+        "geodesy": geodesy_seeds,
     }
     for name, seeds in harnesses.items():
         folder = os.path.join(HERE, "corpus", name)

@@ -1,5 +1,5 @@
-// hamilton/core/fast_trig.hpp — branch-free sin/cos and first-quadrant atan2 for
-// float and double, written so that loops over them vectorise (no calls, no branches:
+// hamilton/core/fast_trig.hpp — branch-free sin/cos and atan2 (first quadrant; every quadrant,
+// double) for float and double, written so that loops over them vectorise (no calls, no branches:
 // only arithmetic, division, float-to-int32 conversions and selects). Other scalars
 // use their own functions. No step relies on the order of floating-point operations, so
 // -ffast-math's reassociation changes roundings, not results beyond them.
@@ -194,6 +194,61 @@ HAMILTON_ALWAYS_INLINE double fast_atan2_first_quadrant_accurate(double y, doubl
   const double h = off_hi + su;
   const double h_err = su - (h - off_hi);  // exact (Fast2Sum): |off_hi| ≥ |u| where off_hi ≠ 0
   return h + ((off_lo + h_err) + ss);
+}
+
+/// a where d's sign bit is set (d < 0 or d = −0), b otherwise, by masks on the bits rather than
+/// a select. GCC threads jumps through chains of selects on the same conditions and leaves the
+/// arithmetic between them on one path only, which the default -ftrapping-math forbids it to
+/// if-convert (the loop then runs scalar; the top of this file); and for SSE2 it vectorises
+/// no mask made from a comparison. A sign bit shifted into a mask gives it neither problem. The
+/// sign of a rounded difference is that of the exact one, so x < y is tested as x − y.
+HAMILTON_ALWAYS_INLINE double select_if_negative(double d, double a, double b) {
+  std::uint64_t ud, ua, ub;
+  std::memcpy(&ud, &d, sizeof ud);
+  std::memcpy(&ua, &a, sizeof ua);
+  std::memcpy(&ub, &b, sizeof ub);
+  const std::uint64_t m = std::uint64_t(0) - (ud >> 63);
+  const std::uint64_t r = (ua & m) | (ub & ~m);
+  double out;
+  std::memcpy(&out, &r, sizeof out);
+  return out;
+}
+
+/// atan2(y, x) in every quadrant, branch-free: core/fast_trig.hpp's first-quadrant method
+/// (r = min/max of |y|, |x|; above tan(π/8) the shift to (r − 1)/(r + 1); its polynomial), then
+/// π/2 − a where |y| > |x|, π − a where x < 0 (or x = −0, as atan2 has it), the sign of y;
+/// every choice by select_if_negative. Precondition: finite x, y with |x| + |y| finite (below
+/// 2^1023 each, say: the reduction's denominator is their sum); denormals are fine.
+HAMILTON_ALWAYS_INLINE double fast_atan2(double y, double x) {
+  constexpr double tan_pi_8 = 0.41421356237309503;
+  constexpr double pio4_hi = 0.7853981633974483, pio4_lo = 3.061616997868383e-17;
+  constexpr double pio2_hi = 1.5707963267948966, pio2_lo = 6.123233995736766e-17;
+  constexpr double pi_hi = 3.141592653589793, pi_lo = 1.2246467991473532e-16;
+  const double ay = std::fabs(y), ax = std::fabs(x);
+  const double swap = ax - ay;  // negative: |y| > |x|
+  // Both below 2^-900 (denormals included): scaled by 2^900, exactly, so that the test of the
+  // denominator below tells a zero from a tiny value.
+  const double larger = select_if_negative(swap, ay, ax);
+  const double scale = select_if_negative(larger - 0x1p-900, 0x1p900, 1.0);
+  const double mn = select_if_negative(swap, ax, ay) * scale;
+  const double mx = larger * scale;
+  const double shift = tan_pi_8 * mx - mn;  // negative: mn/mx > tan(π/8)
+  const double num = mn - select_if_negative(shift, mx, 0.0);
+  const double den = mx + select_if_negative(shift, mn, 0.0);
+  // den = 0 only when num = 0: then 0/1. (den − 2^-1022 rather than −den, whose zero -ffast-math
+  // may give either sign.)
+  const double u = num / (den + select_if_negative(den - 0x1p-1022, 1.0, 0.0));
+  const double z = u * u;
+  const double a = u + (u * z) * atan_polynomial(z);  // atan u
+  // The first quadrant: off + (±a) with off 0, π/4 (shift) or π/2 (swap without shift); under
+  // swap π/2 − (π/4 + a) = π/4 − a.
+  const double off_hi = select_if_negative(shift, pio4_hi, select_if_negative(swap, pio2_hi, 0.0));
+  const double off_lo = select_if_negative(shift, pio4_lo, select_if_negative(swap, pio2_lo, 0.0));
+  const double q = off_hi + (off_lo + select_if_negative(swap, -a, a));
+  // The second quadrant: π − q.
+  const double r =
+      select_if_negative(x, pi_hi, 0.0) + (select_if_negative(x, pi_lo, 0.0) + select_if_negative(x, -q, q));
+  return std::copysign(r, y);
 }
 
 /// sin y and cos y for |y| ≤ 0.9, float: Taylor to y^9 and y^10 (first neglected terms
