@@ -151,7 +151,8 @@ def georeference_error(d):
                 label="spline attitude + Hermite position")
     ax.set_xlabel("time (s); an S-turn to a flight line 150 m east, centred at 10 s")
     ax.set_ylabel("ground error (mm)")
-    ax.set_title("Airborne LiDAR at 300 m, 200 Hz SBET: every 997th return against the truth", fontsize=10)
+    ax.set_title("Airborne LiDAR at 300 m from a 200 Hz SBET file, into ECEF: every 997th return against the truth",
+                 fontsize=10)
     ax.legend(fontsize=8, markerscale=6, loc="lower right")
     ax.grid(True, alpha=0.3)
     save(fig, "georeference_error.png")
