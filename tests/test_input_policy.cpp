@@ -6,6 +6,7 @@
 
 #include "support/build_flags.hpp"
 #include "support/reference.hpp"
+#include "support/tolerance.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -512,6 +513,15 @@ TEST_CASE("policy: geodesy: NaN in, NaN out; infinities non-finite; finite posit
   CHECK(centre.height == -hamilton::Ellipsoid<>::wgs84().semi_minor_axis());
   const hamilton::Geodetic<double> h = hamilton::to_geodetic(Eigen::Vector3d(1e12, -3e12, 2e12));
   CHECK((is_finite(h.latitude) && is_finite(h.longitude) && is_finite(h.height)));
+  // Beyond 1.3e151 m the geocentric direction: finite up to the largest doubles, the height +∞
+  // only where |x| itself overflows.
+  const double big = std::numeric_limits<double>::max();
+  const hamilton::Geodetic<double> g1 = hamilton::to_geodetic(Eigen::Vector3d(big / 4, -big / 4, big / 4));
+  CHECK((is_finite(g1.latitude) && is_finite(g1.longitude) && is_finite(g1.height)));
+  CHECK_THAT(g1.latitude, within_abs(std::atan2(1.0, std::sqrt(2.0)), 1e-15));
+  const hamilton::Geodetic<double> g2 = hamilton::to_geodetic(Eigen::Vector3d(big, -big, 1.0));
+  CHECK((is_finite(g2.latitude) && is_finite(g2.longitude)));
+  CHECK(std::abs(g2.latitude) < 1e-300);
   const hamilton::LocalFrame<double> frame(hamilton::Geodetic<double>{0.8, 0.1, 0.0});
   CHECK_NAN_PROPAGATES(is_nan(frame.to_local(Eigen::Vector3d(nan_, 0, 0)).x()));
 }
