@@ -49,7 +49,7 @@ TEST_CASE("from_euler equals the product of elementary rotations, all 12 sequenc
   }
 }
 
-TEST_CASE("to_euler round trips in all 12 sequences, angles in the canonical ranges; R(angles) within 4 eps of R",
+TEST_CASE("to_euler round trips in all 12 sequences, angles in the canonical ranges, R(angles) within 4 eps of R",
           "[euler]") {
   std::mt19937_64 g(62);
   double worst_matrix = 0;  // docs/accuracy.md: "Euler angles → R, … random rotations", bound 4

@@ -186,7 +186,7 @@ TEST_CASE("fast log1p: within 1 ulp of log1p over every binade (2.5 ulp + 0.6 ep
   CHECK_THAT(hamilton::detail::fast_log1p(1e300), within_rel(690.7755278982137, hamilton_test::fast_math ? 4e-16 : 1e-16));
 }
 
-TEST_CASE("fast exp: within 1.5 ulp of exp on |x| <= 700 (0.98 measured); 2.5 ulp on |x| <= 3 under -ffast-math",
+TEST_CASE("fast exp: within 1.5 ulp of exp on |x| <= 700 (0.98 measured), 2.5 ulp on |x| <= 3 under -ffast-math",
           "[fast_trig]") {
   // Under -ffast-math the compiler may join ln 2's two parts in the reduction, an error of
   // |k|·2^-53 ln 2 in r (up to ~240 ulp at |x| = 700, measured), and flush the ulps of the

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-TEST_CASE("fmt: quaternions as (w; x, y, z), the spec applied to each coefficient", "[fmt]") {
+TEST_CASE("fmt: quaternions as (w, x, y, z), the spec applied to each coefficient", "[fmt]") {
   const hamilton::Quaterniond q(1, 0.5, -0.25, 0);
   CHECK(fmt::format("{}", q) == "(1; 0.5, -0.25, 0)");
   std::ostringstream os;

@@ -141,7 +141,7 @@ TEST_CASE("to_geodetic at the poles, on the equator, on the axis and near the ce
   }
 }
 
-TEST_CASE("ned_to_ecef and enu_to_ecef: GeographicLib's local frame within 1e-15; NED = ENU with the axes swapped",
+TEST_CASE("ned_to_ecef and enu_to_ecef: GeographicLib's local frame within 1e-15, NED = ENU with the axes swapped",
           "[geodesy]") {
   const GeographicLib::Geocentric& earth = GeographicLib::Geocentric::WGS84();
   double worst_enu = 0, worst_ned = 0;

@@ -53,7 +53,7 @@ TEST_CASE("GPS time: the epoch, the last leap second, week 2048, by hand", "[gps
   CHECK_THROWS_WITH(hamilton::posix_utc_to_gps(INFINITY), Catch::Contains("hamilton::posix_utc_to_gps"));
 }
 
-TEST_CASE("GPS time: every leap second of the table on its calendar date; UTC never decreases across it",
+TEST_CASE("GPS time: every leap second of the table on its calendar date, UTC never decreases across it",
           "[gps_time]") {
   const int dates[18][3] = {{1981, 7, 1}, {1982, 7, 1}, {1983, 7, 1}, {1985, 7, 1}, {1988, 1, 1}, {1990, 1, 1},
                             {1991, 1, 1}, {1992, 7, 1}, {1993, 7, 1}, {1994, 7, 1}, {1996, 1, 1}, {1997, 7, 1},

@@ -96,7 +96,7 @@ TEST_CASE("policy: normalized and inverse give NaN for NaN and infinite quaterni
   CHECK_NAN_PROPAGATES(any_nan(Quaterniond(0, 0, -inf_, 0).inverse()));
 }
 
-TEST_CASE("policy: checked_normalized throws for zero, NaN, infinity; any finite scale works", "[policy]") {
+TEST_CASE("policy: checked_normalized throws for zero, NaN, infinity, any finite scale works", "[policy]") {
   CHECK_THROWS_AS(Quaterniond(0, 0, 0, 0).checked_normalized(), std::invalid_argument);
   CHECK_THROWS_AS(Quaterniond(nan_, 1, 0, 0).checked_normalized(), std::invalid_argument);
   CHECK_THROWS_AS(Quaterniond(1, 0, inf_, 0).checked_normalized(), std::invalid_argument);
@@ -123,7 +123,7 @@ TEST_CASE("policy: checked_inverse throws for zero, NaN, infinity and where 1/|q
   CHECK(std::abs(s.x()) + std::abs(s.y()) + std::abs(s.z()) <= 4 * eps);
 }
 
-TEST_CASE("policy: unit preconditions are asserts; NaN quaternions give NaN where asserts are off", "[policy]") {
+TEST_CASE("policy: unit preconditions are asserts, NaN quaternions give NaN where asserts are off", "[policy]") {
   // rotate, to_rotation_matrix, angular_distance, is_same_rotation: the asserts themselves are
   // tested by the precondition_checks programs. With asserts off a NaN goes through.
 #ifdef NDEBUG
@@ -175,7 +175,7 @@ TEST_CASE("policy: to_rotation_matrix_nonunit works at any scale whose square is
   CHECK((hamilton::to_rotation_matrix_nonunit(Quaterniond(unit_q * 1e-150)) - R).cwiseAbs().maxCoeff() <= 4 * eps);
 }
 
-TEST_CASE("policy: from_axis_angle takes any finite non-zero axis; NaN or infinite angles give NaN", "[policy]") {
+TEST_CASE("policy: from_axis_angle takes any finite non-zero axis, NaN or infinite angles give NaN", "[policy]") {
   const Quaterniond q = hamilton::from_axis_angle(Eigen::Vector3d(1, 2, 3), 0.7);
   CHECK(hamilton::is_approx(hamilton::from_axis_angle(Eigen::Vector3d(1e300, 2e300, 3e300), 0.7), q, 2 * eps));
   CHECK(hamilton::is_approx(hamilton::from_axis_angle(Eigen::Vector3d(1e-300, 2e-300, 3e-300), 0.7), q, 2 * eps));
@@ -228,7 +228,7 @@ TEST_CASE("policy: to_axis_angle and to_rotation_vector take any finite non-zero
   }
 }
 
-TEST_CASE("policy: from_rotation_vector: any finite vector; NaN gives NaN", "[policy]") {
+TEST_CASE("policy: from_rotation_vector: any finite vector, NaN gives NaN", "[policy]") {
   const Eigen::Vector3d rv(0.3, -0.2, 0.1);
   CHECK(hamilton::from_rotation_vector(Eigen::Vector3d(0, 0, 0)) == Quaterniond::identity());
   CHECK(hamilton::is_approx(hamilton::from_rotation_vector(Eigen::Vector3d(1e-300, 0, 0)),
@@ -298,7 +298,7 @@ TEST_CASE("policy: checked_from_rotation_matrix rejects non-finite, non-orthonor
   CHECK(hamilton::checked_from_rotation_matrix(D).w() == 1.0);
 }
 
-TEST_CASE("policy: nearest_rotation: any finite matrix at any scale; non-finite entries throw", "[policy]") {
+TEST_CASE("policy: nearest_rotation: any finite matrix at any scale, non-finite entries throw", "[policy]") {
   Eigen::Matrix3d M;
   M << 0.9, -0.1, 0.05, 0.12, 0.95, -0.2, -0.03, 0.18, 1.02;
   const Quaterniond q = hamilton::nearest_rotation(M);
@@ -316,7 +316,7 @@ TEST_CASE("policy: nearest_rotation: any finite matrix at any scale; non-finite 
   CHECK_THROWS_AS(hamilton::nearest_rotation(M), std::invalid_argument);
 }
 
-TEST_CASE("policy: orthonormality_error propagates NaN; infinite or huge entries give infinity, zero 1",
+TEST_CASE("policy: orthonormality_error propagates NaN, infinite or huge entries give infinity, zero 1",
           "[policy]") {
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   CHECK(hamilton::orthonormality_error(R) == 0);
@@ -329,7 +329,7 @@ TEST_CASE("policy: orthonormality_error propagates NaN; infinite or huge entries
   CHECK_NAN_PROPAGATES(is_nan(hamilton::orthonormality_error(R)));
 }
 
-TEST_CASE("policy: slerp: any finite t gives a unit quaternion; NaN or infinite t gives NaN", "[policy]") {
+TEST_CASE("policy: slerp: any finite t gives a unit quaternion, NaN or infinite t gives NaN", "[policy]") {
   const Quaterniond b = to<double>(QuatL(0.8L, 0.3L, -0.2L, 0.4L).normalized());
   for (const double t : {-1e300, -3.0, 0.0, 0.5, 1.0, 7.0, 1e20, std::numeric_limits<double>::max()}) {
     INFO("t = " << t);
@@ -418,7 +418,7 @@ TEST_CASE("policy: AttitudeTrajectory queries: NaN invalid, outside the span as 
   CHECK(out[0] == Quaterniond(7, 7, 7, 7));  // nothing written
 }
 
-TEST_CASE("policy: from_euler: NaN or infinite angles give NaN; huge ones their sine and cosine", "[policy]") {
+TEST_CASE("policy: from_euler: NaN or infinite angles give NaN, huge ones their sine and cosine", "[policy]") {
   using hamilton::EulerSequence;
   CHECK_NAN_PROPAGATES(any_nan(hamilton::from_euler(EulerSequence::ZYX, nan_, 0.0, 0.0)));
   CHECK_NAN_PROPAGATES(any_nan(hamilton::from_euler(EulerSequence::XYZ, 0.0, inf_, 0.0)));
@@ -437,7 +437,7 @@ TEST_CASE("policy: from_euler: NaN or infinite angles give NaN; huge ones their 
   }
 }
 
-TEST_CASE("policy: to_euler: any finite non-zero scale; NaN gives NaN angles, no lock", "[policy]") {
+TEST_CASE("policy: to_euler: any finite non-zero scale, NaN gives NaN angles, no lock", "[policy]") {
   using hamilton::EulerSequence;
   const hamilton::EulerAngles<double> r = hamilton::to_euler(EulerSequence::ZYX, unit_q);
   for (const double s : {1e300, 1e-300, 1e155}) {
@@ -470,7 +470,7 @@ TEST_CASE("policy: to_euler: any finite non-zero scale; NaN gives NaN angles, no
   for (std::size_t i = 0; i < 3; ++i) CHECK(is_finite(z[i]));
 }
 
-TEST_CASE("policy: batch functions: n = 0 writes nothing; elements as the scalar functions", "[policy]") {
+TEST_CASE("policy: batch functions: n = 0 writes nothing, elements as the scalar functions", "[policy]") {
   std::vector<Quaterniond> a(1, unit_q), out(1, Quaterniond(7, 7, 7, 7));
   std::vector<double> t(1, 0.5);
   hamilton::batch::multiply(a.data(), a.data(), 0, out.data());
@@ -495,7 +495,7 @@ TEST_CASE("policy: batch functions: n = 0 writes nothing; elements as the scalar
   CHECK_NAN_PROPAGATES(any_nan(out[0]));
 }
 
-TEST_CASE("policy: geodesy: NaN in, NaN out; infinities non-finite; finite positions finite geodetic", "[policy]") {
+TEST_CASE("policy: geodesy: NaN in, NaN out, infinities non-finite, finite positions finite geodetic", "[policy]") {
   const hamilton::Geodetic<double> bad{nan_, 0.2, 10.0};
   const Eigen::Vector3d x = hamilton::to_ecef(bad);
   CHECK_NAN_PROPAGATES(is_nan(x.x()));

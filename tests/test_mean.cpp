@@ -71,7 +71,7 @@ TEST_CASE("mean against scipy 1.10: weights, random signs and norms, <= 4 eps", 
   CHECK(cases >= 8);
 }
 
-TEST_CASE("mean of two rotations: the closed form on their great circle; equal weights give the midpoint",
+TEST_CASE("mean of two rotations: the closed form on their great circle, equal weights give the midpoint",
           "[mean]") {
   // On the circle through q1 and q2 (angle θ between them in ℝ⁴, q2 on q1's hemisphere), w1 (q·q1)²
   // + w2 (q·q2)² is largest at the angle φ from q1 with tan 2φ = w2 sin 2θ / (w1 + w2 cos 2θ).
@@ -124,7 +124,7 @@ TEST_CASE("mean of two rotations: the closed form on their great circle; equal w
   CHECK(worst_mid <= 4);
 }
 
-TEST_CASE("mean: sign and scale of each input do not change the result; pointer form; one rotation", "[mean]") {
+TEST_CASE("mean: sign and scale of each input do not change the result, pointer form, one rotation", "[mean]") {
   std::mt19937_64 g(9);
   std::uniform_real_distribution<double> u(0, 1);
   std::vector<Quaterniond> q;

@@ -238,7 +238,7 @@ TEST_CASE("parallel: the Threads forms name the first offender by index, as the 
   CHECK_THROWS_AS(pose.sample(Threads{2}, ts.data(), n, q.data(), p.data()), std::invalid_argument);
 }
 
-TEST_CASE("parallel: Threads::all() is at least one thread; small batches and one thread stay serial", "[parallel]") {
+TEST_CASE("parallel: Threads::all() is at least one thread, small batches and one thread stay serial", "[parallel]") {
   CHECK(Threads::all().count >= 1);
   // (The split itself: below 2 x 16384 elements one range, the calling thread's.)
   std::size_t calls = 0;

@@ -158,7 +158,7 @@ TEST_CASE("read_smrmsg: PDAL's file, every record as PDAL's CSV dump prints it, 
   CHECK(checked == 5);
 }
 
-TEST_CASE("read_sbet: bad records refused with the file and the record named; nothing returned", "[sbet][input]") {
+TEST_CASE("read_sbet: bad records refused with the file and the record named, nothing returned", "[sbet][input]") {
   {
     std::vector<double> v = sbet_values(5, 1000);
     v[3 * 17] = v[2 * 17];  // record 3 repeats record 2's time
@@ -203,7 +203,7 @@ TEST_CASE("read_sbet: a GPS week rollover inside the file is unwrapped", "[sbet]
   CHECK_THROWS_WITH(hamilton::read_sbet(f.path, keep), Catch::Contains("record 3"));
 }
 
-TEST_CASE("the wander angle: velocity_ned agrees with PDAL's recorded positions differenced; the other sign does not",
+TEST_CASE("the wander angle: velocity_ned agrees with PDAL's recorded positions differenced, the other sign does not",
           "[sbet]") {
   const std::vector<hamilton::SbetRecord> r = hamilton::read_sbet(data("2-points.sbet"));
   // The displacement in ECEF, into NED at the midpoint, over the 5 ms between the epochs.

@@ -272,7 +272,7 @@ TEST_CASE("SO(3) Exp and Log beside Sophus's formulas on the same inputs, agains
   CHECK(ours_log <= theirs_log);
 }
 
-TEST_CASE("exp(log q) = q, log of a unit quaternion is (0; theta/2), the factor 2 between the exponentials",
+TEST_CASE("exp(log q) = q, log of a unit quaternion is (0, theta/2), the factor 2 between the exponentials",
           "[tangent]") {
   for (const Vector3d& t : rotation_vectors(2000, 4)) {
     const Quaterniond q = hamilton::from_rotation_vector(t);

@@ -29,7 +29,7 @@ const double deg = pi / 180;
 
 }  // namespace
 
-TEST_CASE("utm_forward: GeographicLib's UTMUPS within 1e-8 m, convergence 1e-14 rad, scale 1e-14; every zone, north and south",
+TEST_CASE("utm_forward: GeographicLib's UTMUPS within 1e-8 m, convergence 1e-14 rad, scale 1e-14, every zone, north and south",
           "[transverse_mercator]") {
   std::mt19937_64 g(11);
   std::uniform_real_distribution<double> U(0, 1);
@@ -111,7 +111,7 @@ TEST_CASE("TransverseMercator far from the central meridian: GeographicLib's ser
   CHECK(worst_k <= 1e-13);
 }
 
-TEST_CASE("utm_zone: GeographicLib's standard zone, with southwest Norway and Svalbard; the polar caps refused",
+TEST_CASE("utm_zone: GeographicLib's standard zone, with southwest Norway and Svalbard, the polar caps refused",
           "[transverse_mercator]") {
   std::mt19937_64 g(14);
   std::uniform_real_distribution<double> U(0, 1);
@@ -156,7 +156,7 @@ const hamilton::SimdLevel every_level[] = {hamilton::SimdLevel::baseline, hamilt
 
 }  // namespace
 
-TEST_CASE("batch::utm_forward: GeographicLib's UTMUPS within 1e-8 m, 1e-14 rad, 1e-14 at every SIMD level; every zone",
+TEST_CASE("batch::utm_forward: GeographicLib's UTMUPS within 1e-8 m, 1e-14 rad, 1e-14 at every SIMD level, every zone",
           "[transverse_mercator][batch]") {
   // The same points as the scalar test's (each zone ±3.5°, every UTM latitude, the equator,
   // 84° N and 80° S), projected together.
@@ -267,7 +267,7 @@ TEST_CASE("TransverseMercator batch form: other ellipsoids and scalars take forw
   CHECK(std::abs(outf[0].northing - sf.northing) <= tolf);
 }
 
-TEST_CASE("batch::utm_inverse: GeographicLib's UTMUPS::Reverse within 1e-8 m at every SIMD level; the round trip",
+TEST_CASE("batch::utm_inverse: GeographicLib's UTMUPS::Reverse within 1e-8 m at every SIMD level, the round trip",
           "[transverse_mercator][batch]") {
   std::mt19937_64 g(23);
   std::uniform_real_distribution<double> U(0, 1);
