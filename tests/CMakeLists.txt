@@ -146,7 +146,7 @@ set(hamilton_unit_tests
   test_quaternion test_product_matrices test_generic_scalars test_rotation test_trajectory
   test_attitude_spline test_pose_trajectory test_sorted_queries test_navigation_frames
   test_tangent test_jacobians test_mean test_alignment test_random test_conventions
-  test_euler test_input_policy test_sbet test_gps_time test_geodetic_trajectory)
+  test_euler test_input_policy test_sbet test_gps_time test_geodetic_trajectory test_las)
 hamilton_add_test(test_tolerance)
 foreach(name IN LISTS hamilton_unit_tests)
   hamilton_add_test(${name} VARIANTS plain fast_math)
@@ -358,3 +358,23 @@ if(HAMILTON_TEST_COMPILE_CHECKS)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/deprecated/check_deprecated.cmake)
   endforeach()
 endif()
+
+# A reader hamilton did not write (tests/independent/README.md): @loaders.gl/las, run by Node,
+# reads LasWriter's output and compares it with the values the writer was given. Skipped
+# (exit 77) where the npm packages are not installed (`npm ci` in tests/independent).
+add_executable(write_las_for_independent_reader independent/write_las.cpp)
+target_link_libraries(write_las_for_independent_reader PRIVATE hamilton::hamilton)
+hamilton_set_warnings(write_las_for_independent_reader)
+find_program(HAMILTON_NODE node)
+if(HAMILTON_NODE)
+  add_test(NAME "independent: LasWriter writes a LAS 1.4 file"
+           COMMAND write_las_for_independent_reader ${CMAKE_CURRENT_BINARY_DIR}/independent.las
+                   ${CMAKE_CURRENT_BINARY_DIR}/independent.csv)
+  set_tests_properties("independent: LasWriter writes a LAS 1.4 file" PROPERTIES FIXTURES_SETUP independent_las)
+  add_test(NAME "independent: @loaders.gl/las reads LasWriter's file as written"
+           COMMAND ${HAMILTON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/independent/read_las.mjs
+                   ${CMAKE_CURRENT_BINARY_DIR}/independent.las ${CMAKE_CURRENT_BINARY_DIR}/independent.csv)
+  set_tests_properties("independent: @loaders.gl/las reads LasWriter's file as written" PROPERTIES
+                       FIXTURES_REQUIRED independent_las SKIP_RETURN_CODE 77)
+endif()
+

@@ -11,8 +11,11 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 using hamilton::Quaterniond;
@@ -546,6 +549,23 @@ TEST_CASE("policy: utm and ellipsoid parameters out of range throw std::invalid_
   CHECK_THROWS_AS(hamilton::TransverseMercator<double>(hamilton::Ellipsoid<>::wgs84(), -1.0), std::invalid_argument);
   CHECK_THROWS_WITH(hamilton::Ellipsoid<double>(6378137.0, nan_), Catch::Contains("hamilton::Ellipsoid"));
   CHECK_THROWS_AS(hamilton::Ellipsoid<double>(0.0, 0.003), std::invalid_argument);
+}
+
+TEST_CASE("policy: las files: std::runtime_error naming the file, std::invalid_argument naming the point, no output on failure",
+          "[policy]") {
+  const std::string dir = std::string(HAMILTON_TEST_DATA_DIR) + "/pdal/las/";
+  CHECK_THROWS_WITH(hamilton::read_las(dir + "garbage_nVariableLength.las"),
+                    Catch::StartsWith("hamilton::read_las") && Catch::Contains("garbage_nVariableLength.las"));
+  CHECK_THROWS_AS(hamilton::read_las_header(dir + "missing.las"), std::runtime_error);
+  const std::string out = "hamilton_policy_" + std::to_string(std::random_device{}()) + ".las";
+  {
+    hamilton::LasWriter w(out, hamilton::LasWriterOptions());
+    hamilton::LasPoint p;
+    p.position.y() = nan_;
+    CHECK_THROWS_WITH(w.write(&p, 1), Catch::StartsWith("hamilton::LasWriter") && Catch::Contains("point 0"));
+  }
+  CHECK(!std::ifstream(out).good());
+  CHECK(hamilton::read_las(dir + "1.2_0.las").size() == 1);
 }
 
 TEST_CASE("policy: sbet readers throw std::runtime_error naming the file and the record", "[policy]") {

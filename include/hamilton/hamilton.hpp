@@ -27,6 +27,7 @@
 #include <hamilton/transverse_mercator.hpp>
 #include <hamilton/gps_time.hpp>
 #include <hamilton/sbet.hpp>
+#include <hamilton/las.hpp>
 #include <hamilton/geodetic_trajectory.hpp>
 #include <hamilton/batch.hpp>
 #include <hamilton/dispatch.hpp>

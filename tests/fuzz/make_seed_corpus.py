@@ -208,6 +208,18 @@ def geodesy_seeds():
             yield f"kind{kind}_{size}", index(kind) + bytes(rng.randrange(256) for _ in range(size))
 
 
+def las_seeds():
+    # Whole files (their first byte, 'L', is even: the harness takes them as they are), from
+    # PDAL's test data in tests/data/pdal/las; and header fields over the harness's valid header
+    # (an odd first byte).
+    las = os.path.join(HERE, "..", "data", "pdal", "las")
+    for name in ("1.2_0.las", "1.2_1.las", "1.2_2.las", "1.2_3.las", "autzen.las"):
+        with open(os.path.join(las, name), "rb") as f:
+            yield name.replace(".las", ""), f.read()
+    yield "header_evlr", b"\x01" + b"LASF" + bytes(231) + struct.pack("<QI", 405, 2)
+    yield "header_huge_count", b"\x01" + b"LASF" + bytes(243) + struct.pack("<Q", 2**63)
+
+
 def main():
     rng = random.Random(15)
     harnesses = {
@@ -220,6 +232,7 @@ def main():
         "georeference": georeference_seeds,
         "estimation": estimation_seeds,
         "geodesy": geodesy_seeds,
+        "las": las_seeds,
     }
     for name, seeds in harnesses.items():
         folder = os.path.join(HERE, "corpus", name)
