@@ -220,6 +220,20 @@ def las_seeds():
     yield "header_huge_count", b"\x01" + b"LASF" + bytes(243) + struct.pack("<Q", 2**63)
 
 
+def sbet_seeds():
+    # Two option indices, then records of 17 values read by Input::value: a level flight at
+    # 47° N (every value raw), a pole, and random bytes of several lengths.
+    def record(t, lat, lon, h, heading=0.3, wander=0.1):
+        return b"".join(raw(x) for x in (0, lat, lon, h, 60, 0, 0, 0.01, 0.02, heading, wander, 0, 0, 0, 0, 0, 0)) + raw(t)
+    # (Input reads the 17 values, then the time offset: the record's field 0 is replaced.)
+    yield "level", index(0) + index(1) + b"".join(record(0.0, 0.82, 0.19, 1500) for _ in range(4))
+    yield "pole", index(0) + index(1) + record(0.0, math.pi / 2, 0.0, 100) + record(0.0, math.pi / 2, 3.0, 100)
+    yield "bad_latitude", index(1) + index(1) + record(0.0, 1.6, 0.0, 100)
+    rng = random.Random(19)
+    for size in (64, 400, 1500):
+        yield f"random_{size}", bytes(rng.randrange(256) for _ in range(size))
+
+
 def main():
     rng = random.Random(15)
     harnesses = {
@@ -233,6 +247,7 @@ def main():
         "estimation": estimation_seeds,
         "geodesy": geodesy_seeds,
         "las": las_seeds,
+        "sbet": sbet_seeds,
     }
     for name, seeds in harnesses.items():
         folder = os.path.join(HERE, "corpus", name)

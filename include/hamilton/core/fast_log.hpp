@@ -1,6 +1,6 @@
 // hamilton/core/fast_log.hpp — a branch-free log1p and exp for double, written as
 // core/fast_trig.hpp's functions are, so that loops over them vectorise: no calls, no branches,
-// only arithmetic, two divisions, and bit operations on the 64-bit representation (the
+// only arithmetic, divisions (two in log1p), and bit operations on the 64-bit representation (the
 // exponent read off by a shift and converted through int32). For the batch transverse Mercator
 // (hamilton/impl/transverse_mercator_batch.hpp), where asinh x = log1p(x + x²/(1 + √(1 + x²)))
 // gives the spherical projection's η', and exp the hyperbolic functions of the inverse.
@@ -63,8 +63,8 @@ HAMILTON_ALWAYS_INLINE double fast_log1p(double x) {
 
 /// eˣ, branch-free: x = k ln 2 + r with k the integer nearest x/ln 2 (|r| ≤ ln 2 / 2, ln 2 in the
 /// two parts of fast_log1p, k·ln2_hi exact), e^r by its Taylor series to r¹³ (the first neglected
-/// term below 2^-57 of e^r) by Estrin's scheme, and 2^k from the bits. Within 1 ulp for
-/// |x| ≤ 708 (tests/test_fast_trig.cpp); beyond, e^±708 (x is clamped first, so that the
+/// term below 2^-57 of e^r) by Estrin's scheme, and 2^k from the bits. 0.98 ulp measured for
+/// |x| ≤ 700 (tests/test_fast_trig.cpp, whose bound is 1.5); beyond 708, e^±708 (x is clamped first, so that the
 /// conversion to k is defined for every input); NaN and ±∞ give NaN (unless -ffinite-math-only).
 HAMILTON_ALWAYS_INLINE double fast_exp(double x) {
   constexpr double ln2_hi = 0.6931467056274414;
