@@ -57,6 +57,20 @@ void to_geodetic_hamilton(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * 4096);
 }
 
+// batch::to_geodetic over the 4096 points at the SIMD level state.range(0) (as utm_forward_batch).
+void to_geodetic_batch_hamilton(benchmark::State& state) {
+  const Points& p = points();
+  std::vector<hamilton::Geodetic<double>> out(p.ecef.size());
+  hamilton::set_simd_limit(static_cast<hamilton::SimdLevel>(state.range(0)));
+  for (auto _ : state) {
+    hamilton::batch::to_geodetic(p.ecef.data(), p.ecef.size(), out.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  hamilton::set_simd_limit(hamilton::SimdLevel::avx512);
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * 4096);
+}
+
 void utm_forward_hamilton(benchmark::State& state) {
   const Points& p = points();
   const hamilton::TransverseMercator<double> tm = hamilton::TransverseMercator<double>::utm();
@@ -167,6 +181,9 @@ void utm_inverse_geographiclib(benchmark::State& state) {
 
 BENCHMARK(to_ecef_hamilton)->Name("to_ecef/hamilton");
 BENCHMARK(to_geodetic_hamilton)->Name("to_geodetic/hamilton");
+BENCHMARK(to_geodetic_batch_hamilton)->Name("to_geodetic_batch/hamilton/baseline")->Arg(0);
+BENCHMARK(to_geodetic_batch_hamilton)->Name("to_geodetic_batch/hamilton/avx2")->Arg(1);
+BENCHMARK(to_geodetic_batch_hamilton)->Name("to_geodetic_batch/hamilton/avx512")->Arg(2);
 BENCHMARK(utm_forward_hamilton)->Name("utm_forward/hamilton");
 BENCHMARK(utm_forward_batch_hamilton)->Name("utm_forward_batch/hamilton/baseline")->Arg(0);
 BENCHMARK(utm_forward_batch_hamilton)->Name("utm_forward_batch/hamilton/avx2")->Arg(1);

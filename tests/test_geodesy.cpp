@@ -2,6 +2,7 @@
 // libgeographiclib-dev, the issue's reference) and against long double: geodetic → ECEF at the
 // poles, on the equator and for heights from −10 km to 40 000 km, ECEF → geodetic back, the
 // local level frames' rotations, the local tangent plane, and the ellipsoid's checks.
+#include <hamilton/dispatch.hpp>
 #include <hamilton/geodesy.hpp>
 #include <hamilton/rotation.hpp>
 
@@ -13,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -106,6 +108,58 @@ TEST_CASE("to_geodetic: to_ecef(to_geodetic(x)) within 2e-15 relative, and Geogr
   CHECK(worst_lat <= 1e-15);
   CHECK(worst_lon <= 1e-15);
   CHECK(worst_h <= 2e-15);
+}
+
+TEST_CASE("batch::to_geodetic: to_geodetic's results within 4 eps in the angles and 2e-9 m + 1e-15 |x| in height, "
+          "GeographicLib's, at every SIMD level",
+          "[geodesy][batch]") {
+  // The places of the scalar test (poles, equator, meridians, next to the pole, heights -10 km to
+  // 40 000 km), the axis, the centre's neighbourhood and coordinates beyond 1e100 m (which go to
+  // to_geodetic), and non-finite ones (NaN, as to_geodetic gives).
+  const GeographicLib::Geocentric& earth = GeographicLib::Geocentric::WGS84();
+  std::vector<Vector3d> x;
+  for (const Place& p : places(100000, 3)) x.push_back(hamilton::to_ecef(radians(p)));
+  for (const double z : {0.0, 1.0, -6356752.0, 7e6, 1e5}) x.emplace_back(0.0, 0.0, z);       // the axis, the centre
+  for (const double r : {1e3, 3e6, 3.2e6}) x.emplace_back(r * 0.6, r * 0.8, r * 0.1);          // near the centre
+  x.emplace_back(1e120, -1e120, 3e119);
+  x.emplace_back(1e-300, 0.0, 6356752.3);  // p below 1e-150: taken as on the axis
+  x.emplace_back(std::nan(""), 1.0, 2.0);
+  x.emplace_back(1.0, std::numeric_limits<double>::infinity(), 2.0);
+  const hamilton::SimdLevel levels[] = {hamilton::SimdLevel::baseline, hamilton::SimdLevel::avx2,
+                                        hamilton::SimdLevel::avx512};
+  struct Reset {
+    ~Reset() { hamilton::set_simd_limit(hamilton::SimdLevel::avx512); }
+  } reset;
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (const hamilton::SimdLevel level : levels) {
+    hamilton::set_simd_limit(level);
+    std::vector<Geodetic<double>> out(x.size());
+    hamilton::batch::to_geodetic(x.data(), x.size(), out.data());
+    double worst_angle = 0, worst_h = 0, worst_gl = 0;
+    bool nan_where_scalar_nan = true;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const Geodetic<double> ref = hamilton::to_geodetic(x[i]);
+      if (std::isnan(ref.height)) {
+        nan_where_scalar_nan = nan_where_scalar_nan && std::isnan(out[i].height) && std::isnan(out[i].latitude);
+        continue;
+      }
+      double dlon = std::abs(out[i].longitude - ref.longitude);
+      dlon = std::min(dlon, std::abs(dlon - 2 * pi));
+      worst_angle = std::max({worst_angle, std::abs(out[i].latitude - ref.latitude) / eps, dlon / eps});
+      worst_h = std::max(worst_h, std::abs(out[i].height - ref.height) / (2e-9 + 1e-15 * x[i].norm()));
+      if (x[i].norm() < 1e9 && x[i].norm() > 4e6) {  // GeographicLib's metres, for the survey's range
+        double lat, lon, h;
+        earth.Reverse(x[i].x(), x[i].y(), x[i].z(), lat, lon, h);
+        worst_gl = std::max(worst_gl, std::abs(out[i].height - h));
+      }
+    }
+    INFO("level " << static_cast<int>(level) << ": angles " << worst_angle << " eps, height " << worst_h
+                  << " of the bound, GeographicLib's height " << worst_gl << " m");
+    CHECK(worst_angle <= 4);
+    CHECK(worst_h <= 1);
+    CHECK(worst_gl <= 3e-8);
+    CHECK(nan_where_scalar_nan);
+  }
 }
 
 TEST_CASE("to_geodetic at the poles, on the equator, on the axis and near the centre", "[geodesy]") {

@@ -16,18 +16,24 @@
 // against long double): to_ecef within 1e-15 relative; to_geodetic everywhere finite — the
 // poles, the equator, the centre — and to_ecef(to_geodetic(x)) within 2e-15 relative of x for
 // heights from −10 km to 40 000 km; ned_to_ecef's matrix within 1e-15 of GeographicLib's.
+// batch::to_geodetic, the loop the compiler vectorises (dispatched as batch.hpp's loops are),
+// within 2e-9 m + 1e-15 |x| of to_geodetic's heights and 4 eps of its angles.
 #pragma once
 
+#include <hamilton/core/dispatch.hpp>
 #include <hamilton/core/scalar.hpp>
+#include <hamilton/impl/geodetic_batch.hpp>
 #include <hamilton/quaternion.hpp>
 #include <hamilton/rotation_matrix.hpp>
 
 #include <Eigen/Core>
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace hamilton {
 
@@ -208,6 +214,37 @@ Geodetic<T> to_geodetic(const Eigen::Matrix<T, 3, 1>& x, const Ellipsoid<T>& e =
   g.height = ((p - a * c) * nc + (z - b * s) * ns) / nr;
   return g;
 }
+
+namespace batch {
+
+/// out[i] = to_geodetic(points[i], e) for n ECEF positions, by a loop the compiler vectorises
+/// (hamilton/impl/geodetic_batch.hpp: the same method without calls or branches) and dispatches
+/// per CPU; points within a/2 of the centre, beyond 1e100 m, or not finite go to to_geodetic.
+/// Within 2e-9 m + 1e-15 |x| in height and 4 eps in latitude and longitude of to_geodetic's
+/// results (tests/test_geodesy.cpp; measured 2 eps and 4 ulp of |x|). Output must not overlap the input.
+template <typename T>
+void to_geodetic(const Eigen::Matrix<T, 3, 1>* HAMILTON_RESTRICT points, std::size_t n,
+                 Geodetic<T>* HAMILTON_RESTRICT out, const Ellipsoid<T>& e = Ellipsoid<T>::wgs84()) {
+  if constexpr (std::is_same_v<T, double>) {
+    detail::GeodeticSeries s;
+    s.a = e.semi_major_axis();
+    s.b = e.semi_minor_axis();
+    s.c2 = (s.a - s.b) * (s.a + s.b);
+    s.ep2b = s.c2 / s.b;
+    s.e2a = s.c2 / s.a;
+    detail::dispatched([&]() HAMILTON_LAMBDA_INLINE { detail::geodetic_loop(s, points, n, out); });
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!detail::geodetic_point_in_range(s, points[i].x(), points[i].y(), points[i].z()) ||
+          !detail::is_finite(points[i].x()) || !detail::is_finite(points[i].y()) || !detail::is_finite(points[i].z())) {
+        out[i] = hamilton::to_geodetic(points[i], e);
+      }
+    }
+  } else {
+    for (std::size_t i = 0; i < n; ++i) out[i] = hamilton::to_geodetic(points[i], e);
+  }
+}
+
+}  // namespace batch
 
 namespace detail {
 
