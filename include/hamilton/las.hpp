@@ -22,6 +22,7 @@
 // writer destroyed without close(), or an error, leaves no output file.
 #pragma once
 
+#include <hamilton/core/parallel.hpp>
 #include <hamilton/core/scalar.hpp>
 
 #include <Eigen/Core>
@@ -36,6 +37,7 @@
 #include <istream>
 #include <functional>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -411,41 +413,27 @@ class LasWriter {
   /// Appends n points (position in the file's frame, metres). Throws std::invalid_argument,
   /// naming the point (counted from the first written), for a coordinate that is not finite or
   /// does not fit int32 at the scale and offset; std::runtime_error if the file cannot be written.
-  void write(const LasPoint* points, std::size_t n) {
-    buffer_.resize(n * 30);
-    for (std::size_t i = 0; i < n; ++i) {
-      const LasPoint& p = points[i];
-      char* r = buffer_.data() + 30 * i;
-      for (int k = 0; k < 3; ++k) {
-        const double counts = std::round((p.position[k] - options_.offset[k]) / options_.scale[k]);
-        // (is_finite by bits: under -ffast-math a comparison would not see NaN.)
-        if (!detail::is_finite(p.position[k]) || !(std::abs(counts) <= 2147483647.0)) {
-          throw std::invalid_argument("hamilton::LasWriter: point " + std::to_string(count_ + i) + " of " + path_ +
-                                      ": coordinate " + std::to_string(p.position[k]) +
-                                      " is not finite or does not fit int32 at this scale and offset");
-        }
-        const auto c = static_cast<std::int32_t>(counts);
-        detail::las_put(r + 4 * k, c);
-        const double v = c * options_.scale[k] + options_.offset[k];
-        min_[k] = std::min(min_[k], v);
-        max_[k] = std::max(max_[k], v);
-      }
-      detail::las_put(r + 12, p.intensity);
-      const auto rn = static_cast<std::uint8_t>(std::min<int>(p.return_number, 15));
-      r[14] = static_cast<char>(rn | (std::min<int>(p.number_of_returns, 15) << 4));
-      r[15] = static_cast<char>((p.classification_flags & 15u) | ((p.scanner_channel & 3u) << 4) |
-                                (p.scan_direction ? 0x40u : 0u) | (p.edge_of_flight_line ? 0x80u : 0u));
-      r[16] = static_cast<char>(p.classification);
-      r[17] = static_cast<char>(p.user_data);
-      const double units = std::round(static_cast<double>(p.scan_angle) / 0.006);
-      detail::las_put(r + 18, static_cast<std::int16_t>(std::max(-30000.0, std::min(30000.0, units))));
-      detail::las_put(r + 20, p.point_source_id);
-      detail::las_put(r + 22, p.gps_time);
-      if (rn >= 1) ++by_return_[static_cast<std::size_t>(rn - 1)];
-    }
-    out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
-    if (!out_) throw std::runtime_error("hamilton::LasWriter: cannot write " + temporary_);
-    count_ += n;
+  /// Nothing of a refused call is written.
+  void write(const LasPoint* points, std::size_t n) { write(Threads{1}, points, n); }
+
+  /// write on up to threads.count threads (core/parallel.hpp): the records encoded in ranges,
+  /// the same bytes as the serial form.
+  void write(Threads threads, const LasPoint* points, std::size_t n) {
+    write_records(threads, n, [points](std::size_t i) -> const LasPoint& { return points[i]; },
+                  [points](std::size_t i) -> const Eigen::Vector3d& { return points[i].position; },
+                  [points](std::size_t i) { return points[i].gps_time; });
+  }
+
+  /// Appends n points given as positions and GPS times, their other fields from attributes[i]
+  /// (its position and time unused), or LasPoint's defaults where attributes is null. Throws as
+  /// write does.
+  void write(Threads threads, const Eigen::Vector3d* positions, const double* gps_times, const LasPoint* attributes,
+             std::size_t n) {
+    static const LasPoint defaults;
+    write_records(
+        threads, n, [attributes](std::size_t i) -> const LasPoint& { return attributes ? attributes[i] : defaults; },
+        [positions](std::size_t i) -> const Eigen::Vector3d& { return positions[i]; },
+        [gps_times](std::size_t i) { return gps_times[i]; });
   }
 
   /// Writes the header (counts, returns, bounds) and renames the file into place. Throws
@@ -501,6 +489,70 @@ class LasWriter {
   std::uint64_t count() const { return count_; }
 
  private:
+  /// Encodes n records (fields(i), position(i), time(i)) on up to threads.count threads, then
+  /// appends them and adds their bounds and counts; nothing is written if a record is refused.
+  template <typename Fields, typename Position, typename Time>
+  void write_records(Threads threads, std::size_t n, Fields fields, Position position, Time time) {
+    buffer_.resize(n * 30);
+    std::vector<Summary> parts;  // each range's bounds and counts (their order does not matter)
+    std::mutex parts_mutex;
+    detail::parallel_ranges(threads, n, 64, [&](std::size_t first, std::size_t count) {
+      Summary part;
+      for (std::size_t i = first; i < first + count; ++i) encode(i, fields(i), position(i), time(i), part);
+      const std::lock_guard<std::mutex> lock(parts_mutex);
+      parts.push_back(part);
+    });
+    for (const Summary& part : parts) {
+      for (int k = 0; k < 3; ++k) {
+        min_[k] = std::min(min_[k], part.min[k]);
+        max_[k] = std::max(max_[k], part.max[k]);
+      }
+      for (std::size_t r = 0; r < 15; ++r) by_return_[r] += part.by_return[r];
+    }
+    out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+    if (!out_) throw std::runtime_error("hamilton::LasWriter: cannot write " + temporary_);
+    count_ += n;
+  }
+
+  /// The bounds and return counts of some encoded records.
+  struct Summary {
+    Eigen::Vector3d min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d max = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
+    std::array<std::uint64_t, 15> by_return{};
+  };
+
+  /// Encodes record i of this call into buffer_ (fields p, position x, GPS time t), its bounds
+  /// and return count into summary.
+  void encode(std::size_t i, const LasPoint& p, const Eigen::Vector3d& x, double t, Summary& summary) {
+    char* r = buffer_.data() + 30 * i;
+    for (int k = 0; k < 3; ++k) {
+      const double counts = std::round((x[k] - options_.offset[k]) / options_.scale[k]);
+      // (is_finite by bits: under -ffast-math a comparison would not see NaN.)
+      if (!detail::is_finite(x[k]) || !(std::abs(counts) <= 2147483647.0)) {
+        throw std::invalid_argument("hamilton::LasWriter: point " + std::to_string(count_ + i) + " of " + path_ +
+                                    ": coordinate " + std::to_string(x[k]) +
+                                    " is not finite or does not fit int32 at this scale and offset");
+      }
+      const auto c = static_cast<std::int32_t>(counts);
+      detail::las_put(r + 4 * k, c);
+      const double v = c * options_.scale[k] + options_.offset[k];
+      summary.min[k] = std::min(summary.min[k], v);
+      summary.max[k] = std::max(summary.max[k], v);
+    }
+    detail::las_put(r + 12, p.intensity);
+    const auto rn = static_cast<std::uint8_t>(std::min<int>(p.return_number, 15));
+    r[14] = static_cast<char>(rn | (std::min<int>(p.number_of_returns, 15) << 4));
+    r[15] = static_cast<char>((p.classification_flags & 15u) | ((p.scanner_channel & 3u) << 4) |
+                              (p.scan_direction ? 0x40u : 0u) | (p.edge_of_flight_line ? 0x80u : 0u));
+    r[16] = static_cast<char>(p.classification);
+    r[17] = static_cast<char>(p.user_data);
+    const double units = std::round(static_cast<double>(p.scan_angle) / 0.006);
+    detail::las_put(r + 18, static_cast<std::int16_t>(std::max(-30000.0, std::min(30000.0, units))));
+    detail::las_put(r + 20, p.point_source_id);
+    detail::las_put(r + 22, t);
+    if (rn >= 1) ++summary.by_return[static_cast<std::size_t>(rn - 1)];
+  }
+
   /// Bytes of the VLR block: the WKT record (54 + the text with its NUL) or nothing.
   std::size_t vlr_bytes() const {
     return options_.wkt.empty() ? 0 : 54 + options_.wkt.size() + 1;
