@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -180,6 +181,55 @@ TEST_CASE("LasWriter: LAS 1.4 format 6 read back to the count, every field, head
   }
   INFO("worst coordinate error " << worst << " m");
   CHECK(worst <= 0.0005 + 1e-9);  // half the 1 mm scale
+}
+
+TEST_CASE("LasWriter: the threaded form and the arrays form write the serial form's bytes", "[las]") {
+  std::mt19937_64 g(37);
+  std::uniform_real_distribution<double> U(0, 1);
+  std::vector<hamilton::LasPoint> points(200000);
+  std::vector<Eigen::Vector3d> positions(points.size());
+  std::vector<double> times(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    hamilton::LasPoint& p = points[i];
+    p.position = positions[i] = Eigen::Vector3d(2000 * U(g), 3000 * U(g), 50 * U(g));
+    p.gps_time = times[i] = 4.2e8 + 86400 * U(g);
+    p.intensity = static_cast<std::uint16_t>(i * 7);
+    p.number_of_returns = static_cast<std::uint8_t>(1 + i % 5);
+    p.return_number = static_cast<std::uint8_t>(1 + (i / 5) % p.number_of_returns);
+    p.classification = static_cast<std::uint8_t>(i % 19);
+  }
+  const std::string serial = scratch("serial.las"), threaded = scratch("threaded.las"), arrays = scratch("arrays.las"),
+                    defaults = scratch("defaults.las");
+  {
+    hamilton::LasWriter a(serial, hamilton::LasWriterOptions()), b(threaded, hamilton::LasWriterOptions()),
+        c(arrays, hamilton::LasWriterOptions()), d(defaults, hamilton::LasWriterOptions());
+    a.write(points.data(), points.size());
+    b.write(hamilton::Threads{4}, points.data(), 70000);
+    b.write(hamilton::Threads{3}, points.data() + 70000, points.size() - 70000);
+    c.write(hamilton::Threads{2}, positions.data(), times.data(), points.data(), points.size());
+    d.write(hamilton::Threads{2}, positions.data(), times.data(), nullptr, points.size());
+    a.close();
+    b.close();
+    c.close();
+    d.close();
+  }
+  CHECK(bytes_of(serial) == bytes_of(threaded));
+  CHECK(bytes_of(serial) == bytes_of(arrays));
+  const std::vector<hamilton::LasPoint> back = hamilton::read_las(defaults);
+  REQUIRE(back.size() == points.size());
+  CHECK(back[5].return_number == 1);
+  CHECK(back[5].intensity == 0);
+  CHECK(back[5].gps_time == times[5]);
+  // A refused point in a threaded write: named, and nothing of the call written.
+  {
+    const std::string refused = scratch("refused.las");
+    hamilton::LasWriter w(refused, hamilton::LasWriterOptions());
+    positions[150000].x() = std::nan("");
+    CHECK_THROWS_WITH(w.write(hamilton::Threads{2}, positions.data(), times.data(), nullptr, positions.size()),
+                      Catch::Contains("point 150000"));
+    CHECK(w.count() == 0);
+  }
+  for (const std::string& p : {serial, threaded, arrays, defaults}) std::remove(p.c_str());
 }
 
 TEST_CASE("LAS bad input: a clear error naming the file, and the writer leaves no file", "[las][input]") {
