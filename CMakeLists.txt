@@ -36,6 +36,7 @@ endmacro()
 hamilton_option(HAMILTON_BUILD_TESTS "Build hamilton's tests" ${PROJECT_IS_TOP_LEVEL})
 hamilton_option(HAMILTON_BUILD_EXAMPLES "Build hamilton's examples" ${PROJECT_IS_TOP_LEVEL})
 hamilton_option(HAMILTON_BUILD_BENCHMARKS "Build hamilton's benchmarks (needs Google Benchmark)" ${PROJECT_IS_TOP_LEVEL})
+hamilton_option(HAMILTON_BUILD_PROGRAMS "Build (and install) the command-line program hamilton-georeference" ${PROJECT_IS_TOP_LEVEL})
 hamilton_option(HAMILTON_BUILD_FUZZERS "Build the libFuzzer harnesses of tests/fuzz (needs Clang)" OFF)
 hamilton_option(HAMILTON_TEST_FAST_MATH "Build and run the test suite a second time with -ffast-math" ${PROJECT_IS_TOP_LEVEL})
 hamilton_option(HAMILTON_TEST_NATIVE "Build the tests' -march=native and AVX2 variants too (where the machine runs them)" ${PROJECT_IS_TOP_LEVEL})
@@ -78,6 +79,10 @@ endif()
 
 if(PROJECT_IS_TOP_LEVEL)
   include(cmake/HamiltonDocs.cmake)
+endif()
+
+if(HAMILTON_BUILD_PROGRAMS)
+  add_subdirectory(programs)
 endif()
 
 if(HAMILTON_BUILD_TESTS)

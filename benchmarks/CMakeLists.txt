@@ -62,3 +62,13 @@ foreach(name IN LISTS HAMILTON_BENCHMARKS)
     hamilton_set_warnings(${target})
   endforeach()
 endforeach()
+
+# The program end to end (with HAMILTON_BUILD_PROGRAMS): it times whole runs of
+# hamilton-georeference, so it is built once, at the project's flags.
+if(TARGET hamilton-georeference)
+  add_executable(bench_program bench_program.cpp)
+  target_link_libraries(bench_program PRIVATE hamilton::hamilton benchmark::benchmark)
+  target_compile_definitions(bench_program PRIVATE HAMILTON_GEOREFERENCE_PROGRAM="$<TARGET_FILE:hamilton-georeference>")
+  add_dependencies(bench_program hamilton-georeference)
+  hamilton_set_warnings(bench_program)
+endif()

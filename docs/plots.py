@@ -14,6 +14,8 @@ each file's header line), then draws, with matplotlib (Debian's python3-matplotl
   gimbal_lock.png          (ω, φ, κ) extracted along a steady turn that passes the lock
   georeference_error.png   ground error of each LiDAR return, spline + Hermite against SLERP +
                            linear position
+  command_line_frames.png  a schematic of the body and sensor frames, the lever arm and the scan
+                           (hamilton-georeference's calibration conventions; no data)
   speed_ratios.png         hamilton / Eigen time per flag set, from benchmarks/ratios.csv (written
                            by `python3 benchmarks/compare.py build --csv benchmarks/ratios.csv`),
                            if that file exists
@@ -190,9 +192,62 @@ def speed_ratios(path):
     save(fig, "speed_ratios.png", rect=(0, 0.06, 1, 0.95))
 
 
+def frames():
+    """The body frame (x forward, y right, z down) at the INS, the sensor frame at the end of the
+    lever arm, turned by the boresight (exaggerated), and the scan across track: a side view and a
+    view from behind."""
+    import math
+    fig, (side, back) = plt.subplots(1, 2, figsize=(WIDTH, 3.6))
+    arrow = dict(arrowstyle="-|>", lw=1.6)
+    for ax, title in ((side, "side view (looking from the right wing)"), (back, "from behind (looking forward)")):
+        ax.set_title(title, fontsize=10)
+        ax.set_aspect("equal")
+        ax.set_xlim(-2.2, 2.6)
+        ax.set_ylim(-3.1, 1.3)
+        ax.axis("off")
+    # Side view: x to the right of the page (forward), z down the page.
+    side.add_patch(plt.Polygon([(-2, 0.25), (1.6, 0.25), (2.2, 0), (1.6, -0.25), (-2, -0.25)], closed=True,
+                               fc="0.92", ec="0.5"))
+    side.plot([0], [0], "ko")
+    side.annotate("", xy=(1.2, 0), xytext=(0, 0), arrowprops=dict(arrow, color="C0"))
+    side.annotate("", xy=(0, -1.2), xytext=(0, 0), arrowprops=dict(arrow, color="C0"))
+    side.text(1.25, 0.08, "$x_b$ forward", color="C0")
+    side.text(0.07, -1.25, "$z_b$ down", color="C0")
+    side.text(-0.9, 0.45, "INS reference point", fontsize=8)
+    lever = (0.9, -0.6)  # forward and down
+    side.annotate("", xy=lever, xytext=(0, 0), arrowprops=dict(arrow, color="C3", ls="--"))
+    side.text(-0.95, -0.55, "lever arm $a_b$", color="C3", fontsize=8)
+    t = math.radians(8)  # the boresight pitch, exaggerated
+    side.annotate("", xy=(lever[0] + 0.9 * math.cos(t), lever[1] + 0.9 * math.sin(t)), xytext=lever,
+                  arrowprops=dict(arrow, color="C2"))
+    side.annotate("", xy=(lever[0] - 0.9 * math.sin(t), lever[1] - 0.9 * math.cos(t)), xytext=lever,
+                  arrowprops=dict(arrow, color="C2"))
+    side.text(lever[0] + 0.95, lever[1] + 0.15, "$x_s$", color="C2")
+    side.text(lever[0] - 0.45, lever[1] - 1.0, "$z_s$", color="C2")
+    side.text(-2.1, -2.3, "boresight $R_s^b = R_z(yaw)\\,R_y(pitch)\\,R_x(roll)$\n(sensor axes in body axes)",
+              fontsize=8, color="C2")
+    # From behind: y to the right of the page (right wing), z down; the scan fan in the y-z plane.
+    back.add_patch(plt.Polygon([(-2, 0.1), (2, 0.1), (2, -0.1), (-2, -0.1)], closed=True, fc="0.92", ec="0.5"))
+    back.add_patch(plt.Circle((0, 0), 0.3, fc="0.92", ec="0.5"))
+    back.plot([0], [0], "ko")
+    back.annotate("", xy=(1.2, 0), xytext=(0, 0), arrowprops=dict(arrow, color="C0"))
+    back.annotate("", xy=(0, -1.2), xytext=(0, 0), arrowprops=dict(arrow, color="C0"))
+    back.text(1.25, 0.1, "$y_b$ right", color="C0")
+    back.text(0.07, -1.25, "$z_b$ down", color="C0")
+    for a in (-30, -15, 0, 15, 30):
+        r = math.radians(a)
+        back.plot([0, 2.6 * math.sin(r)], [-0.3, -0.3 - 2.6 * math.cos(r)], color="C1", lw=0.8, alpha=0.7)
+    back.text(-2.1, -2.95, "returns: $p_s = (0,\\ r \\sin\\theta,\\ r \\cos\\theta)$ for a line scanner",
+              fontsize=8, color="C1")
+    back.text(0.9, -2.2, "scan angle $\\theta$", color="C1", fontsize=8)
+    fig.suptitle("x = r_ins(t + dt) + R_b^e(t + dt) (R_s^b p_s + a_b)", fontsize=10, family="monospace")
+    save(fig, "command_line_frames.png", rect=(0, 0, 1, 0.93))
+
+
 def main():
     build = sys.argv[1] if len(sys.argv) > 1 else "build"
     os.makedirs(IMG, exist_ok=True)
+    frames()
     with tempfile.TemporaryDirectory() as tmp:
         for example in ("lidar_attitude", "gimbal_lock", "georeference"):
             subprocess.run([os.path.join(build, "examples", "example_" + example), tmp], check=True,

@@ -146,7 +146,8 @@ set(hamilton_unit_tests
   test_quaternion test_product_matrices test_generic_scalars test_rotation test_trajectory
   test_attitude_spline test_pose_trajectory test_sorted_queries test_navigation_frames
   test_tangent test_jacobians test_mean test_alignment test_random test_conventions
-  test_euler test_input_policy test_sbet test_gps_time test_geodetic_trajectory test_las)
+  test_euler test_input_policy test_sbet test_gps_time test_geodetic_trajectory test_las
+  test_sensor_returns test_optech_csd)
 hamilton_add_test(test_tolerance)
 foreach(name IN LISTS hamilton_unit_tests)
   hamilton_add_test(${name} VARIANTS plain fast_math)
@@ -171,6 +172,13 @@ if(HAMILTON_GEOGRAPHICLIB_LIBRARY AND HAMILTON_GEOGRAPHICLIB_INCLUDE_DIR)
   hamilton_add_test(test_transverse_mercator VARIANTS plain fast_math LIBRARIES hamilton_geographiclib)
 else()
   message(STATUS "hamilton: GeographicLib not found, test_geodesy and test_transverse_mercator not built")
+endif()
+# The program hamilton-georeference, run as a user runs it (with HAMILTON_BUILD_PROGRAMS).
+if(TARGET hamilton-georeference)
+  hamilton_add_test(test_georeference_program)
+  target_compile_definitions(test_georeference_program PRIVATE
+    HAMILTON_GEOREFERENCE_PROGRAM="$<TARGET_FILE:hamilton-georeference>")
+  add_dependencies(test_georeference_program hamilton-georeference)
 endif()
 if(fmt_FOUND)
   hamilton_add_test(test_fmt LIBRARIES fmt::fmt)

@@ -3,6 +3,8 @@
 // parameters. Built with -ffast-math as well (test_input_policy_fast_math), where the rows'
 // fast-math column applies.
 #include <hamilton/hamilton.hpp>
+#include <hamilton/optech_csd.hpp>
+#include <hamilton/sensor_returns.hpp>
 
 #include "support/build_flags.hpp"
 #include "support/reference.hpp"
@@ -578,4 +580,27 @@ TEST_CASE("policy: sbet readers throw std::runtime_error naming the file and the
                   std::runtime_error);
   CHECK(blocks == 0);  // (the size is checked before any record is read)
   CHECK(hamilton::read_sbet(dir + "2-points.sbet").size() == 2);
+}
+
+TEST_CASE("policy: sensor returns files: std::runtime_error naming the file, the line and the record", "[policy]") {
+  const std::string path = "hamilton_policy_" + std::to_string(std::random_device{}()) + ".csv";
+  std::ofstream(path) << "time,x,y,z\n1,2,3,4\n2,3,nan,5\n";
+  CHECK_THROWS_WITH(hamilton::read_csv_returns_blocks(
+                        path, [](const hamilton::CsvReturnsHeader&) {},
+                        [](const hamilton::SensorReturn*, const std::string*, std::size_t) {}),
+                    Catch::StartsWith("hamilton::read_csv_returns") && Catch::Contains(path) &&
+                        Catch::Contains("line 3 (record 1)"));
+  std::ofstream(path, std::ios::binary) << std::string(33, '\0');
+  CHECK_THROWS_WITH(hamilton::read_binary_returns_blocks(path, [](const hamilton::SensorReturn*, std::size_t) {}),
+                    Catch::StartsWith("hamilton::read_binary_returns") && Catch::Contains(path));
+  std::remove(path.c_str());
+  CHECK_THROWS_AS(hamilton::read_csv_returns_header(path), std::runtime_error);
+}
+
+TEST_CASE("policy: optech csd files: std::runtime_error naming the file and the pulse", "[policy]") {
+  const std::string sample = std::string(HAMILTON_TEST_DATA_DIR) + "/pdal/optech/sample.csd";
+  CHECK(hamilton::read_optech_csd(sample).size() == 1000);
+  CHECK_THROWS_WITH(hamilton::read_optech_csd(std::string(HAMILTON_TEST_DATA_DIR) + "/pdal/2-points.sbet"),
+                    Catch::StartsWith("hamilton::read_optech_csd") && Catch::Contains("2-points.sbet"));
+  CHECK_THROWS_AS(hamilton::read_optech_csd_header(sample + ".missing"), std::runtime_error);
 }

@@ -28,6 +28,8 @@
 #include <hamilton/gps_time.hpp>
 #include <hamilton/sbet.hpp>
 #include <hamilton/las.hpp>
+#include <hamilton/sensor_returns.hpp>
+#include <hamilton/optech_csd.hpp>
 #include <hamilton/geodetic_trajectory.hpp>
 #include <hamilton/batch.hpp>
 #include <hamilton/dispatch.hpp>

@@ -5,7 +5,7 @@
 #  - With HAMILTON_BUILD_FUZZERS (Clang): libFuzzer binaries fuzz_<name> under AddressSanitizer
 #    and UndefinedBehaviorSanitizer, and fuzz_<name>_native built -march=native as well (the
 #    AVX kernels). tests/fuzz/run_fuzzers.sh runs each for a bounded time from the corpus.
-set(HAMILTON_FUZZ_HARNESSES quaternion rotation_matrix euler slerp trajectory batch georeference estimation geodesy las sbet)
+set(HAMILTON_FUZZ_HARNESSES quaternion rotation_matrix euler slerp trajectory batch georeference estimation geodesy las sbet csv csd)
 
 foreach(name IN LISTS HAMILTON_FUZZ_HARNESSES)
   add_executable(fuzz_${name}_replay fuzz_${name}.cpp fuzz_main.cpp replay_main.cpp)

@@ -234,6 +234,29 @@ def sbet_seeds():
         yield f"random_{size}", bytes(rng.randrange(256) for _ in range(size))
 
 
+def csv_seeds():
+    # Whole files (an even first byte: 't' is 116) and rows after the harness's header (odd).
+    yield "valid", b"time,x,y,z\n345600.5,1.5,-2,3e2\n345600.6,+1,2,3\r\n"
+    yield "columns_any_order", b"z, X ,note,TIME,y\n1,2,a,3,4\n\n5,6,b,7,8"
+    yield "no_time", b"x,y,z\n1,2,3\n"
+    yield "twice", b"time,x,y,z,x\n1,2,3,4,5\n"
+    yield "fields", b"\x01" + b"1,2,3,4,5\n1,2,3\n"
+    yield "not_numbers", b"\x01" + b"1,2,3,4,5,a\nnan,inf,1e400,-0x1p3,5,b\n"
+    yield "empty", b""
+
+
+def csd_seeds():
+    # PDAL's sample: its header and first five pulses (the count set to five) as a whole file (a
+    # first byte of 0), truncated, and fields over the harness's valid header (a first byte of 1).
+    with open(os.path.join(HERE, "..", "data", "pdal", "optech", "sample.csd"), "rb") as f:
+        sample = bytearray(f.read()[: 2048 + 5 * 69])
+    sample[124:128] = struct.pack("<I", 5)
+    yield "sample_5", b"\x00" + bytes(sample)
+    yield "truncated", b"\x00" + bytes(sample[:2048 + 3 * 69])
+    yield "header_size_small", b"\x01" + b"CSD\x00" + bytes(100) + struct.pack("<H", 12)
+    yield "huge_count", b"\x01" + b"CSD\x00" + bytes(120) + struct.pack("<I", 2**32 - 1)
+
+
 def main():
     rng = random.Random(15)
     harnesses = {
@@ -248,6 +271,8 @@ def main():
         "geodesy": geodesy_seeds,
         "las": las_seeds,
         "sbet": sbet_seeds,
+        "csv": csv_seeds,
+        "csd": csd_seeds,
     }
     for name, seeds in harnesses.items():
         folder = os.path.join(HERE, "corpus", name)

@@ -26,3 +26,12 @@ add_test(NAME packaging.add_subdirectory
     --build-options -DHAMILTON_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
     --test-command consumer)
 set_tests_properties(packaging.add_subdirectory PROPERTIES PASS_REGULAR_EXPRESSION "consumer: ok")
+
+# The program is installed with the headers, and runs from the prefix.
+if(TARGET hamilton-georeference)
+  add_test(NAME packaging.program_installed
+    COMMAND ${prefix}/${CMAKE_INSTALL_BINDIR}/hamilton-georeference --help)
+  set_tests_properties(packaging.program_installed PROPERTIES
+    FIXTURES_REQUIRED hamilton_installed
+    PASS_REGULAR_EXPRESSION "SYNOPSIS")
+endif()

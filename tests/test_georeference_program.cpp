@@ -1,0 +1,540 @@
+// Tests of the program hamilton-georeference, run as a user runs it (std::system, its exit status,
+// its stderr, its output files): a synthetic survey (200 Hz SBET with the wander angle drifting,
+// returns up to 3.5 km away, boresight, lever arm and time offset, analytic truth) into UTM, ECEF,
+// geodetic and a local frame, as CSV and LAS, from binary, CSV and LAS input, on one and two
+// threads; PDAL's Optech CSD sample against PDAL's expected first return; and the errors a user
+// meets (a truncated SBET, a return outside the trajectory, a malformed LAS or CSV, bad options).
+#include <hamilton/geodesy.hpp>
+#include <hamilton/gps_time.hpp>
+#include <hamilton/las.hpp>
+#include <hamilton/optech_csd.hpp>
+#include <hamilton/transverse_mercator.hpp>
+
+#include <catch2/catch.hpp>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <support/synthetic_flight.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef HAMILTON_GEOREFERENCE_PROGRAM
+#error "HAMILTON_GEOREFERENCE_PROGRAM must name the program under test"
+#endif
+
+namespace fs = std::filesystem;
+using Eigen::Vector3d;
+using hamilton::Geodetic;
+
+namespace {
+
+const double pi = 3.14159265358979323846;
+const double deg = pi / 180;
+
+/// A directory of its own for one test, removed at the end.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    path = fs::temp_directory_path() / ("hamilton_program_" + std::to_string(std::random_device{}()));
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  std::string operator/(const std::string& name) const { return (path / name).string(); }
+};
+
+/// The program's exit status for arguments (its stderr into err, its stdout discarded).
+int run(const std::string& arguments, std::string* err = nullptr, const std::string& dir = "") {
+  const std::string err_path = (dir.empty() ? fs::temp_directory_path().string() : dir) + "/stderr_" +
+                               std::to_string(std::random_device{}()) + ".txt";
+  const std::string command =
+      std::string("\"") + HAMILTON_GEOREFERENCE_PROGRAM + "\" " + arguments + " > /dev/null 2> \"" + err_path + "\"";
+  const int status = std::system(command.c_str());
+  std::ifstream in(err_path);
+  std::stringstream s;
+  s << in.rdbuf();
+  if (err) *err = s.str();
+  std::remove(err_path.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// The numeric rows of a CSV file after its header line (the header into header).
+std::vector<std::vector<double>> read_csv(const std::string& path, std::string* header = nullptr) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  if (header) *header = line;
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t comma = line.find(',', start);
+      const std::size_t end = comma == std::string::npos ? line.size() : comma;
+      double v = 0;
+      const auto r = std::from_chars(line.data() + start, line.data() + end, v);
+      row.push_back(r.ec == std::errc() ? v : std::nan(""));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+/// The synthetic survey: the flight's SBET, and returns in the sensor frame with their truth.
+struct Survey {
+  const hamilton_test::Flight flight;
+  const hamilton::Quaterniond boresight = hamilton::from_roll_pitch_heading(0.3 * deg, -0.2 * deg, 0.9 * deg);
+  const Vector3d lever_arm = Vector3d(0.42, -0.13, 0.27);
+  const double time_offset = 0.0021;
+  std::vector<double> times;        // sensor time
+  std::vector<Vector3d> points;     // sensor frame
+  std::vector<Vector3d> truth;      // ECEF
+
+  /// n returns over the flight, ranges 50 m to 3.5 km in every direction below the aircraft.
+  explicit Survey(std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = 345600 + 0.5 + 119.0 * static_cast<double>(i) / static_cast<double>(n);
+      const double a = 0.9 * std::sin(0.37 * static_cast<double>(i)), b = 0.9 * std::cos(0.53 * static_cast<double>(i));
+      const double range = 50 + 3450 * (0.5 + 0.5 * std::sin(0.011 * static_cast<double>(i)));
+      const Vector3d p = range * Vector3d(std::sin(a) * std::cos(b), std::sin(b), std::cos(a) * std::cos(b));
+      times.push_back(t);
+      points.push_back(p);
+      const double ti = t + time_offset - 345600;
+      truth.push_back(flight.position_ecef(ti) +
+                      hamilton::rotate(flight.attitude_ecef(ti), Vector3d(hamilton::rotate(boresight, p) + lever_arm)));
+    }
+  }
+  /// The calibration as the program's options.
+  std::string calibration() const {
+    const hamilton::RollPitchHeading<double> b = hamilton::to_roll_pitch_heading(boresight);
+    char s[300];
+    std::snprintf(s, sizeof s, "--boresight %.17g,%.17g,%.17g --lever-arm %.17g,%.17g,%.17g --time-offset %.17g",
+                  b.roll / deg, b.pitch / deg, b.heading / deg, lever_arm.x(), lever_arm.y(), lever_arm.z(),
+                  time_offset);
+    return s;
+  }
+  void write_sbet(const std::string& path, int first = 0, int last = 24000) const {
+    std::ofstream out(path, std::ios::binary);
+    for (int i = first; i <= last; ++i) {
+      const hamilton::SbetRecord r = flight.record(i / 200.0);
+      const double v[17] = {r.time, r.latitude, r.longitude, r.height, r.velocity.x(), r.velocity.y(), r.velocity.z(),
+                            r.roll, r.pitch, r.heading, r.wander, 0, 0, 0, 0, 0, 0};
+      out.write(reinterpret_cast<const char*>(v), sizeof v);
+    }
+  }
+  void write_binary(const std::string& path) const {
+    std::ofstream out(path, std::ios::binary);
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      const double v[4] = {times[i], points[i].x(), points[i].y(), points[i].z()};
+      out.write(reinterpret_cast<const char*>(v), sizeof v);
+    }
+  }
+  /// Metres between a geodetic output row (longitude, latitude in degrees; height) and truth i.
+  double geodetic_error(const std::vector<double>& row, std::size_t i) const {
+    const Vector3d x = hamilton::to_ecef(Geodetic<double>{row[1] * deg, row[0] * deg, row[2]});
+    return (x - truth[i]).norm();
+  }
+};
+
+/// The worst error of an output CSV in frame crs against the survey's truth (metres).
+double worst_error(const Survey& s, const std::string& csv, const std::string& crs) {
+  const std::vector<std::vector<double>> rows = read_csv(csv);
+  REQUIRE(rows.size() == s.times.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    double e = 0;
+    if (crs == "ecef") {
+      e = (Vector3d(rows[i][0], rows[i][1], rows[i][2]) - s.truth[i]).norm();
+    } else if (crs == "geodetic") {
+      e = s.geodetic_error(rows[i], i);
+    } else {  // utm:32N, against the scalar projection of the truth
+      const Geodetic<double> g = hamilton::to_geodetic(s.truth[i]);
+      const hamilton::GridPoint<double> u = hamilton::utm_forward(g, 32, true);
+      e = (Vector3d(rows[i][0], rows[i][1], rows[i][2]) - Vector3d(u.easting, u.northing, g.height)).norm();
+    }
+    worst = std::max(worst, e);
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("hamilton-georeference: a synthetic survey within 1 mm (spline) and 5 mm (slerp) of the truth in UTM, "
+          "ECEF and geodetic coordinates",
+          "[program]") {
+  TempDir dir;
+  const Survey s(200000);
+  s.write_sbet(dir / "flight.sbet");
+  s.write_binary(dir / "returns.bin");
+  const std::string base = "--trajectory " + dir / "flight.sbet" + " --points " + dir / "returns.bin" + " " +
+                           s.calibration() + " --no-progress";
+  for (const std::string interpolation : {"spline", "slerp"}) {
+    const double bar = interpolation == std::string("spline") ? 1e-3 : 5e-3;
+    for (const std::string crs : {"ecef", "utm", "geodetic"}) {
+      const std::string out = dir / (crs + "_" + interpolation + ".csv");
+      std::string err;
+      REQUIRE(run(base + " --interpolation " + interpolation + " --crs " + crs + " --output " + out, &err) == 0);
+      CHECK(err.empty());
+      const double worst = worst_error(s, out, crs == "utm" ? "utm:32N" : crs);
+      INFO(interpolation << ", " << crs << ": worst " << worst * 1e3 << " mm");
+      CHECK(worst <= bar);
+      if (interpolation == std::string("spline")) CHECK(worst <= 1e-5);  // measured: 8e-9 m
+    }
+  }
+}
+
+TEST_CASE("hamilton-georeference: LAS output, coordinates within 1 mm of the CSV's, adjusted GPS time within 1 us, "
+          "the CRS record",
+          "[program]") {
+  TempDir dir;
+  const Survey s(50000);
+  s.write_sbet(dir / "flight.sbet");
+  s.write_binary(dir / "returns.bin");
+  const std::string base = "--trajectory " + dir / "flight.sbet" + " --points " + dir / "returns.bin" + " " +
+                           s.calibration() + " --gps-week 2345 --no-progress";
+  for (const std::string crs : {"utm", "ecef", "geodetic", "enu:47,11,0"}) {
+    INFO("--crs " << crs);
+    REQUIRE(run(base + " --crs " + crs + " --output " + dir / "out.csv") == 0);
+    REQUIRE(run(base + " --crs " + crs + " --output " + dir / "out.las") == 0);
+    const std::vector<std::vector<double>> rows = read_csv(dir / "out.csv");
+    hamilton::LasHeader h;
+    const std::vector<hamilton::LasPoint> points = hamilton::read_las(dir / "out.las", &h);
+    REQUIRE(points.size() == rows.size());
+    CHECK(h.version_minor == 4);
+    CHECK(h.point_format == 6);
+    CHECK(h.adjusted_standard_gps_time());
+    CHECK((h.global_encoding & 16) != 0);
+    const std::string wkt = h.wkt();
+    if (crs == "utm") CHECK(wkt.find("WGS 84 / UTM zone 32N") != std::string::npos);
+    if (crs == "utm") CHECK(wkt.find("\"32632\"") != std::string::npos);
+    if (crs == "ecef") CHECK(wkt.find("\"4978\"") != std::string::npos);
+    if (crs == "geodetic") CHECK(wkt.find("\"4326\"") != std::string::npos);
+    CHECK(!wkt.empty());
+    const bool degrees = crs == "geodetic";
+    double worst = 0, worst_time = 0;
+    Vector3d lo = Vector3d::Constant(1e300), hi = Vector3d::Constant(-1e300);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      Vector3d d = points[i].position - Vector3d(rows[i][0], rows[i][1], rows[i][2]);
+      if (degrees) d = Vector3d(d.x() * deg * 6.4e6, d.y() * deg * 6.4e6, d.z());  // upper bounds of metres a degree
+      worst = std::max(worst, d.cwiseAbs().maxCoeff());
+      const long double expected = 604800.0L * 2345 + static_cast<long double>(s.times[i]) +
+                                   static_cast<long double>(s.time_offset) - 1e9L;
+      worst_time = std::max(worst_time, static_cast<double>(std::abs(static_cast<long double>(points[i].gps_time) - expected)));
+      CHECK(rows[i][3] == points[i].gps_time);
+      lo = lo.cwiseMin(points[i].position);
+      hi = hi.cwiseMax(points[i].position);
+    }
+    INFO("LAS against CSV: " << worst * 1e3 << " mm, time " << worst_time * 1e6 << " us");
+    CHECK(worst <= (degrees ? 2.0e-3 : 1.0e-3));  // half the 1 mm scale (1.1 mm of latitude in degrees), and rounding
+    CHECK(worst_time <= 1e-6);
+    CHECK(h.point_count == points.size());
+    CHECK(h.points_by_return[0] == points.size());
+    CHECK((h.min - lo).cwiseAbs().maxCoeff() == 0);
+    CHECK((h.max - hi).cwiseAbs().maxCoeff() == 0);
+  }
+}
+
+TEST_CASE("hamilton-georeference: one thread and two write the same bytes, CSV and LAS input give the binary "
+          "input's results",
+          "[program]") {
+  TempDir dir;
+  const Survey s(300000);
+  s.write_sbet(dir / "flight.sbet");
+  s.write_binary(dir / "returns.bin");
+  const std::string base = "--trajectory " + dir / "flight.sbet" + " " + s.calibration() + " --no-progress";
+  REQUIRE(run(base + " --points " + dir / "returns.bin" + " --threads 1 --output " + dir / "one.las") == 0);
+  REQUIRE(run(base + " --points " + dir / "returns.bin" + " --threads 2 --output " + dir / "two.las") == 0);
+  const auto bytes = [](const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  CHECK(bytes(dir / "one.las").size() > 300000 * 30);
+  CHECK(bytes(dir / "one.las") == bytes(dir / "two.las"));
+
+  // The same returns as CSV (shortest round-trip decimals, so the same doubles) with an extra
+  // column, and as LAS (sensor coordinates at 0.1 mm, read back for the binary reference).
+  {
+    std::ofstream csv(dir / "returns.csv");
+    csv << "x, Y ,z,time,note\n";
+    char b[200];
+    for (std::size_t i = 0; i < s.times.size(); ++i) {
+      std::snprintf(b, sizeof b, "%.17g,%.17g,%.17g,%.17g,n%zu\r\n", s.points[i].x(), s.points[i].y(), s.points[i].z(),
+                    s.times[i], i);
+      csv << b;
+    }
+  }
+  REQUIRE(run(base + " --points " + dir / "returns.csv" + " --output " + dir / "from_csv.csv") == 0);
+  REQUIRE(run(base + " --points " + dir / "returns.bin" + " --output " + dir / "from_bin.csv") == 0);
+  std::string header;
+  const auto from_csv = read_csv(dir / "from_csv.csv", &header);
+  const auto from_bin = read_csv(dir / "from_bin.csv");
+  CHECK(header == "x,y,z,time,note");
+  REQUIRE(from_csv.size() == from_bin.size());
+  bool same = true;
+  for (std::size_t i = 0; i < from_csv.size(); ++i) {
+    for (int k = 0; k < 4; ++k) same = same && from_csv[i][static_cast<std::size_t>(k)] == from_bin[i][static_cast<std::size_t>(k)];
+  }
+  CHECK(same);
+  {
+    std::ifstream in(dir / "from_csv.csv");
+    std::string line;
+    std::getline(in, line);
+    std::getline(in, line);
+    CHECK(line.substr(line.rfind(',') + 1) == "n0");  // the extra column carried through
+  }
+  {
+    hamilton::LasWriterOptions o;
+    o.scale = Vector3d::Constant(1e-4);
+    hamilton::LasWriter w(dir / "returns.las", o);
+    std::vector<hamilton::LasPoint> p(s.times.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      p[i].position = s.points[i];
+      p[i].gps_time = s.times[i];
+      p[i].intensity = static_cast<std::uint16_t>(i % 4096);
+      p[i].classification = 2;
+    }
+    w.write(p.data(), p.size());
+    w.close();
+  }
+  const std::vector<hamilton::LasPoint> sensor = hamilton::read_las(dir / "returns.las");
+  {
+    std::ofstream out(dir / "rounded.bin", std::ios::binary);
+    for (const hamilton::LasPoint& p : sensor) {
+      const double v[4] = {p.gps_time, p.position.x(), p.position.y(), p.position.z()};
+      out.write(reinterpret_cast<const char*>(v), sizeof v);
+    }
+  }
+  REQUIRE(run(base + " --points " + dir / "returns.las" + " --output " + dir / "from_las.las") == 0);
+  REQUIRE(run(base + " --points " + dir / "rounded.bin" + " --output " + dir / "rounded.las") == 0);
+  const std::vector<hamilton::LasPoint> a = hamilton::read_las(dir / "from_las.las");
+  const std::vector<hamilton::LasPoint> b = hamilton::read_las(dir / "rounded.las");
+  REQUIRE(a.size() == b.size());
+  bool equal = true, carried = true;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    equal = equal && a[i].position == b[i].position && a[i].gps_time == b[i].gps_time;
+    carried = carried && a[i].intensity == i % 4096 && a[i].classification == 2;
+  }
+  CHECK(equal);
+  CHECK(carried);
+}
+
+TEST_CASE("hamilton-georeference: memory bounded whatever the input's size (3e6 returns, peak below 256 MB)",
+          "[program]") {
+  // 96 MB of returns in, 90 MB of LAS out: read whole, they alone would pass the bar the
+  // program's chunks keep it under (56 MB measured in a Release build). Under AddressSanitizer,
+  // whose shadow memory adds its own, only the run is checked.
+  TempDir dir;
+  const Survey s(1000);
+  s.write_sbet(dir / "flight.sbet");
+  {
+    std::ofstream out(dir / "many.bin", std::ios::binary);
+    std::vector<double> block;
+    const std::size_t n = 3000000;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double t = 345600 + 1 + 118.0 * static_cast<double>(i) / static_cast<double>(n);
+      block.insert(block.end(), {t, 0.0, 300.0 * std::sin(0.001 * static_cast<double>(i)), 1400.0});
+      if (block.size() == 4 * 65536 || i + 1 == n) {
+        out.write(reinterpret_cast<const char*>(block.data()), static_cast<std::streamsize>(block.size() * sizeof(double)));
+        block.clear();
+      }
+    }
+  }
+  rusage before{};
+  getrusage(RUSAGE_CHILDREN, &before);
+  REQUIRE(run("--trajectory " + dir / "flight.sbet" + " --points " + dir / "many.bin" + " --no-progress --output " +
+              dir / "many.las") == 0);
+  rusage after{};
+  getrusage(RUSAGE_CHILDREN, &after);
+  CHECK(hamilton::read_las_header(dir / "many.las").point_count == 3000000);
+  const double peak_mb = static_cast<double>(after.ru_maxrss) / 1024.0;
+  INFO("peak resident memory of the program: " << peak_mb << " MB (the largest child so far: " << before.ru_maxrss / 1024
+                                                << " MB before)");
+#if defined(__SANITIZE_ADDRESS__)
+  CHECK(peak_mb > 0);
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  CHECK(peak_mb > 0);
+#else
+  CHECK(peak_mb <= 256);
+#endif
+#else
+  CHECK(peak_mb <= 256);
+#endif
+}
+
+TEST_CASE("hamilton-georeference: PDAL's Optech CSD sample, the first return within 2 cm of PDAL's first-order "
+          "value, which this test reproduces",
+          "[program]") {
+  TempDir dir;
+  const std::string csd = std::string(HAMILTON_TEST_DATA_DIR) + "/pdal/optech/sample.csd";
+  std::string err;
+  REQUIRE(run("--points " + csd + " --crs geodetic --no-progress --output " + dir / "csd.csv", &err) == 0);
+  CHECK(err.empty());
+  const std::vector<std::vector<double>> rows = read_csv(dir / "csd.csv");
+  // PDAL's OptechReaderTest.cpp: point 0 at -82.554028877408555°, 36.534611447321907°, 344.80889224602356 m.
+  const Vector3d pdal = hamilton::to_ecef(Geodetic<double>{36.534611447321907 * deg, -82.554028877408555 * deg, 344.80889224602356});
+  REQUIRE(rows.size() >= 1000);
+  const Vector3d ours = hamilton::to_ecef(Geodetic<double>{rows[0][1] * deg, rows[0][0] * deg, rows[0][2]});
+  const double difference = (ours - pdal).norm();
+  INFO("rigorous against PDAL's first-order update: " << difference * 100 << " cm");
+  CHECK(difference <= 0.02);
+  CHECK(difference >= 0.005);  // the first-order update's error at 827 m range, not rounding
+  CHECK(rows[0][3] == 575644.74484563898 + 604800.0 * 1660 - 1e9);  // the file's GPS week: adjusted time
+
+  // PDAL's method, written here from its description: the pulse rotated into east-north-up by the
+  // Optech matrices, then added to the position as Δλ = e / (N cos φ), Δφ = n / M, Δh = u. It gives
+  // PDAL's expected value, so the difference above is the method's, not the reading's.
+  hamilton::OptechCsdHeader h;
+  const std::vector<hamilton::OptechCsdPulse> pulses = hamilton::read_optech_csd(csd, &h);
+  const hamilton::OptechCsdPulse& p = pulses[0];
+  const Vector3d ned = hamilton::rotate(
+      hamilton::from_roll_pitch_heading<double>(p.roll, p.pitch, p.heading),
+      Vector3d(hamilton::rotate(hamilton::optech_boresight(h), hamilton::optech_sensor_point(p.range[0], p.scan_angle))));
+  const double a = 6378137, f = 1 / 298.257223563, e2 = f * (2 - f);
+  const double w = std::sqrt(1 - e2 * std::sin(p.latitude) * std::sin(p.latitude));
+  const double n_radius = a / w, m_radius = a * (1 - e2) / (w * w * w);
+  const double lon = (p.longitude + ned.y() / (n_radius * std::cos(p.latitude))) / deg;
+  const double lat = (p.latitude + ned.x() / m_radius) / deg;
+  const double height = p.height - ned.z();
+  CHECK(std::abs(lon - -82.554028877408555) <= 1e-10);
+  CHECK(std::abs(lat - 36.534611447321907) <= 1e-10);
+  CHECK(std::abs(height - 344.80889224602356) <= 1e-6);
+  CHECK(h.gps_week == 1660);
+  CHECK(h.pulse_count == 1000);
+  CHECK(std::abs(p.range[0] - 827.356689453125) <= 1e-9);
+}
+
+TEST_CASE("hamilton-georeference: a bad input is a non-zero exit naming the file and the record, and leaves no output",
+          "[program]") {
+  TempDir dir;
+  const Survey s(1000);
+  s.write_sbet(dir / "flight.sbet", 0, 2000);  // 10 s: the later returns are outside
+  s.write_binary(dir / "returns.bin");
+  const std::string out = dir / "out.las";
+  std::string err;
+
+  // A truncated SBET: one byte short.
+  s.write_sbet(dir / "short.sbet");
+  fs::resize_file(dir / "short.sbet", fs::file_size(dir / "short.sbet") - 1);
+  CHECK(run("--trajectory " + dir / "short.sbet" + " --points " + dir / "returns.bin" + " --output " + out, &err) == 1);
+  CHECK(err.find("short.sbet") != std::string::npos);
+  CHECK(!fs::exists(out));
+  CHECK(!fs::exists(out + ".tmp"));
+
+  // A return outside the span: fail names its index and time; drop writes the rest and says so.
+  CHECK(run("--trajectory " + dir / "flight.sbet" + " --points " + dir / "returns.bin" + " --output " + out, &err) == 1);
+  CHECK(err.find("return 80 ") != std::string::npos);  // the first past 10 s: 0.5 + 0.119 i > 10
+  CHECK(err.find("outside the trajectory") != std::string::npos);
+  CHECK(!fs::exists(out));
+  CHECK(!fs::exists(out + ".tmp"));
+  REQUIRE(run("--trajectory " + dir / "flight.sbet" + " --points " + dir / "returns.bin" + " --outside drop --output " +
+                  out, &err) == 0);
+  CHECK(err.find("920 of 1000 returns") != std::string::npos);
+  CHECK(hamilton::read_las(out).size() == 80);
+  fs::remove(out);
+
+  // A LAS whose header size is wrong.
+  {
+    hamilton::LasWriter w(dir / "bad.las", hamilton::LasWriterOptions());
+    hamilton::LasPoint p;
+    w.write(&p, 1);
+    w.close();
+    std::fstream f(dir / "bad.las", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(94);
+    const char size[2] = {10, 0};
+    f.write(size, 2);
+  }
+  CHECK(run("--trajectory " + dir / "flight.sbet" + " --points " + dir / "bad.las" + " --output " + out, &err) == 1);
+  CHECK(err.find("bad.las") != std::string::npos);
+  CHECK(!fs::exists(out));
+
+  // A CSV line that does not parse, named by its line.
+  {
+    std::ofstream csv(dir / "bad.csv");
+    csv << "time,x,y,z\n345601,1,2,3\n345601.1,1,2x,3\n";
+  }
+  CHECK(run("--trajectory " + dir / "flight.sbet" + " --points " + dir / "bad.csv" + " --output " + out, &err) == 1);
+  CHECK(err.find("bad.csv") != std::string::npos);
+  CHECK(err.find("line 3") != std::string::npos);
+  CHECK(!fs::exists(out));
+
+  // A binary file that is not whole records.
+  fs::copy_file(dir / "returns.bin", dir / "cut.bin");
+  fs::resize_file(dir / "cut.bin", 32 * 10 + 5);
+  CHECK(run("--trajectory " + dir / "flight.sbet" + " --points " + dir / "cut.bin" + " --output " + out, &err) == 1);
+  CHECK(err.find("cut.bin") != std::string::npos);
+  CHECK(!fs::exists(out));
+
+  // Options: unknown, malformed, missing; a configuration file's bad line named.
+  CHECK(run("--points " + dir / "returns.bin" + " --output " + out, &err) == 2);
+  CHECK(err.find("--trajectory") != std::string::npos);
+  CHECK(run("--trajectory x --points y --output z.las --boresight 1,2", &err) == 2);
+  CHECK(err.find("--boresight") != std::string::npos);
+  CHECK(run("--trajectory x --points y --output z.las --frobnicate 1", &err) == 2);
+  CHECK(err.find("--frobnicate") != std::string::npos);
+  CHECK(run("--trajectory x --points y --output z.txt", &err) == 2);
+  {
+    std::ofstream cfg(dir / "bad.conf");
+    cfg << "# calibration\nlever_arm = 0.1, 0.2, 0.3\ntime_offset = soon\n";
+  }
+  CHECK(run("--trajectory x --points y --output z.las --config " + dir / "bad.conf", &err) == 2);
+  CHECK(err.find("line 3") != std::string::npos);
+  CHECK(!fs::exists(out));
+}
+
+TEST_CASE("hamilton-georeference: a configuration file stands in for the flags, and the command line wins",
+          "[program]") {
+  TempDir dir;
+  const Survey s(5000);
+  s.write_sbet(dir / "flight.sbet");
+  s.write_binary(dir / "returns.bin");
+  {
+    const hamilton::RollPitchHeading<double> b = hamilton::to_roll_pitch_heading(s.boresight);
+    std::ofstream cfg(dir / "survey.conf");
+    char line[400];
+    std::snprintf(line, sizeof line,
+                  "# the survey's calibration\ntrajectory = %s\nboresight = %.17g, %.17g, %.17g\n"
+                  "lever_arm = %.17g,%.17g,%.17g   # metres\ntime-offset = %.17g\ncrs = utm\n",
+                  (dir / "flight.sbet").c_str(), b.roll / deg, b.pitch / deg, b.heading / deg, s.lever_arm.x(),
+                  s.lever_arm.y(), s.lever_arm.z(), s.time_offset);
+    cfg << line;
+  }
+  REQUIRE(run("--config " + dir / "survey.conf" + " --crs ecef --points " + dir / "returns.bin" + " --output " +
+              dir / "out.csv") == 0);
+  CHECK(worst_error(s, dir / "out.csv", "ecef") <= 1e-5);
+}
+
+TEST_CASE("hamilton-georeference --help reads like a manual page", "[program]") {
+  const std::string path = (fs::temp_directory_path() / ("help_" + std::to_string(std::random_device{}()))).string();
+  const int status = std::system((std::string("\"") + HAMILTON_GEOREFERENCE_PROGRAM + "\" --help > " + path).c_str());
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::remove(path.c_str());
+  for (const char* section : {"NAME", "SYNOPSIS", "DESCRIPTION", "OPTIONS", "OUTPUT", "EXIT STATUS", "EXAMPLES"}) {
+    INFO(section);
+    const bool found = text.str().find(std::string("\n") + section + "\n") != std::string::npos ||
+                       text.str().rfind(std::string(section) + "\n", 0) == 0;
+    CHECK(found);
+  }
+  for (const char* option : {"--trajectory", "--points-format", "--boresight", "--lever-arm", "--time-offset", "--crs",
+                             "--interpolation", "--gps-week", "--outside", "--threads", "--config"}) {
+    INFO(option);
+    CHECK(text.str().find(option) != std::string::npos);
+  }
+}
