@@ -139,8 +139,10 @@ TEST_CASE("batch::to_geodetic: to_geodetic's results within 4 eps in the angles 
     bool nan_where_scalar_nan = true;
     for (std::size_t i = 0; i < x.size(); ++i) {
       const Geodetic<double> ref = hamilton::to_geodetic(x[i]);
-      if (std::isnan(ref.height)) {
-        nan_where_scalar_nan = nan_where_scalar_nan && std::isnan(out[i].height) && std::isnan(out[i].latitude);
+      // (NaN by its bits: -ffast-math may fold std::isnan.)
+      if (hamilton::detail::is_nan(ref.height)) {
+        nan_where_scalar_nan =
+            nan_where_scalar_nan && hamilton::detail::is_nan(out[i].height) && hamilton::detail::is_nan(out[i].latitude);
         continue;
       }
       double dlon = std::abs(out[i].longitude - ref.longitude);

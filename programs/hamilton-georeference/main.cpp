@@ -424,7 +424,7 @@ struct Run {
 /// A CSV attribute column's value as a LAS field (named attribute_names[k]).
 void set_attribute(LasPoint& p, std::size_t k, const std::string& text, const std::string& where) {
   double v = 0;
-  if (!hamilton::detail::parse_double(text, v) || !std::isfinite(v)) {
+  if (!hamilton::detail::parse_double(text, v) || !hamilton::detail::is_finite(v)) {
     fail(where + ": column " + attribute_names[k] + " is not a number: \"" + text + "\"");
   }
   const double most[] = {65535, 15, 15, 255, 180, 255, 65535};

@@ -3,6 +3,8 @@
 // naming it (exit status 2).
 #pragma once
 
+#include <hamilton/core/scalar.hpp>
+
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -66,7 +68,7 @@ inline double number(const std::string& option, const std::string& text) {
   const char* first = t.data();
   if (!t.empty() && t[0] == '+') ++first;
   const auto r = std::from_chars(first, t.data() + t.size(), v);
-  if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size() || !std::isfinite(v)) {
+  if (t.empty() || r.ec != std::errc() || r.ptr != t.data() + t.size() || !hamilton::detail::is_finite(v)) {
     throw UsageError(option + ": \"" + text + "\" is not a finite number");
   }
   return v;
