@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -230,6 +231,55 @@ TEST_CASE("LasWriter: the threaded form and the arrays form write the serial for
     CHECK(w.count() == 0);
   }
   for (const std::string& p : {serial, threaded, arrays, defaults}) std::remove(p.c_str());
+}
+
+TEST_CASE("LasWriter: extra float fields after format 6's 30 bytes, described in the extra-bytes record", "[las]") {
+  const std::string path = scratch("extra.las");
+  hamilton::LasWriterOptions options;
+  options.wkt = "GEOGCS[\"WGS 84\"]";
+  options.extra_fields = {{"thu95", "horizontal uncertainty, 95 %"}, {"tvu95", "vertical uncertainty, 95 %"}};
+  std::vector<Eigen::Vector3d> positions;
+  std::vector<double> times;
+  std::vector<float> extra;
+  for (int i = 0; i < 1000; ++i) {
+    positions.emplace_back(i * 0.5, -i * 0.25, 100 + i);
+    times.push_back(1e5 + i);
+    extra.push_back(0.01f * static_cast<float>(i));
+    extra.push_back(0.02f * static_cast<float>(i) + 0.5f);
+  }
+  {
+    hamilton::LasWriter w(path, options);
+    w.write(hamilton::Threads{2}, positions.data(), times.data(), nullptr, extra.data(), 600);
+    w.write(hamilton::Threads{1}, positions.data() + 600, times.data() + 600, nullptr, extra.data() + 1200, 400);
+    w.close();
+  }
+  hamilton::LasHeader h;
+  const std::vector<hamilton::LasPoint> back = hamilton::read_las(path, &h);
+  REQUIRE(back.size() == 1000);
+  CHECK(h.record_length == 38);
+  CHECK(h.wkt() == options.wkt);
+  CHECK(back[999].position == positions[999]);
+  CHECK(back[999].gps_time == times[999]);
+  const hamilton::LasVlr* spec = nullptr;
+  for (const hamilton::LasVlr& v : h.vlrs) {
+    if (v.user_id == "LASF_Spec" && v.record_id == 4) spec = &v;
+  }
+  REQUIRE(spec != nullptr);
+  REQUIRE(spec->data.size() == 2 * 192);
+  CHECK(spec->data[2] == 9);  // float
+  CHECK(std::string(spec->data.data() + 4) == "thu95");
+  CHECK(std::string(spec->data.data() + 192 + 4) == "tvu95");
+  CHECK(std::string(spec->data.data() + 192 + 160) == "vertical uncertainty, 95 %");
+  const std::vector<char> bytes = bytes_of(path);
+  bool same = true;
+  for (std::size_t i = 0; i < 1000; ++i) {
+    float a = 0, b = 0;
+    std::memcpy(&a, bytes.data() + h.offset_to_points + 38 * i + 30, 4);
+    std::memcpy(&b, bytes.data() + h.offset_to_points + 38 * i + 34, 4);
+    same = same && a == extra[2 * i] && b == extra[2 * i + 1];
+  }
+  CHECK(same);
+  std::remove(path.c_str());
 }
 
 TEST_CASE("LAS bad input: a clear error naming the file, and the writer leaves no file", "[las][input]") {

@@ -367,6 +367,13 @@ inline std::vector<LasPoint> read_las(const std::string& path, LasHeader* header
   return out;
 }
 
+/// A field LasWriter adds to each point after format 6's 30 bytes: a float32, named in the file's
+/// extra-bytes record (LASF_Spec 4) so that readers show it by name.
+struct LasExtraField {
+  std::string name;         ///< up to 31 characters, e.g. "thu95"
+  std::string description;  ///< up to 31 characters
+};
+
 /// What LasWriter writes besides the points.
 struct LasWriterOptions {
   Eigen::Vector3d scale = Eigen::Vector3d::Constant(0.001);  ///< metres per count (1 mm)
@@ -378,11 +385,13 @@ struct LasWriterOptions {
   std::uint16_t file_source_id = 0;                              ///< flight line or source number
   std::uint16_t creation_day = 0;                                ///< day of the year, 1–366 (0: unknown)
   std::uint16_t creation_year = 0;                               ///< four digits (0: unknown)
+  std::vector<LasExtraField> extra_fields;  ///< float32 fields after each record's 30 bytes (none by default)
 };
 
 /// A LAS 1.4 file of point format 6 written as points arrive: the header and the WKT record
-/// first (the counts and bounds left to fill), the points, then close() writes the counts, the
-/// returns and the bounds and renames the temporary file to `path`.
+/// (and the extra-bytes record of LasWriterOptions::extra_fields) first (the counts and bounds
+/// left to fill), the points, then close() writes the counts, the returns and the bounds and
+/// renames the temporary file to `path`.
 class LasWriter {
  public:
   /// Opens `path`.tmp (next to path) for writing. Throws std::runtime_error if it cannot.
@@ -393,6 +402,7 @@ class LasWriter {
       throw std::invalid_argument("hamilton::LasWriter: scale factors must be positive and finite, offsets finite");
     }
     if (options.wkt.size() > 65534) throw std::invalid_argument("hamilton::LasWriter: the WKT is over 65534 bytes");
+    if (options.extra_fields.size() > 64) throw std::invalid_argument("hamilton::LasWriter: more than 64 extra fields");
     out_.open(temporary_, std::ios::binary | std::ios::trunc);
     if (!out_) throw std::runtime_error("hamilton::LasWriter: cannot write " + temporary_);
     std::vector<char> head(375 + vlr_bytes(), '\0');
@@ -436,6 +446,17 @@ class LasWriter {
         [gps_times](std::size_t i) { return gps_times[i]; });
   }
 
+  /// The arrays form with the extra fields' values: extra[i k + j] is point i's field j (k the
+  /// options' extra_fields.size()); the other forms write them as 0.
+  void write(Threads threads, const Eigen::Vector3d* positions, const double* gps_times, const LasPoint* attributes,
+             const float* extra, std::size_t n) {
+    static const LasPoint defaults;
+    write_records(
+        threads, n, [attributes](std::size_t i) -> const LasPoint& { return attributes ? attributes[i] : defaults; },
+        [positions](std::size_t i) -> const Eigen::Vector3d& { return positions[i]; },
+        [gps_times](std::size_t i) { return gps_times[i]; }, extra);
+  }
+
   /// Writes the header (counts, returns, bounds) and renames the file into place. Throws
   /// std::runtime_error if that fails (the temporary file is then removed).
   void close() {
@@ -455,9 +476,9 @@ class LasWriter {
     detail::las_put(b + 92, options_.creation_year);
     detail::las_put(b + 94, std::uint16_t(375));
     detail::las_put(b + 96, static_cast<std::uint32_t>(375 + vlr_bytes()));
-    detail::las_put(b + 100, std::uint32_t(options_.wkt.empty() ? 0 : 1));
+    detail::las_put(b + 100, std::uint32_t((options_.wkt.empty() ? 0 : 1) + (options_.extra_fields.empty() ? 0 : 1)));
     b[104] = 6;
-    detail::las_put(b + 105, std::uint16_t(30));
+    detail::las_put(b + 105, static_cast<std::uint16_t>(record_bytes()));
     // Legacy counts are 0 for formats 6-10 (the specification), the 1.4 counts below.
     for (int k = 0; k < 3; ++k) {
       detail::las_put(b + 131 + 8 * k, options_.scale[k]);
@@ -474,6 +495,20 @@ class LasWriter {
       detail::las_put(v + 20, static_cast<std::uint16_t>(options_.wkt.size() + 1));
       std::memcpy(v + 22, "OGC WKT coordinate system", 25);
       std::memcpy(v + 54, options_.wkt.data(), options_.wkt.size());
+    }
+    if (!options_.extra_fields.empty()) {  // the extra-bytes record: 192 bytes a field
+      char* v = b + 375 + wkt_vlr_bytes();
+      std::memcpy(v + 2, "LASF_Spec", 9);
+      detail::las_put(v + 18, std::uint16_t(4));
+      detail::las_put(v + 20, static_cast<std::uint16_t>(192 * options_.extra_fields.size()));
+      std::memcpy(v + 22, "Extra bytes", 11);
+      for (std::size_t k = 0; k < options_.extra_fields.size(); ++k) {
+        char* d = v + 54 + 192 * k;
+        d[2] = 9;  // float
+        const LasExtraField& f = options_.extra_fields[k];
+        std::memcpy(d + 4, f.name.data(), std::min<std::size_t>(31, f.name.size()));
+        std::memcpy(d + 160, f.description.data(), std::min<std::size_t>(31, f.description.size()));
+      }
     }
     out_.seekp(0);
     out_.write(head.data(), static_cast<std::streamsize>(head.size()));
@@ -492,13 +527,25 @@ class LasWriter {
   /// Encodes n records (fields(i), position(i), time(i)) on up to threads.count threads, then
   /// appends them and adds their bounds and counts; nothing is written if a record is refused.
   template <typename Fields, typename Position, typename Time>
-  void write_records(Threads threads, std::size_t n, Fields fields, Position position, Time time) {
-    buffer_.resize(n * 30);
+  void write_records(Threads threads, std::size_t n, Fields fields, Position position, Time time,
+                     const float* extra = nullptr) {
+    const std::size_t bytes = record_bytes(), fields_count = options_.extra_fields.size();
+    buffer_.resize(n * bytes);
     std::vector<Summary> parts;  // each range's bounds and counts (their order does not matter)
     std::mutex parts_mutex;
     detail::parallel_ranges(threads, n, 64, [&](std::size_t first, std::size_t count) {
       Summary part;
-      for (std::size_t i = first; i < first + count; ++i) encode(i, fields(i), position(i), time(i), part);
+      for (std::size_t i = first; i < first + count; ++i) {
+        encode(i, fields(i), position(i), time(i), part);
+        if (fields_count > 0) {
+          char* x = buffer_.data() + bytes * i + 30;
+          if (extra != nullptr) {
+            std::memcpy(x, extra + fields_count * i, 4 * fields_count);
+          } else {
+            std::memset(x, 0, 4 * fields_count);
+          }
+        }
+      }
       const std::lock_guard<std::mutex> lock(parts_mutex);
       parts.push_back(part);
     });
@@ -524,7 +571,7 @@ class LasWriter {
   /// Encodes record i of this call into buffer_ (fields p, position x, GPS time t), its bounds
   /// and return count into summary.
   void encode(std::size_t i, const LasPoint& p, const Eigen::Vector3d& x, double t, Summary& summary) {
-    char* r = buffer_.data() + 30 * i;
+    char* r = buffer_.data() + record_bytes() * i;
     for (int k = 0; k < 3; ++k) {
       const double counts = std::round((x[k] - options_.offset[k]) / options_.scale[k]);
       // (is_finite by bits: under -ffast-math a comparison would not see NaN.)
@@ -553,10 +600,14 @@ class LasWriter {
     if (rn >= 1) ++summary.by_return[static_cast<std::size_t>(rn - 1)];
   }
 
-  /// Bytes of the VLR block: the WKT record (54 + the text with its NUL) or nothing.
+  /// Bytes of the WKT record (54 + the text with its NUL) or 0.
+  std::size_t wkt_vlr_bytes() const { return options_.wkt.empty() ? 0 : 54 + options_.wkt.size() + 1; }
+  /// Bytes of the VLR block: the WKT record, then the extra-bytes record (54 + 192 a field).
   std::size_t vlr_bytes() const {
-    return options_.wkt.empty() ? 0 : 54 + options_.wkt.size() + 1;
+    return wkt_vlr_bytes() + (options_.extra_fields.empty() ? 0 : 54 + 192 * options_.extra_fields.size());
   }
+  /// Bytes of a point record: format 6's 30 and 4 an extra field.
+  std::size_t record_bytes() const { return 30 + 4 * options_.extra_fields.size(); }
 
   std::string path_, temporary_;
   LasWriterOptions options_;

@@ -160,6 +160,20 @@ class PoseTrajectory {
   /// The velocity dp/dt at t (world frame, per unit of Time).
   Position velocity(const Time& t) const { return position_and_velocity(t).second; }
 
+  /// The angular velocity at t in the world frame (rad per unit of Time): the spline's
+  /// angular_velocity_world, or SLERP's constant rate of the segment that holds t; outside
+  /// the span by the extrapolation (clamp: zero; constant_velocity: the end segment's rate;
+  /// none: std::out_of_range, as attitude() throws).
+  Eigen::Matrix<T, 3, 1> angular_velocity_world(const Time& t) const {
+    if (const Spline* spline = std::get_if<Spline>(&attitude_)) return spline->angular_velocity_world(t);
+    const Slerp& slerp = std::get<Slerp>(attitude_);
+    (void)slerp.at(t);  // the span and NaN checks of attitude()
+    if (extrapolation_ == Extrapolation::clamp && !(t >= start_time() && t <= end_time())) {
+      return Eigen::Matrix<T, 3, 1>::Zero();
+    }
+    return slerp.segment_angular_velocity_world(slerp.segment_index(t));
+  }
+
   /// Attitude and position at t.
   Pose<T> pose(const Time& t) const { return Pose<T>{attitude(t), position(t)}; }
 
