@@ -28,6 +28,7 @@ set(HAMILTON_BENCHMARKS
   bench_parallel
   bench_sbet
   bench_geodesy
+  bench_uncertainty
 )
 foreach(name IN LISTS HAMILTON_BENCHMARKS)
   foreach(variant IN LISTS HAMILTON_BENCH_VARIANTS)

@@ -3,7 +3,8 @@
 
     python3 docs/plots.py [BUILD_DIR]      (default: build)
 
-Runs build/examples/example_lidar_attitude, example_gimbal_lock and example_georeference with
+Runs build/examples/example_lidar_attitude, example_gimbal_lock, example_georeference and
+example_uncertainty with
 a temporary directory as their argument (each writes its CSV there: the columns are named in
 each file's header line), then draws, with matplotlib (Debian's python3-matplotlib):
 
@@ -14,6 +15,8 @@ each file's header line), then draws, with matplotlib (Debian's python3-matplotl
   gimbal_lock.png          (ω, φ, κ) extracted along a steady turn that passes the lock
   georeference_error.png   ground error of each LiDAR return, spline + Hermite against SLERP +
                            linear position
+  uncertainty_swath.png    THU95 and TVU95 from nadir to 60° off nadir and each input's share of
+                           the variance (example_uncertainty)
   command_line_frames.png  a schematic of the body and sensor frames, the lever arm and the scan
                            (hamilton-georeference's calibration conventions; no data)
   speed_ratios.png         hamilton / Eigen time per flag set, from benchmarks/ratios.csv (written
@@ -192,6 +195,26 @@ def speed_ratios(path):
     save(fig, "speed_ratios.png", rect=(0, 0.06, 1, 0.95))
 
 
+def uncertainty_swath(d):
+    groups = ["position", "attitude", "boresight", "lever_arm", "time_offset", "range", "scan_angle"]
+    fig, (top, left, right) = plt.subplots(1, 3, figsize=(WIDTH, 3.2))
+    top.plot(d["angle"], d["thu95"], label="THU95")
+    top.plot(d["angle"], d["tvu95"], label="TVU95")
+    top.set_xlabel("angle off nadir (°)")
+    top.set_ylabel("m")
+    top.set_title("95 % uncertainty, 1000 m above ground", fontsize=9)
+    top.legend(fontsize=8)
+    for ax, prefix, title in ((left, "h_", "share of the horizontal variance"), (right, "v_", "share of the vertical variance")):
+        shares = [[100 * x for x in d[prefix + g]] for g in groups]
+        ax.stackplot(d["angle"], *shares, labels=[g.replace("_", " ") for g in groups])
+        ax.set_xlabel("angle off nadir (°)")
+        ax.set_ylabel("%")
+        ax.set_ylim(0, 100)
+        ax.set_title(title, fontsize=9)
+    right.legend(fontsize=7, loc="lower left")
+    save(fig, "uncertainty_swath.png")
+
+
 def frames():
     """The body frame (x forward, y right, z down) at the INS, the sensor frame at the end of the
     lever arm, turned by the boresight (exaggerated), and the scan across track: a side view and a
@@ -249,13 +272,14 @@ def main():
     os.makedirs(IMG, exist_ok=True)
     frames()
     with tempfile.TemporaryDirectory() as tmp:
-        for example in ("lidar_attitude", "gimbal_lock", "georeference"):
+        for example in ("lidar_attitude", "gimbal_lock", "georeference", "uncertainty"):
             subprocess.run([os.path.join(build, "examples", "example_" + example), tmp], check=True,
                            stdout=subprocess.DEVNULL)
         interpolation_error(read(os.path.join(tmp, "lidar_attitude_scanner.csv")))
         rate_error(read(os.path.join(tmp, "lidar_attitude_gimbal.csv")))
         gimbal_lock(read(os.path.join(tmp, "gimbal_lock_angles.csv")))
         georeference_error(read(os.path.join(tmp, "georeference_points.csv")))
+        uncertainty_swath(read(os.path.join(tmp, "uncertainty_swath.csv")))
     ratios = os.path.join(os.path.dirname(HERE), "benchmarks", "ratios.csv")
     if os.path.exists(ratios):
         speed_ratios(ratios)

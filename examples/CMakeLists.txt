@@ -4,6 +4,7 @@ set(HAMILTON_EXAMPLES
   gimbal_lock
   rotations
   georeference
+  uncertainty
 )
 foreach(name IN LISTS HAMILTON_EXAMPLES)
   add_executable(example_${name} ${name}.cpp)

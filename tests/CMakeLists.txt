@@ -147,7 +147,7 @@ set(hamilton_unit_tests
   test_attitude_spline test_pose_trajectory test_sorted_queries test_navigation_frames
   test_tangent test_jacobians test_mean test_alignment test_random test_conventions
   test_euler test_input_policy test_sbet test_gps_time test_geodetic_trajectory test_las
-  test_sensor_returns test_optech_csd)
+  test_sensor_returns test_optech_csd test_uncertainty)
 hamilton_add_test(test_tolerance)
 foreach(name IN LISTS hamilton_unit_tests)
   hamilton_add_test(${name} VARIANTS plain fast_math)

@@ -9,6 +9,8 @@
 #include <hamilton/las.hpp>
 #include <hamilton/optech_csd.hpp>
 #include <hamilton/transverse_mercator.hpp>
+#include <hamilton/rotation.hpp>
+#include <hamilton/uncertainty.hpp>
 
 #include <catch2/catch.hpp>
 #include <sys/resource.h>
@@ -20,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -373,6 +376,94 @@ TEST_CASE("hamilton-georeference: memory bounded whatever the input's size (3e6 
 #else
   CHECK(peak_mb <= 256);
 #endif
+}
+
+TEST_CASE("hamilton-georeference --uncertainty: THU95 and TVU95 within 2 % of an independent linearisation, in CSV "
+          "and as LAS extra bytes",
+          "[program][uncertainty]") {
+  // The budget of docs/uncertainty.md, with a time offset's σ too; the reference differentiates
+  // the survey's analytic truth numerically (central differences of each input of the equation,
+  // written here on the flight's closed form), not hamilton's Jacobian.
+  TempDir dir;
+  const Survey s(2000);
+  s.write_sbet(dir / "flight.sbet");
+  s.write_binary(dir / "returns.bin");
+  std::ofstream(dir / "budget.txt") << "position_north = 0.05\nposition_east = 0.05\nposition_down = 0.10\n"
+                                       "roll = 0.0025\npitch = 0.0025\nheading = 0.003\nboresight_roll = 0.001\n"
+                                       "boresight_pitch = 0.001\nboresight_yaw = 0.004\nlever_arm_x = 0.02\n"
+                                       "lever_arm_y = 0.02\nlever_arm_z = 0.02\nrange = 0.02\nscan_angle = 0.001\n"
+                                       "time_offset = 0.0002\n";
+  const std::string base = "--trajectory " + dir / "flight.sbet" + " --points " + dir / "returns.bin" + " " +
+                           s.calibration() + " --crs ecef --no-progress --uncertainty " + dir / "budget.txt";
+  std::string err;
+  REQUIRE(run(base + " --output " + dir / "u.csv", &err) == 0);
+  REQUIRE(run(base + " --output " + dir / "u.las") == 0);
+  std::string header;
+  const auto rows = read_csv(dir / "u.csv", &header);
+  CHECK(header == "x,y,z,time,thu95,tvu95");
+  REQUIRE(rows.size() == s.times.size());
+  const double sigma[15] = {0.05, 0.05, 0.10, 0.0025 * deg, 0.0025 * deg, 0.003 * deg, 0.001 * deg, 0.001 * deg,
+                            0.004 * deg, 0.02, 0.02, 0.02, 0.0002, 0.02, 0.001 * deg};
+  const double step[15] = {1e-3, 1e-3, 1e-3, 1e-7, 1e-7, 1e-7, 1e-7, 1e-7, 1e-7, 1e-3, 1e-3, 1e-3, 1e-6, 1e-3, 1e-7};
+  const hamilton::RollPitchHeading<double> bs = hamilton::to_roll_pitch_heading(s.boresight);
+  const auto truth = [&](std::size_t i, int k, double e) {  // input k perturbed by e
+    double d[15] = {};
+    d[k] = e;
+    const double ti = s.times[i] + s.time_offset + d[12] - 345600;
+    const hamilton_test::Flight& f = s.flight;
+    const hamilton::Quaterniond ne = hamilton::ned_to_ecef(f.lat(ti), f.lon(ti));
+    const hamilton::Quaterniond q =
+        ne * hamilton::from_roll_pitch_heading(f.roll(ti) + d[3], f.pitch(ti) + d[4], f.heading(ti) + d[5]);
+    const hamilton::Quaterniond b = hamilton::from_roll_pitch_heading(bs.roll + d[6], bs.pitch + d[7], bs.heading + d[8]);
+    const Vector3d p0 = s.points[i];
+    const Vector3d p = hamilton::rotate(hamilton::from_axis_angle(Vector3d::UnitX(), d[14]), Vector3d(p0 * (1 + d[13] / p0.norm())));
+    return Vector3d(f.position_ecef(ti) + hamilton::rotate(ne, Vector3d(d[0], d[1], d[2])) +
+                    hamilton::rotate(q, Vector3d(hamilton::rotate(b, p) + s.lever_arm + Vector3d(d[9], d[10], d[11]))));
+  };
+  double worst_h = 0, worst_v = 0;
+  for (std::size_t i = 0; i < rows.size(); i += 5) {
+    const hamilton::Geodetic<double> at = hamilton::to_geodetic(s.truth[i]);
+    const Eigen::Matrix3d M = hamilton::to_rotation_matrix(hamilton::enu_to_ecef(at.latitude, at.longitude)).transpose();
+    Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+    for (int k = 0; k < 15; ++k) {
+      const Vector3d j = M * (truth(i, k, step[k]) - truth(i, k, -step[k])) / (2 * step[k]);
+      c += sigma[k] * sigma[k] * j * j.transpose();
+    }
+    const double thu = 1.7308 * std::sqrt(c(0, 0) + c(1, 1)), tvu = 1.96 * std::sqrt(c(2, 2));
+    worst_h = std::max(worst_h, std::abs(rows[i][4] / thu - 1));
+    worst_v = std::max(worst_v, std::abs(rows[i][5] / tvu - 1));
+  }
+  INFO("THU95 within " << worst_h * 100 << " %, TVU95 within " << worst_v * 100 << " % of the numerical linearisation");
+  CHECK(worst_h <= 0.02);
+  CHECK(worst_v <= 0.02);
+  // The LAS file: the same values as float extra bytes after the 30 bytes of format 6, named.
+  hamilton::LasHeader h;
+  const std::vector<hamilton::LasPoint> points = hamilton::read_las(dir / "u.las", &h);
+  REQUIRE(points.size() == rows.size());
+  CHECK(h.record_length == 38);
+  bool named = false;
+  for (const hamilton::LasVlr& v : h.vlrs) {
+    named = named || (v.user_id == "LASF_Spec" && v.record_id == 4 && v.data.size() == 384 &&
+                      std::string(v.data.data() + 4) == "thu95" && std::string(v.data.data() + 196) == "tvu95");
+  }
+  CHECK(named);
+  std::ifstream in(dir / "u.las", std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  bool same = true;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    float thu = 0, tvu = 0;
+    std::memcpy(&thu, bytes.data() + h.offset_to_points + 38 * i + 30, 4);
+    std::memcpy(&tvu, bytes.data() + h.offset_to_points + 38 * i + 34, 4);
+    same = same && thu == static_cast<float>(rows[i][4]) && tvu == static_cast<float>(rows[i][5]);
+  }
+  CHECK(same);
+  // A bad budget: named by its line, exit 1, no output.
+  std::ofstream(dir / "bad.txt") << "range = 0.02\nscan_angel = 0.001\n";
+  CHECK(run("--trajectory " + dir / "flight.sbet" + " --points " + dir / "returns.bin" + " --uncertainty " +
+                dir / "bad.txt" + " --output " + dir / "bad.csv",
+            &err) == 1);
+  CHECK(err.find("line 2: unknown key \"scan_angel\"") != std::string::npos);
+  CHECK(!fs::exists(dir / "bad.csv"));
 }
 
 TEST_CASE("hamilton-georeference: PDAL's Optech CSD sample, the first return within 2 cm of PDAL's first-order "

@@ -5,6 +5,7 @@
 #include <hamilton/hamilton.hpp>
 #include <hamilton/optech_csd.hpp>
 #include <hamilton/sensor_returns.hpp>
+#include <hamilton/uncertainty.hpp>
 
 #include "support/build_flags.hpp"
 #include "support/reference.hpp"
@@ -603,4 +604,15 @@ TEST_CASE("policy: optech csd files: std::runtime_error naming the file and the 
   CHECK_THROWS_WITH(hamilton::read_optech_csd(std::string(HAMILTON_TEST_DATA_DIR) + "/pdal/2-points.sbet"),
                     Catch::StartsWith("hamilton::read_optech_csd") && Catch::Contains("2-points.sbet"));
   CHECK_THROWS_AS(hamilton::read_optech_csd_header(sample + ".missing"), std::runtime_error);
+}
+
+TEST_CASE("policy: uncertainty budgets: std::runtime_error naming the file and the line", "[policy]") {
+  const std::string path = "hamilton_policy_" + std::to_string(std::random_device{}()) + ".budget";
+  std::ofstream(path) << "range = 0.02\n# ok\nroll = -1\n";
+  CHECK_THROWS_WITH(hamilton::read_uncertainty_budget(path), Catch::StartsWith("hamilton::read_uncertainty_budget") &&
+                                                                 Catch::Contains(path) && Catch::Contains("line 3"));
+  std::ofstream(path) << "range = 0.02\n";
+  CHECK(hamilton::read_uncertainty_budget(path).range == 0.02);
+  std::remove(path.c_str());
+  CHECK_THROWS_AS(hamilton::read_uncertainty_budget(path), std::runtime_error);
 }

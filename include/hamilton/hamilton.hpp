@@ -30,6 +30,7 @@
 #include <hamilton/las.hpp>
 #include <hamilton/sensor_returns.hpp>
 #include <hamilton/optech_csd.hpp>
+#include <hamilton/uncertainty.hpp>
 #include <hamilton/geodetic_trajectory.hpp>
 #include <hamilton/batch.hpp>
 #include <hamilton/dispatch.hpp>

@@ -13,6 +13,7 @@
 #include <hamilton/hamilton.hpp>
 #include <hamilton/optech_csd.hpp>
 #include <hamilton/sensor_returns.hpp>
+#include <hamilton/uncertainty.hpp>
 
 #include <unistd.h>
 
@@ -180,9 +181,10 @@ const char* const attribute_names[] = {"intensity", "return_number", "number_of_
 class Writer {
  public:
   virtual ~Writer() = default;
-  /// n returns: coordinates in the frame, output times, the chunk (attributes, extra columns).
-  virtual void write(hamilton::Threads threads, const Vector3d* xyz, const double* times, const Chunk& c,
-                     std::size_t n) = 0;
+  /// n returns: coordinates in the frame, output times, THU95 and TVU95 (two a return, or
+  /// null), the chunk (attributes, extra columns).
+  virtual void write(hamilton::Threads threads, const Vector3d* xyz, const double* times, const float* uncertainty,
+                     const Chunk& c, std::size_t n) = 0;
   virtual void close() = 0;
   virtual std::uint64_t count() const = 0;
 };
@@ -191,8 +193,8 @@ class LasOutput : public Writer {
  public:
   LasOutput(std::string path, hamilton::LasWriterOptions options, bool geodetic)
       : path_(std::move(path)), options_(std::move(options)), geodetic_(geodetic) {}
-  void write(hamilton::Threads threads, const Vector3d* xyz, const double* times, const Chunk& c,
-             std::size_t n) override {
+  void write(hamilton::Threads threads, const Vector3d* xyz, const double* times, const float* uncertainty,
+             const Chunk& c, std::size_t n) override {
     if (!writer_) {  // the offset near the data: the first return's, rounded
       const double step = geodetic_ ? 1.0 : 1000.0;
       if (n > 0) {
@@ -201,7 +203,7 @@ class LasOutput : public Writer {
       }
       writer_ = std::make_unique<hamilton::LasWriter>(path_, options_);
     }
-    writer_->write(threads, xyz, times, c.attributes.empty() ? nullptr : c.attributes.data(), n);
+    writer_->write(threads, xyz, times, c.attributes.empty() ? nullptr : c.attributes.data(), uncertainty, n);
   }
   void close() override {
     if (!writer_) writer_ = std::make_unique<hamilton::LasWriter>(path_, options_);
@@ -217,7 +219,8 @@ class LasOutput : public Writer {
 };
 
 /// Appends the shortest decimal that reads back as v.
-void append_number(std::string& s, double v) {
+template <typename T>
+void append_number(std::string& s, T v) {
   char b[32];
   const auto r = std::to_chars(b, b + sizeof b, v);
   s.append(b, r.ptr);
@@ -237,7 +240,7 @@ class CsvOutput : public Writer {
       std::remove(temporary_.c_str());
     }
   }
-  void write(hamilton::Threads, const Vector3d* xyz, const double* times, const Chunk& c,
+  void write(hamilton::Threads, const Vector3d* xyz, const double* times, const float* uncertainty, const Chunk& c,
              std::size_t n) override {
     text_.clear();
     for (std::size_t i = 0; i < n; ++i) {
@@ -246,6 +249,12 @@ class CsvOutput : public Writer {
         text_ += ',';
       }
       append_number(text_, times[i]);
+      if (uncertainty) {
+        for (int k = 0; k < 2; ++k) {
+          text_ += ',';
+          append_number(text_, uncertainty[2 * i + static_cast<std::size_t>(k)]);
+        }
+      }
       for (std::size_t k = 0; k < c.extra_count; ++k) (text_ += ',') += c.extra[i * c.extra_count + k];
       if (attributes_) {
         const LasPoint& a = c.attributes[i];
@@ -295,6 +304,8 @@ struct Run {
   Chunk chunk;
   std::vector<Vector3d> xyz;
   std::vector<double> out_times;
+  std::vector<float> out_uncertainty;  // THU95, TVU95 a return (with --uncertainty)
+  std::optional<hamilton::UncertaintyBudget> budget;
   static constexpr std::size_t block = 2048;
   std::uint64_t read = 0, dropped = 0;
   Progress progress;
@@ -302,6 +313,7 @@ struct Run {
   Chunk pending;
   std::vector<Vector3d> pending_xyz;
   std::vector<double> pending_times;
+  std::vector<float> pending_uncertainty;
   std::thread writing;
   std::exception_ptr write_error;
 
@@ -325,11 +337,13 @@ struct Run {
     std::swap(pending, chunk);
     std::swap(pending_xyz, xyz);
     std::swap(pending_times, out_times);
+    std::swap(pending_uncertainty, out_uncertainty);
     // One thread writes when the threads compute: the writer's own encoding serial (one more
     // thread than --threads runs while it does).
     writing = std::thread([this] {
       try {
-        writer->write(hamilton::Threads{1}, pending_xyz.data(), pending_times.data(), pending, pending.size());
+        writer->write(hamilton::Threads{1}, pending_xyz.data(), pending_times.data(),
+                      budget ? pending_uncertainty.data() : nullptr, pending, pending.size());
       } catch (...) {
         write_error = std::current_exception();
       }
@@ -381,12 +395,44 @@ struct Run {
            hamilton::rotate(q, Vector3d(hamilton::rotate(g.boresight, sensor) + g.lever_arm));
   }
 
+  /// THU95 and TVU95 of the chunk's returns [s, s + m) (ECEF positions ecef, UTM grid points
+  /// grid when the frame is UTM) into out_uncertainty: the covariance in the local frame at each
+  /// return, the horizontal part scaled by the UTM point scale (the grid's own metres).
+  void uncertainty(std::size_t s, std::size_t m, const Vector3d* ecef, const hamilton::GridPoint<double>* grid,
+                   std::vector<Eigen::Matrix3d>& covariance) {
+    if (trajectory) {
+      hamilton::return_covariance_enu(*trajectory, g, *budget, chunk.times.data() + s, chunk.points.data() + s, ecef,
+                                      m, covariance.data());
+    } else {  // an Optech pulse's own solution: its pose, no rates (the time offset's σ is refused)
+      for (std::size_t i = 0; i < m; ++i) {
+        const PulsePose& p = chunk.poses[s + i];
+        hamilton::ReturnGeometry e;
+        e.ned_to_ecef = hamilton::to_rotation_matrix(hamilton::ned_to_ecef(p.latitude, p.longitude));
+        e.body_to_ecef = hamilton::ned_to_ecef(p.latitude, p.longitude) *
+                         hamilton::from_roll_pitch_heading(p.roll, p.pitch, p.heading);
+        e.boresight = g.boresight;
+        e.lever_arm = g.lever_arm;
+        e.sensor_point = chunk.points[s + i];
+        const Geodetic<double> at = hamilton::to_geodetic(ecef[i]);
+        covariance[i] = hamilton::ecef_to_enu_covariance(hamilton::return_covariance_ecef(e, *budget), at.latitude,
+                                                         at.longitude);
+      }
+    }
+    for (std::size_t i = 0; i < m; ++i) {
+      const hamilton::Uncertainty95 u = hamilton::uncertainty95(covariance[i]);
+      const double k = frame.crs == Crs::utm ? grid[i].scale : 1.0;
+      out_uncertainty[2 * (s + i)] = static_cast<float>(k * u.horizontal);
+      out_uncertainty[2 * (s + i) + 1] = static_cast<float>(u.vertical);
+    }
+  }
+
   void flush() {
     const std::uint64_t in_chunk = chunk.size();
     check_span();
     const std::size_t n = chunk.size();
     xyz.resize(n);
     out_times.resize(n);
+    if (budget) out_uncertainty.resize(2 * n);
     // Each thread takes whole blocks of 2048 returns through every step, so that the
     // intermediate arrays stay in its cache (to_mapping_frame computes each block as its
     // threaded form does: the same results).
@@ -394,6 +440,7 @@ struct Run {
       std::vector<Vector3d> ecef(block);
       std::vector<Geodetic<double>> geo(block);
       std::vector<hamilton::GridPoint<double>> grid(block);
+      std::vector<Eigen::Matrix3d> covariance(budget ? block : 0);
       for (std::size_t s = first; s < first + count; s += block) {
         const std::size_t m = std::min(block, first + count - s);
         if (trajectory) {
@@ -402,6 +449,7 @@ struct Run {
           for (std::size_t i = 0; i < m; ++i) ecef[i] = pulse_ecef(chunk.poses[s + i], chunk.points[s + i]);
         }
         frame.convert(ecef.data(), m, xyz.data() + s, geo.data(), grid.data());
+        if (budget) uncertainty(s, m, ecef.data(), grid.data(), covariance);
         for (std::size_t i = s; i < s + m; ++i) {
           const double t = chunk.times[i] + (trajectory ? o.time_offset : 0.0);
           out_times[i] = gps_week >= 0 ? hamilton::to_adjusted_standard_gps_time(hamilton::gps_seconds(gps_week, t)) : t;
@@ -561,7 +609,6 @@ int run(const Options& o) {
   if (ext != "las" && ext != "csv") throw UsageError("--output: " + o.output + " ends neither in .las nor in .csv");
   std::error_code ec;
   if (std::filesystem::equivalent(o.output, o.points, ec)) throw UsageError("--output is the --points file");
-  if (!o.uncertainty.empty()) throw UsageError("--uncertainty: not available in this version");
 
   Run r(o, expected_returns(o));
   double first_latitude = 0, first_longitude = 0;
@@ -581,6 +628,12 @@ int run(const Options& o) {
     first_longitude = records.front().longitude;
   }
   r.gps_week = o.gps_week;
+  if (!o.uncertainty.empty()) {
+    r.budget = hamilton::read_uncertainty_budget(o.uncertainty);
+    if (o.trajectory.empty() && r.budget->time_offset > 0) {
+      throw UsageError("--uncertainty: a time_offset sigma needs --trajectory (the rates of an SBET)");
+    }
+  }
   if (o.format == PointsFormat::optech_csd) {
     const hamilton::OptechCsdHeader h = hamilton::read_optech_csd_header(o.points);
     if (!o.boresight_given) r.g.boresight = hamilton::optech_boresight(h);
@@ -622,10 +675,14 @@ int run(const Options& o) {
     lo.wkt = r.frame.wkt();
     lo.adjusted_standard_gps_time = r.gps_week >= 0;
     lo.generating_software = "hamilton-georeference";
+    if (r.budget) {
+      lo.extra_fields = {{"thu95", "horizontal uncertainty 95 %, m"}, {"tvu95", "vertical uncertainty 95 %, m"}};
+    }
     if (o.crs == Crs::geodetic) lo.scale = Vector3d(1e-8, 1e-8, 0.001);  // degrees: 1.1 mm of latitude
     r.writer = std::make_unique<LasOutput>(o.output, lo, o.crs == Crs::geodetic);
   } else {
     std::string header = o.crs == Crs::geodetic ? "longitude,latitude,height,time" : "x,y,z,time";
+    if (r.budget) header += ",thu95,tvu95";
     if (o.format == PointsFormat::csv) {
       for (const std::string& name : hamilton::read_csv_returns_header(o.points).extra_names()) header += "," + name;
     }

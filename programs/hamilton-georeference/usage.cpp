@@ -12,7 +12,7 @@ SYNOPSIS
         [--lever-arm X,Y,Z] [--time-offset SECONDS]
         [--crs utm|utm:ZONE{N|S}|ecef|geodetic|enu:LAT,LON,H] [--interpolation spline|slerp]
         [--gps-week WEEK] [--outside fail|drop] [--threads N] [--wander minus|plus]
-        [--config FILE] [--no-progress]
+        [--uncertainty BUDGET] [--config FILE] [--no-progress]
     hamilton-georeference --help
 
 DESCRIPTION
@@ -68,6 +68,13 @@ OPTIONS
                          not depend on it.
     --wander W           minus (default): true heading = platform heading - wander angle, as
                          Applanix and PDAL have it. plus: + wander angle.
+    --uncertainty BUDGET Each return's THU95 and TVU95 (m, NOAA's 95 % convention) from the 1σ
+                         of every input in the BUDGET file (key = value lines: position_north,
+                         position_east, position_down, lever_arm_x, lever_arm_y, lever_arm_z,
+                         range in metres; roll, pitch, heading, boresight_roll, boresight_pitch,
+                         boresight_yaw, scan_angle, beam_divergence in degrees; time_offset in
+                         seconds), propagated by the georeferencing equation's Jacobian: CSV
+                         columns thu95,tvu95 after time, LAS extra bytes of those names.
     --config FILE        key = value lines with the keys of these options (without --; '#'
                          starts a comment); options on the command line win.
     --no-progress        No progress bar (there is none unless stderr is a terminal).
