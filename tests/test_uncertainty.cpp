@@ -3,6 +3,7 @@
 // (Boost.Multiprecision); the linearised covariance against a Monte Carlo of 10⁵ draws at nadir,
 // 30° and 60° off nadir at 1000 m range; the projection's part against differences of
 // utm_forward; PoseTrajectory's angular rate; and the budget file's errors.
+#include <hamilton/dispatch.hpp>
 #include <hamilton/geodetic_trajectory.hpp>
 #include <hamilton/transverse_mercator.hpp>
 #include <hamilton/uncertainty.hpp>
@@ -291,7 +292,8 @@ TEST_CASE("read_uncertainty_budget: the documented file read, and an unknown key
   CHECK_THROWS_WITH(hamilton::read_uncertainty_budget(path + ".missing"), Catch::Contains("cannot open"));
 }
 
-TEST_CASE("return_covariance_enu: the batch form agrees with return_geometry and return_covariance_ecef per return",
+TEST_CASE("return_covariance_enu: the batch form agrees with return_geometry and return_covariance_ecef per return, "
+          "at every SIMD level",
           "[uncertainty]") {
   // The synthetic flight's SBET as a pose trajectory in ECEF; returns below and beside it with a
   // time offset, spline and SLERP, the time offset's σ zero (its column skipped) and not.
@@ -313,7 +315,12 @@ TEST_CASE("return_covariance_enu: the batch form agrees with return_geometry and
       const double a = 0.9 * std::sin(0.37 * i);
       p.push_back(1500 * Vector3d(0.05 * std::cos(0.11 * i), std::sin(a), std::cos(a)));
     }
+    struct Reset {
+      ~Reset() { hamilton::set_simd_limit(hamilton::SimdLevel::avx512); }
+    } reset;
+    for (const auto level : {hamilton::SimdLevel::baseline, hamilton::SimdLevel::avx2, hamilton::SimdLevel::avx512})
     for (const double time_sigma : {0.0, 1e-4}) {
+      hamilton::set_simd_limit(level);
       hamilton::UncertaintyBudget b = example_budget();
       b.time_offset = time_sigma;
       std::vector<Matrix3d> c(t.size());
@@ -327,7 +334,8 @@ TEST_CASE("return_covariance_enu: the batch form agrees with return_geometry and
             hamilton::ecef_to_enu_covariance(hamilton::return_covariance_ecef(r, b), at.latitude, at.longitude);
         worst = std::max(worst, (c[i] - expected).cwiseAbs().maxCoeff() / expected.norm());
       }
-      INFO("time offset sigma " << time_sigma << ": worst relative difference " << worst);
+      INFO("level " << static_cast<int>(level) << ", time offset sigma " << time_sigma << ": worst relative difference "
+                    << worst);
       CHECK(worst <= 1e-12);
     }
   }

@@ -27,9 +27,10 @@
 // 95 % radius by 1.4 % at an axis ratio of 0.7, 5 % at 0.5: docs/uncertainty.md).
 #pragma once
 
-#include <hamilton/core/fast_trig.hpp>
+#include <hamilton/core/dispatch.hpp>
 #include <hamilton/geodesy.hpp>
 #include <hamilton/georeference.hpp>
+#include <hamilton/impl/uncertainty_batch.hpp>
 #include <hamilton/navigation_frames.hpp>
 #include <hamilton/pose_trajectory.hpp>
 #include <hamilton/rotation_matrix.hpp>
@@ -178,90 +179,54 @@ inline ReturnGeometry return_geometry(const PoseTrajectory<double>& trajectory, 
   return r;
 }
 
-namespace detail {
-
-/// The east-north-up axes (rows of the ECEF → ENU matrix) at geodetic latitude φ and the
-/// longitude of ECEF position x (from its x and y, no trigonometric call; λ = 0 on the axis).
-inline Eigen::Matrix3d enu_axes(double latitude, const Eigen::Vector3d& x) {
-  const double p = std::sqrt(x.x() * x.x() + x.y() * x.y());
-  const double cl = p > 0 ? x.x() / p : 1.0, sl = p > 0 ? x.y() / p : 0.0;
-  double sp, cp;
-  sin_cos_by_quadrant(latitude, sp, cp);
-  Eigen::Matrix3d M;
-  M << -sl, cl, 0, -sp * cl, -sp * sl, cp, cp * cl, cp * sl, sp;
-  return M;
-}
-
-/// Σ v_k j_k j_kᵀ over return_jacobian's columns for one return, in ECEF: the columns formed and
-/// accumulated one at a time (the same sums as J diag(v) Jᵀ, without the 3×15 matrix).
-/// enu_aircraft: enu_axes at the aircraft; bp = R_s^b p; rsb_x: R_s^b's x axis in the body.
-inline Eigen::Matrix3d covariance_ecef(const Eigen::Matrix<double, 15, 1>& v, const Eigen::Matrix3d& Rbe,
-                                       const Eigen::Matrix3d& enu_aircraft, const Eigen::Vector3d& bp,
-                                       const Eigen::Vector3d& lever, const Eigen::Vector3d& rsb_x,
-                                       const Eigen::Vector3d& range_direction, const Eigen::Vector3d& scan_direction,
-                                       const Eigen::Vector3d& motion) {
-  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-  const auto add = [&C](double variance, const Eigen::Vector3d& j) { C.noalias() += variance * (j * j.transpose()); };
-  const Eigen::Vector3d north = enu_aircraft.row(1).transpose(), east = enu_aircraft.row(0).transpose();
-  const Eigen::Vector3d down = -enu_aircraft.row(2).transpose();
-  add(v(0), north);
-  add(v(1), east);
-  add(v(2), down);
-  const Eigen::Vector3d w = Rbe * (bp + lever), xb = Rbe.col(0);
-  add(v(3), xb.cross(w));
-  add(v(4), pitch_axis(down, xb).cross(w));
-  add(v(5), down.cross(w));
-  const Eigen::Vector3d ez(0, 0, 1);
-  add(v(6), Rbe * rsb_x.cross(bp));
-  add(v(7), Rbe * pitch_axis(ez, rsb_x).cross(bp));
-  add(v(8), Rbe * ez.cross(bp));
-  C.noalias() += Rbe * v.segment<3>(9).asDiagonal() * Rbe.transpose();
-  if (v(12) > 0) add(v(12), motion);  // (motion: v + ω × w, formed by the caller where needed)
-  add(v(13), Rbe * range_direction);
-  add(v(14), Rbe * scan_direction);
-  return C;
-}
-
-}  // namespace detail
-
 /// The east-north-up covariance at each return (out[i], m²) of n returns at sensor times[i]
 /// (sensor points[i], mapped to ECEF positions[i] by to_mapping_frame with the same trajectory
 /// and mounting) on a pose trajectory in ECEF (ecef_pose_trajectory), with the mounting g and the
 /// budget b: the ECEF covariance turned into the local frame at the return's own geodetic
 /// position. In blocks of 2048: the poses by the trajectory's batch sampling, the aircraft's and
-/// the returns' geodetic latitudes by batch::to_geodetic; the velocity and angular rate (the time
-/// offset's column) only where its σ is not zero. Equal to return_geometry's and
-/// return_covariance_ecef's per return to 1e-12 (tests/test_uncertainty.cpp). Throws as
+/// the returns' geodetic latitudes by batch::to_geodetic, the covariance by a loop the compiler
+/// vectorises and dispatches per CPU (hamilton/impl/uncertainty_batch.hpp); the velocity and
+/// angular rate (the time offset's column) by the trajectory per return, only where its σ is not
+/// zero. Within 1e-12 of return_geometry's and return_covariance_ecef's per return at every SIMD
+/// level (tests/test_uncertainty.cpp; measured 1.2e-15). Throws as
 /// to_mapping_frame does for a time outside the span (std::out_of_range) or a NaN one.
 inline void return_covariance_enu(const PoseTrajectory<double>& trajectory, const GeoreferenceParameters<double>& g,
                                   const UncertaintyBudget& b, const double* times, const Eigen::Vector3d* points,
                                   const Eigen::Vector3d* positions, std::size_t n, Eigen::Matrix3d* out) {
   constexpr std::size_t block = 2048;
-  std::vector<double> t(block);
+  std::vector<double> t(block), c6(6 * block);
   std::vector<Quaterniond> q(block);
-  std::vector<Eigen::Vector3d> r(block);
+  std::vector<Eigen::Vector3d> r(block), motion(block, Eigen::Vector3d::Zero());
   std::vector<Geodetic<double>> aircraft(block), at(block);
   const Eigen::Matrix<double, 15, 1> v = b.variances();
   const Eigen::Matrix3d Rsb = to_rotation_matrix(g.boresight);
+  detail::CovarianceConstants k;
+  for (int j = 0; j < 15; ++j) k.v[j] = v(j);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) k.rsb[3 * i + j] = Rsb(i, j);
+    k.lever[i] = g.lever_arm[i];
+  }
   for (std::size_t s = 0; s < n; s += block) {
     const std::size_t m = std::min(block, n - s);
     for (std::size_t i = 0; i < m; ++i) t[i] = times[s + i] + g.time_offset;
     trajectory.sample(t.data(), m, q.data(), r.data());
     batch::to_geodetic(r.data(), m, aircraft.data());
     batch::to_geodetic(positions + s, m, at.data());
-    for (std::size_t i = 0; i < m; ++i) {
-      const Eigen::Vector3d& p = points[s + i];
-      const Eigen::Matrix3d Rbe = to_rotation_matrix(q[i]);
-      const Eigen::Vector3d bp = Rsb * p;
-      Eigen::Vector3d motion = Eigen::Vector3d::Zero();
-      if (v(12) > 0) {
-        motion = trajectory.velocity(t[i]) + trajectory.angular_velocity_world(t[i]).cross(Rbe * (bp + g.lever_arm));
+    if (v(12) > 0) {  // the time offset's column: v + ω × w, by the trajectory per return
+      for (std::size_t i = 0; i < m; ++i) {
+        const Eigen::Vector3d w = rotate(q[i], Eigen::Vector3d(Rsb * points[s + i] + g.lever_arm));
+        motion[i] = trajectory.velocity(t[i]) + trajectory.angular_velocity_world(t[i]).cross(w);
       }
-      const Eigen::Matrix3d C = detail::covariance_ecef(
-          v, Rbe, detail::enu_axes(aircraft[i].latitude, r[i]), bp, g.lever_arm, Rsb.col(0),
-          Rsb * p.normalized(), Rsb * Eigen::Vector3d::UnitX().cross(p), motion);
-      const Eigen::Matrix3d M = detail::enu_axes(at[i].latitude, positions[s + i]);
-      out[s + i] = M * C * M.transpose();
+    }
+    const Quaterniond* qp = q.data();
+    const Eigen::Vector3d *pp = points + s, *rp = r.data(), *xp = positions + s, *mp = motion.data();
+    const Geodetic<double>*ap = aircraft.data(), *tp = at.data();
+    double* op = c6.data();
+    detail::dispatched(
+        [&]() HAMILTON_LAMBDA_INLINE { detail::covariance_enu_loop(k, qp, pp, ap, rp, tp, xp, mp, m, op); });
+    for (std::size_t i = 0; i < m; ++i) {
+      const double* e = op + 6 * i;
+      out[s + i] << e[0], e[1], e[2], e[1], e[3], e[4], e[2], e[4], e[5];
     }
   }
 }
