@@ -457,6 +457,31 @@ TEST_CASE("hamilton-georeference --uncertainty: THU95 and TVU95 within 2 % of an
     same = same && thu == static_cast<float>(rows[i][4]) && tvu == static_cast<float>(rows[i][5]);
   }
   CHECK(same);
+  // --smrmsg: the position and attitude σ per epoch. An smrmsg file of the budget's own values
+  // (0.0025° = 0.15 arc-minutes, 0.003° = 0.18) gives the budget's result; twice those, more.
+  for (const double scale : {1.0, 2.0}) {
+    std::ofstream out(dir / "accuracy.smrmsg", std::ios::binary);
+    for (int i = 0; i <= 120; ++i) {
+      const double r[10] = {345600.0 + i, 0.05 * scale, 0.05 * scale, 0.10 * scale, 0.01, 0.01, 0.01,
+                            0.15 * scale, 0.15 * scale, 0.18 * scale};
+      out.write(reinterpret_cast<const char*>(r), sizeof r);
+    }
+    out.close();
+    REQUIRE(run(base + " --smrmsg " + dir / "accuracy.smrmsg" + " --output " + dir / "e.csv") == 0);
+    const auto epoch_rows = read_csv(dir / "e.csv");
+    REQUIRE(epoch_rows.size() == rows.size());
+    double worst = 0, least_ratio = 1e300;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      worst = std::max(worst, std::abs(epoch_rows[i][4] / rows[i][4] - 1));
+      least_ratio = std::min(least_ratio, epoch_rows[i][4] / rows[i][4]);
+    }
+    INFO("smrmsg scaled by " << scale << ": THU95 against the budget's, worst " << worst << ", least ratio "
+                             << least_ratio);
+    if (scale == 1.0) CHECK(worst <= 1e-6);
+    if (scale == 2.0) CHECK(least_ratio >= 1.2);
+  }
+  CHECK(run(base.substr(0, base.find(" --uncertainty")) + " --smrmsg x.smrmsg --output " + dir / "n.csv", &err) == 2);
+  CHECK(err.find("--smrmsg needs --uncertainty") != std::string::npos);
   // A bad budget: named by its line, exit 1, no output.
   std::ofstream(dir / "bad.txt") << "range = 0.02\nscan_angel = 0.001\n";
   CHECK(run("--trajectory " + dir / "flight.sbet" + " --points " + dir / "returns.bin" + " --uncertainty " +

@@ -340,3 +340,56 @@ TEST_CASE("return_covariance_enu: the batch form agrees with return_geometry and
     }
   }
 }
+
+TEST_CASE("EpochAccuracy: an smrmsg file's sigma interpolated per return, in the batch form as per return",
+          "[uncertainty]") {
+  const hamilton_test::Flight f;
+  std::vector<hamilton::SbetRecord> records;
+  for (int i = 0; i <= 2000; ++i) records.push_back(f.record(i / 200.0));
+  const hamilton::PoseTrajectory<double> traj = hamilton::ecef_pose_trajectory(records);
+  std::vector<hamilton::SmrmsgRecord> accuracy;  // 1 Hz, growing and shrinking
+  for (int i = 0; i <= 10; ++i) {
+    hamilton::SmrmsgRecord r;
+    r.time = 345600 + i;
+    r.position_rms = Vector3d(0.02 + 0.01 * i, 0.03 + 0.005 * i, 0.05 + 0.02 * (i % 3));
+    r.roll_rms = 0.1 + 0.02 * i;  // arc-minutes
+    r.pitch_rms = 0.15;
+    r.heading_rms = 0.3 - 0.01 * i;
+    accuracy.push_back(r);
+  }
+  const hamilton::EpochAccuracy e(accuracy);
+  // Interpolation, by hand: halfway between epochs 3 and 4, and held outside the span.
+  const Eigen::Matrix<double, 6, 1> mid = e.sigmas(345603.5);
+  CHECK(std::abs(mid(0) - 0.055) <= 1e-15);
+  CHECK(std::abs(mid(3) - (0.1 + 0.07) * pi / (180 * 60)) <= 1e-18);
+  CHECK(e.sigmas(345500)(1) == 0.03);
+  CHECK(std::abs(e.sigmas(345700)(5) - 0.2 * pi / (180 * 60)) <= 1e-18);
+  CHECK_THROWS_AS(hamilton::EpochAccuracy(std::vector<hamilton::SmrmsgRecord>()), std::invalid_argument);
+  hamilton::GeoreferenceParameters<double> g;
+  g.lever_arm = Vector3d(0.3, -0.1, 0.5);
+  g.time_offset = 0.002;
+  std::vector<double> t;
+  std::vector<Vector3d> p;
+  for (int i = 0; i < 3000; ++i) {
+    t.push_back(345600 + 0.5 + 0.003 * i);
+    const double a = 0.9 * std::sin(0.37 * i);
+    p.push_back(1500 * Vector3d(0, std::sin(a), std::cos(a)));
+  }
+  const hamilton::UncertaintyBudget b = example_budget();
+  std::vector<Matrix3d> c(t.size());
+  hamilton::return_covariance_enu(traj, g, b, t.data(), p.data(), t.size(), c.data(), &e);
+  double worst = 0;
+  for (std::size_t i = 0; i < t.size(); i += 11) {
+    hamilton::UncertaintyBudget bi = b;
+    const Eigen::Matrix<double, 6, 1> s = e.sigmas(t[i] + g.time_offset);
+    bi.position_ned = s.head<3>();
+    bi.attitude = s.tail<3>();
+    const hamilton::ReturnGeometry r = hamilton::return_geometry(traj, g, t[i], p[i]);
+    const hamilton::Geodetic<double> at = hamilton::to_geodetic(hamilton::to_mapping_frame(traj, g, t[i], p[i]));
+    const Matrix3d expected =
+        hamilton::ecef_to_enu_covariance(hamilton::return_covariance_ecef(r, bi), at.latitude, at.longitude);
+    worst = std::max(worst, (c[i] - expected).cwiseAbs().maxCoeff() / expected.norm());
+  }
+  INFO("worst relative difference " << worst);
+  CHECK(worst <= 1e-12);
+}

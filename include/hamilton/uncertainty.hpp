@@ -34,6 +34,7 @@
 #include <hamilton/navigation_frames.hpp>
 #include <hamilton/pose_trajectory.hpp>
 #include <hamilton/rotation_matrix.hpp>
+#include <hamilton/sbet.hpp>
 
 #include <Eigen/Core>
 
@@ -96,6 +97,38 @@ inline Eigen::Vector3d pitch_axis(const Eigen::Vector3d& d, const Eigen::Vector3
 }
 
 }  // namespace detail
+
+/// Per-epoch position and attitude σ, as an smrmsg file has them (sbet.hpp's read_smrmsg; 1 Hz
+/// typically): position north, east, down RMS in metres and roll, pitch, heading RMS in
+/// arc-minutes as written, taken as 1σ. sigmas(t) interpolates them linearly between epochs and
+/// holds the end values outside the file's span. Throws std::invalid_argument for no records.
+class EpochAccuracy {
+ public:
+  /// From smrmsg records (times increasing, as read_smrmsg checks).
+  explicit EpochAccuracy(const std::vector<SmrmsgRecord>& records) {
+    if (records.empty()) throw std::invalid_argument("hamilton::EpochAccuracy: no smrmsg records");
+    const double arc_minute = detail::pi<double>() / (180 * 60);
+    for (const SmrmsgRecord& r : records) {
+      times_.push_back(r.time);
+      Eigen::Matrix<double, 6, 1> s;
+      s << r.position_rms, r.roll_rms * arc_minute, r.pitch_rms * arc_minute, r.heading_rms * arc_minute;
+      sigmas_.push_back(s);
+    }
+  }
+  /// Position north, east, down (m) and roll, pitch, heading (rad) σ at time t.
+  Eigen::Matrix<double, 6, 1> sigmas(double t) const {
+    if (!(t > times_.front())) return sigmas_.front();
+    if (!(t < times_.back())) return sigmas_.back();
+    const std::size_t i =
+        static_cast<std::size_t>(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin()) - 1;
+    const double f = (t - times_[i]) / (times_[i + 1] - times_[i]);
+    return sigmas_[i] + f * (sigmas_[i + 1] - sigmas_[i]);
+  }
+
+ private:
+  std::vector<double> times_;
+  std::vector<Eigen::Matrix<double, 6, 1>> sigmas_;
+};
 
 /// The 3×15 Jacobian of a return's ECEF position by the inputs of the budget, in the column order
 /// of the header.
@@ -189,12 +222,15 @@ inline ReturnGeometry return_geometry(const PoseTrajectory<double>& trajectory, 
 /// angular rate (the time offset's column) by the trajectory per return, only where its σ is not
 /// zero. Within 1e-12 of return_geometry's and return_covariance_ecef's per return at every SIMD
 /// level (tests/test_uncertainty.cpp; measured 1.2e-15). Throws as
-/// to_mapping_frame does for a time outside the span (std::out_of_range) or a NaN one.
+/// to_mapping_frame does for a time outside the span (std::out_of_range) or a NaN one. With
+/// accuracy, the position and attitude σ are its at each return's INS time, the budget's
+/// others.
 inline void return_covariance_enu(const PoseTrajectory<double>& trajectory, const GeoreferenceParameters<double>& g,
                                   const UncertaintyBudget& b, const double* times, const Eigen::Vector3d* points,
-                                  const Eigen::Vector3d* positions, std::size_t n, Eigen::Matrix3d* out) {
+                                  const Eigen::Vector3d* positions, std::size_t n, Eigen::Matrix3d* out,
+                                  const EpochAccuracy* accuracy = nullptr) {
   constexpr std::size_t block = 2048;
-  std::vector<double> t(block), c6(6 * block);
+  std::vector<double> t(block), c6(6 * block), epoch(6 * block);
   std::vector<Quaterniond> q(block);
   std::vector<Eigen::Vector3d> r(block), motion(block, Eigen::Vector3d::Zero());
   std::vector<Geodetic<double>> aircraft(block), at(block);
@@ -212,6 +248,11 @@ inline void return_covariance_enu(const PoseTrajectory<double>& trajectory, cons
     trajectory.sample(t.data(), m, q.data(), r.data());
     batch::to_geodetic(r.data(), m, aircraft.data());
     batch::to_geodetic(positions + s, m, at.data());
+    for (std::size_t i = 0; i < m; ++i) {  // position and attitude variances: the budget's or the epoch's
+      const Eigen::Matrix<double, 6, 1> e =
+          accuracy ? Eigen::Matrix<double, 6, 1>(accuracy->sigmas(t[i]).cwiseAbs2()) : Eigen::Matrix<double, 6, 1>(v.head<6>());
+      for (int j = 0; j < 6; ++j) epoch[static_cast<std::size_t>(j) * block + i] = e(j);
+    }
     if (v(12) > 0) {  // the time offset's column: v + ω × w, by the trajectory per return
       for (std::size_t i = 0; i < m; ++i) {
         const Eigen::Vector3d w = rotate(q[i], Eigen::Vector3d(Rsb * points[s + i] + g.lever_arm));
@@ -222,8 +263,9 @@ inline void return_covariance_enu(const PoseTrajectory<double>& trajectory, cons
     const Eigen::Vector3d *pp = points + s, *rp = r.data(), *xp = positions + s, *mp = motion.data();
     const Geodetic<double>*ap = aircraft.data(), *tp = at.data();
     double* op = c6.data();
+    const double* ep = epoch.data();
     detail::dispatched(
-        [&]() HAMILTON_LAMBDA_INLINE { detail::covariance_enu_loop(k, qp, pp, ap, rp, tp, xp, mp, m, op); });
+        [&]() HAMILTON_LAMBDA_INLINE { detail::covariance_enu_loop(k, qp, pp, ap, rp, tp, xp, mp, ep, block, m, op); });
     for (std::size_t i = 0; i < m; ++i) {
       const double* e = op + 6 * i;
       out[s + i] << e[0], e[1], e[2], e[1], e[3], e[4], e[2], e[4], e[5];
@@ -234,10 +276,10 @@ inline void return_covariance_enu(const PoseTrajectory<double>& trajectory, cons
 /// return_covariance_enu with the returns' ECEF positions computed here (to_mapping_frame).
 inline void return_covariance_enu(const PoseTrajectory<double>& trajectory, const GeoreferenceParameters<double>& g,
                                   const UncertaintyBudget& b, const double* times, const Eigen::Vector3d* points,
-                                  std::size_t n, Eigen::Matrix3d* out) {
+                                  std::size_t n, Eigen::Matrix3d* out, const EpochAccuracy* accuracy = nullptr) {
   std::vector<Eigen::Vector3d> x(n);
   to_mapping_frame(trajectory, g, times, points, n, x.data());
-  return_covariance_enu(trajectory, g, b, times, points, x.data(), n, out);
+  return_covariance_enu(trajectory, g, b, times, points, x.data(), n, out, accuracy);
 }
 
 /// A budget file (docs/uncertainty.md): `key = value` lines, 1σ, `#` comments, the keys

@@ -306,6 +306,7 @@ struct Run {
   std::vector<double> out_times;
   std::vector<float> out_uncertainty;  // THU95, TVU95 a return (with --uncertainty)
   std::optional<hamilton::UncertaintyBudget> budget;
+  std::optional<hamilton::EpochAccuracy> accuracy;  // --smrmsg: per-epoch position and attitude σ
   static constexpr std::size_t block = 2048;
   std::uint64_t read = 0, dropped = 0;
   Progress progress;
@@ -402,7 +403,7 @@ struct Run {
                    std::vector<Eigen::Matrix3d>& covariance) {
     if (trajectory) {
       hamilton::return_covariance_enu(*trajectory, g, *budget, chunk.times.data() + s, chunk.points.data() + s, ecef,
-                                      m, covariance.data());
+                                      m, covariance.data(), accuracy ? &*accuracy : nullptr);
     } else {  // an Optech pulse's own solution: its pose, no rates (the time offset's σ is refused)
       for (std::size_t i = 0; i < m; ++i) {
         const PulsePose& p = chunk.poses[s + i];
@@ -414,7 +415,13 @@ struct Run {
         e.lever_arm = g.lever_arm;
         e.sensor_point = chunk.points[s + i];
         const Geodetic<double> at = hamilton::to_geodetic(ecef[i]);
-        covariance[i] = hamilton::ecef_to_enu_covariance(hamilton::return_covariance_ecef(e, *budget), at.latitude,
+        hamilton::UncertaintyBudget b = *budget;
+        if (accuracy) {
+          const Eigen::Matrix<double, 6, 1> sigma = accuracy->sigmas(chunk.times[s + i]);
+          b.position_ned = sigma.head<3>();
+          b.attitude = sigma.tail<3>();
+        }
+        covariance[i] = hamilton::ecef_to_enu_covariance(hamilton::return_covariance_ecef(e, b), at.latitude,
                                                          at.longitude);
       }
     }
@@ -630,6 +637,7 @@ int run(const Options& o) {
   r.gps_week = o.gps_week;
   if (!o.uncertainty.empty()) {
     r.budget = hamilton::read_uncertainty_budget(o.uncertainty);
+    if (!o.smrmsg.empty()) r.accuracy.emplace(hamilton::read_smrmsg(o.smrmsg));
     if (o.trajectory.empty() && r.budget->time_offset > 0) {
       throw UsageError("--uncertainty: a time_offset sigma needs --trajectory (the rates of an SBET)");
     }

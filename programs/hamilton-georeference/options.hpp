@@ -41,7 +41,7 @@ struct Options {
   bool drop_outside = false;
   unsigned threads = 0;  // 0: every hardware thread
   bool plus_wander = false;
-  std::string uncertainty;
+  std::string uncertainty, smrmsg;
   bool help = false;
   bool progress = true;
 };
@@ -161,6 +161,8 @@ inline void set_option(Options& o, const std::string& key, const std::string& va
     o.plus_wander = v == "plus";
   } else if (key == "uncertainty") {
     o.uncertainty = value;
+  } else if (key == "smrmsg") {
+    o.smrmsg = value;
   } else {
     throw UsageError("unknown option " + option + " (hamilton-georeference --help lists them)");
   }
@@ -233,6 +235,7 @@ inline Options parse_options(int argc, char** argv) {
     o.format = ext == "las" ? PointsFormat::las : ext == "csv" ? PointsFormat::csv
              : ext == "csd" ? PointsFormat::optech_csd : PointsFormat::binary;
   }
+  if (!o.smrmsg.empty() && o.uncertainty.empty()) throw UsageError("--smrmsg needs --uncertainty BUDGET");
   if (o.trajectory.empty() && o.format != PointsFormat::optech_csd) {
     throw UsageError("--trajectory FILE.sbet is required (optional only with --points-format optech-csd)");
   }

@@ -12,7 +12,7 @@ SYNOPSIS
         [--lever-arm X,Y,Z] [--time-offset SECONDS]
         [--crs utm|utm:ZONE{N|S}|ecef|geodetic|enu:LAT,LON,H] [--interpolation spline|slerp]
         [--gps-week WEEK] [--outside fail|drop] [--threads N] [--wander minus|plus]
-        [--uncertainty BUDGET] [--config FILE] [--no-progress]
+        [--uncertainty BUDGET [--smrmsg FILE]] [--config FILE] [--no-progress]
     hamilton-georeference --help
 
 DESCRIPTION
@@ -75,6 +75,9 @@ OPTIONS
                          boresight_yaw, scan_angle, beam_divergence in degrees; time_offset in
                          seconds), propagated by the georeferencing equation's Jacobian: CSV
                          columns thu95,tvu95 after time, LAS extra bytes of those names.
+    --smrmsg FILE        With --uncertainty: the position and attitude σ per epoch from the
+                         SBET's smrmsg accuracy file (RMS taken as 1σ, interpolated linearly,
+                         the ends held), in place of the budget's.
     --config FILE        key = value lines with the keys of these options (without --; '#'
                          starts a comment); options on the command line win.
     --no-progress        No progress bar (there is none unless stderr is a terminal).

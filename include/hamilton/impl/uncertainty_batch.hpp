@@ -14,8 +14,8 @@
 namespace hamilton {
 namespace detail {
 
-/// What every return of a batch shares: the 15 variances, the boresight matrix (row-major) and
-/// the lever arm.
+/// What every return of a batch shares: the 15 variances (the first 6 taken per return from the
+/// loop's epoch array instead), the boresight matrix (row-major) and the lever arm.
 struct CovarianceConstants {
   double v[15];
   double rsb[9];
@@ -72,12 +72,13 @@ HAMILTON_ALWAYS_INLINE void cross3(double ax, double ay, double az, double bx, d
 
 /// One return: attitude q = (w, x, y, z) body → ECEF, sensor point p, the aircraft's latitude and
 /// ECEF position r, the return's latitude and ECEF position x, the time offset's column
-/// (motion, zero where its σ is), into out (6: the ENU covariance's upper triangle). Scalars
+/// (motion, zero where its σ is), the position and attitude variances of the return's epoch
+/// (epoch), into out (6: the ENU covariance's upper triangle). Scalars
 /// only (no local array, which the vectoriser would not keep in registers).
 HAMILTON_ALWAYS_INLINE void covariance_enu_point(const CovarianceConstants& k, double qw, double qx, double qy, double qz,
                                                  double px, double py, double pz, double lat_a, double rx, double ry,
                                                  double lat_x, double xx, double xy, double mx, double my, double mz,
-                                                 double* out) {
+                                                 const double (&epoch)[6], double* out) {
   // R_b^e from the unit quaternion, by rows.
   const double r00 = 1 - 2 * (qy * qy + qz * qz), r01 = 2 * (qx * qy - qw * qz), r02 = 2 * (qx * qz + qw * qy);
   const double r10 = 2 * (qx * qy + qw * qz), r11 = 1 - 2 * (qx * qx + qz * qz), r12 = 2 * (qy * qz - qw * qx);
@@ -96,19 +97,19 @@ HAMILTON_ALWAYS_INLINE void covariance_enu_point(const CovarianceConstants& k, d
   enu_frame(lat_a, rx, ry, cl, sl, sp, cp);  // at the aircraft
   const double dx = -cp * cl, dy = -cp * sl, dz = -sp;  // down
   Sym3 c;
-  c.add(k.v[0], -sp * cl, -sp * sl, cp);  // north
-  c.add(k.v[1], -sl, cl, 0.0);            // east
-  c.add(k.v[2], dx, dy, dz);              // down
+  c.add(epoch[0], -sp * cl, -sp * sl, cp);  // north
+  c.add(epoch[1], -sl, cl, 0.0);            // east
+  c.add(epoch[2], dx, dy, dz);              // down
   double jx, jy, jz;
   cross3(r00, r10, r20, wx, wy, wz, jx, jy, jz);  // roll: x_b × w
-  c.add(k.v[3], jx, jy, jz);
+  c.add(epoch[3], jx, jy, jz);
   double ex, ey, ez;
   cross3(dx, dy, dz, r00, r10, r20, ex, ey, ez);  // pitch axis: d × x_b, normalised
   unit_or_zero(ex, ey, ez);
   cross3(ex, ey, ez, wx, wy, wz, jx, jy, jz);
-  c.add(k.v[4], jx, jy, jz);
+  c.add(epoch[4], jx, jy, jz);
   cross3(dx, dy, dz, wx, wy, wz, jx, jy, jz);  // heading: d × w
-  c.add(k.v[5], jx, jy, jz);
+  c.add(epoch[5], jx, jy, jz);
   // Boresight, in the body frame, then by R_b^e.
   double sx, sy, sz;
   cross3(B[0], B[3], B[6], bx, by, bz, sx, sy, sz);  // x_s × R_s^b p
@@ -151,11 +152,16 @@ HAMILTON_ALWAYS_INLINE void covariance_enu_loop(const CovarianceConstants k, con
                                                 const GeodeticT* HAMILTON_RESTRICT aircraft,
                                                 const Vector* HAMILTON_RESTRICT r, const GeodeticT* HAMILTON_RESTRICT at,
                                                 const Vector* HAMILTON_RESTRICT x, const Vector* HAMILTON_RESTRICT motion,
+                                                const double* HAMILTON_RESTRICT epoch, std::size_t stride,
                                                 std::size_t n, double* HAMILTON_RESTRICT out) {
+  // (epoch by columns, epoch[j stride + i]: a stride of 6 doubles a return the vectoriser
+  // does not take.)
   for (std::size_t i = 0; i < n; ++i) {
+    const double e[6] = {epoch[i], epoch[stride + i], epoch[2 * stride + i], epoch[3 * stride + i],
+                         epoch[4 * stride + i], epoch[5 * stride + i]};
     covariance_enu_point(k, q[i].w(), q[i].x(), q[i].y(), q[i].z(), p[i].x(), p[i].y(), p[i].z(), aircraft[i].latitude,
                          r[i].x(), r[i].y(), at[i].latitude, x[i].x(), x[i].y(), motion[i].x(), motion[i].y(),
-                         motion[i].z(), out + 6 * i);
+                         motion[i].z(), e, out + 6 * i);
   }
 }
 
