@@ -1,7 +1,7 @@
 // hamilton-georeference end to end, as a user runs it: a 120 s, 200 Hz SBET (wander angle
 // drifting) and 5·10⁶ returns in the binary format (160 MB), to a UTM LAS 1.4 file, on 1 and 2
-// threads; the whole process timed (read, georeference, project, encode, write, rename), from
-// the page cache. Counters: returns/s, and the child process's peak resident memory (MB).
+// threads, and on 2 with --uncertainty; the whole process timed (read, georeference, project,
+// encode, write, rename), from the page cache. Counters: returns/s, and the child process's peak resident memory (MB).
 // The files are written once to the temporary directory and removed at exit.
 //   ./build/benchmarks/bench_program --benchmark_repetitions=3
 #include <hamilton/geodesy.hpp>
@@ -47,6 +47,10 @@ struct Files {
         out.write(reinterpret_cast<const char*>(v), sizeof v);
       }
     }
+    std::ofstream(dir / "budget.txt") << "position_north = 0.05\nposition_east = 0.05\nposition_down = 0.10\n"
+                                         "roll = 0.0025\npitch = 0.0025\nheading = 0.003\nboresight_roll = 0.001\n"
+                                         "boresight_pitch = 0.001\nboresight_yaw = 0.004\nlever_arm_x = 0.02\n"
+                                         "lever_arm_y = 0.02\nlever_arm_z = 0.02\nrange = 0.02\nscan_angle = 0.001\n";
     std::ofstream out(dir / "returns.bin", std::ios::binary);
     std::vector<double> block;
     for (std::size_t i = 0; i < returns; ++i) {  // 100 lines/s, ±30°, 1.5 km below
@@ -70,13 +74,15 @@ const Files& files() {
   return f;
 }
 
+// state.range(0) threads; state.range(1) 1: with --uncertainty (THU95, TVU95 as extra bytes).
 void BM_program_binary_to_utm_las(benchmark::State& state) {
   const Files& f = files();
   const std::string command = std::string("\"") + HAMILTON_GEOREFERENCE_PROGRAM + "\" --trajectory " +
                               (f.dir / "flight.sbet").string() + " --points " + (f.dir / "returns.bin").string() +
                               " --boresight 0.1,-0.05,0.2 --lever-arm 0.3,-0.1,0.5 --crs utm --gps-week 2345" +
-                              " --threads " + std::to_string(state.range(0)) + " --output " +
-                              (f.dir / "out.las").string();
+                              " --threads " + std::to_string(state.range(0)) +
+                              (state.range(1) ? " --uncertainty " + (f.dir / "budget.txt").string() : std::string()) +
+                              " --output " + (f.dir / "out.las").string();
   double seconds = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
@@ -95,7 +101,13 @@ void BM_program_binary_to_utm_las(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(f.returns) * static_cast<double>(state.iterations()) / seconds);
   state.counters["peak_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;  // the largest child so far
 }
-BENCHMARK(BM_program_binary_to_utm_las)->Arg(1)->Arg(2)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_program_binary_to_utm_las)
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({2, 1})
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
 
 }  // namespace
 
