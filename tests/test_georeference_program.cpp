@@ -138,6 +138,12 @@ struct Survey {
       out.write(reinterpret_cast<const char*>(v), sizeof v);
     }
   }
+  /// Writes dir/flight.sbet and dir/returns.bin; the program's options that name them.
+  std::string write_files(const TempDir& dir) const {
+    write_sbet(dir / "flight.sbet");
+    write_binary(dir / "returns.bin");
+    return "--trajectory " + dir / "flight.sbet" + " --points " + dir / "returns.bin";
+  }
   void write_binary(const std::string& path) const {
     std::ofstream out(path, std::ios::binary);
     for (std::size_t i = 0; i < times.size(); ++i) {
@@ -180,10 +186,7 @@ TEST_CASE("hamilton-georeference: a synthetic survey within 1 mm (spline) and 5 
           "[program]") {
   TempDir dir;
   const Survey s(200000);
-  s.write_sbet(dir / "flight.sbet");
-  s.write_binary(dir / "returns.bin");
-  const std::string base = "--trajectory " + dir / "flight.sbet" + " --points " + dir / "returns.bin" + " " +
-                           s.calibration() + " --no-progress";
+  const std::string base = s.write_files(dir) + " " + s.calibration() + " --no-progress";
   for (const std::string interpolation : {"spline", "slerp"}) {
     const double bar = interpolation == std::string("spline") ? 1e-3 : 5e-3;
     for (const std::string crs : {"ecef", "utm", "geodetic"}) {
@@ -204,10 +207,7 @@ TEST_CASE("hamilton-georeference: LAS output, coordinates within 1 mm of the CSV
           "[program]") {
   TempDir dir;
   const Survey s(50000);
-  s.write_sbet(dir / "flight.sbet");
-  s.write_binary(dir / "returns.bin");
-  const std::string base = "--trajectory " + dir / "flight.sbet" + " --points " + dir / "returns.bin" + " " +
-                           s.calibration() + " --gps-week 2345 --no-progress";
+  const std::string base = s.write_files(dir) + " " + s.calibration() + " --gps-week 2345 --no-progress";
   for (const std::string crs : {"utm", "ecef", "geodetic", "enu:47,11,0"}) {
     INFO("--crs " << crs);
     REQUIRE(run(base + " --crs " + crs + " --output " + dir / "out.csv") == 0);
@@ -386,15 +386,14 @@ TEST_CASE("hamilton-georeference --uncertainty: THU95 and TVU95 within 2 % of an
   // written here on the flight's closed form), not hamilton's Jacobian.
   TempDir dir;
   const Survey s(2000);
-  s.write_sbet(dir / "flight.sbet");
-  s.write_binary(dir / "returns.bin");
+  const std::string files = s.write_files(dir);
   std::ofstream(dir / "budget.txt") << "position_north = 0.05\nposition_east = 0.05\nposition_down = 0.10\n"
                                        "roll = 0.0025\npitch = 0.0025\nheading = 0.003\nboresight_roll = 0.001\n"
                                        "boresight_pitch = 0.001\nboresight_yaw = 0.004\nlever_arm_x = 0.02\n"
                                        "lever_arm_y = 0.02\nlever_arm_z = 0.02\nrange = 0.02\nscan_angle = 0.001\n"
                                        "time_offset = 0.0002\n";
-  const std::string base = "--trajectory " + dir / "flight.sbet" + " --points " + dir / "returns.bin" + " " +
-                           s.calibration() + " --crs ecef --no-progress --uncertainty " + dir / "budget.txt";
+  const std::string base =
+      files + " " + s.calibration() + " --crs ecef --no-progress --uncertainty " + dir / "budget.txt";
   std::string err;
   REQUIRE(run(base + " --output " + dir / "u.csv", &err) == 0);
   REQUIRE(run(base + " --output " + dir / "u.las") == 0);
@@ -484,8 +483,7 @@ TEST_CASE("hamilton-georeference --uncertainty: THU95 and TVU95 within 2 % of an
   CHECK(err.find("--smrmsg needs --uncertainty") != std::string::npos);
   // A bad budget: named by its line, exit 1, no output.
   std::ofstream(dir / "bad.txt") << "range = 0.02\nscan_angel = 0.001\n";
-  CHECK(run("--trajectory " + dir / "flight.sbet" + " --points " + dir / "returns.bin" + " --uncertainty " +
-                dir / "bad.txt" + " --output " + dir / "bad.csv",
+  CHECK(run(files + " --uncertainty " + dir / "bad.txt" + " --output " + dir / "bad.csv",
             &err) == 1);
   CHECK(err.find("line 2: unknown key \"scan_angel\"") != std::string::npos);
   CHECK(!fs::exists(dir / "bad.csv"));
@@ -615,8 +613,7 @@ TEST_CASE("hamilton-georeference: a configuration file stands in for the flags, 
           "[program]") {
   TempDir dir;
   const Survey s(5000);
-  s.write_sbet(dir / "flight.sbet");
-  s.write_binary(dir / "returns.bin");
+  (void)s.write_files(dir);  // (the configuration file names the trajectory, the command line the returns)
   {
     const hamilton::RollPitchHeading<double> b = hamilton::to_roll_pitch_heading(s.boresight);
     std::ofstream cfg(dir / "survey.conf");

@@ -125,6 +125,15 @@ hamilton::UncertaintyBudget example_budget() {
   return b;
 }
 
+/// The per-return path, the batch form's reference: return_geometry, return_covariance_ecef, and
+/// the local frame at the return's geodetic position.
+Matrix3d per_return_enu(const hamilton::PoseTrajectory<double>& traj, const hamilton::GeoreferenceParameters<double>& g,
+                        const hamilton::UncertaintyBudget& b, double t, const Vector3d& p) {
+  const hamilton::ReturnGeometry r = hamilton::return_geometry(traj, g, t, p);
+  const hamilton::Geodetic<double> at = hamilton::to_geodetic(hamilton::to_mapping_frame(traj, g, t, p));
+  return hamilton::ecef_to_enu_covariance(hamilton::return_covariance_ecef(r, b), at.latitude, at.longitude);
+}
+
 }  // namespace
 
 TEST_CASE("return_jacobian: every column within 1e-10 of central differences of the equation in 50 digits",
@@ -327,11 +336,7 @@ TEST_CASE("return_covariance_enu: the batch form agrees with return_geometry and
       hamilton::return_covariance_enu(traj, g, b, t.data(), p.data(), t.size(), c.data());
       double worst = 0;
       for (std::size_t i = 0; i < t.size(); i += 7) {
-        const hamilton::ReturnGeometry r = hamilton::return_geometry(traj, g, t[i], p[i]);
-        const Vector3d x = hamilton::to_mapping_frame(traj, g, t[i], p[i]);
-        const hamilton::Geodetic<double> at = hamilton::to_geodetic(x);
-        const Matrix3d expected =
-            hamilton::ecef_to_enu_covariance(hamilton::return_covariance_ecef(r, b), at.latitude, at.longitude);
+        const Matrix3d expected = per_return_enu(traj, g, b, t[i], p[i]);
         worst = std::max(worst, (c[i] - expected).cwiseAbs().maxCoeff() / expected.norm());
       }
       INFO("level " << static_cast<int>(level) << ", time offset sigma " << time_sigma << ": worst relative difference "
@@ -384,10 +389,7 @@ TEST_CASE("EpochAccuracy: an smrmsg file's sigma interpolated per return, in the
     const Eigen::Matrix<double, 6, 1> s = e.sigmas(t[i] + g.time_offset);
     bi.position_ned = s.head<3>();
     bi.attitude = s.tail<3>();
-    const hamilton::ReturnGeometry r = hamilton::return_geometry(traj, g, t[i], p[i]);
-    const hamilton::Geodetic<double> at = hamilton::to_geodetic(hamilton::to_mapping_frame(traj, g, t[i], p[i]));
-    const Matrix3d expected =
-        hamilton::ecef_to_enu_covariance(hamilton::return_covariance_ecef(r, bi), at.latitude, at.longitude);
+    const Matrix3d expected = per_return_enu(traj, g, bi, t[i], p[i]);
     worst = std::max(worst, (c[i] - expected).cwiseAbs().maxCoeff() / expected.norm());
   }
   INFO("worst relative difference " << worst);

@@ -24,7 +24,6 @@
 #include <hamilton/core/fast_log.hpp>
 #include <hamilton/core/fast_trig.hpp>
 #include <hamilton/core/scalar.hpp>
-#include <hamilton/geodesy.hpp>
 
 #include <cmath>
 #include <cstddef>
@@ -136,9 +135,9 @@ HAMILTON_ALWAYS_INLINE void transverse_mercator_forward_point(const TransverseMe
 /// arrays are restrict parameters and the series a value (written inside the dispatched lambda
 /// on its captures, GCC 12 versioned the loop for aliasing and the SSE2 form ran at the scalar
 /// loop's speed, 148 against 65 ns a point).
-template <typename GridPointT>
+template <typename GeodeticT, typename GridPointT>
 HAMILTON_ALWAYS_INLINE void transverse_mercator_forward_loop(const TransverseMercatorSeries s,
-                                                             const Geodetic<double>* HAMILTON_RESTRICT points,
+                                                             const GeodeticT* HAMILTON_RESTRICT points,
                                                              std::size_t n, GridPointT* HAMILTON_RESTRICT out) {
   for (std::size_t i = 0; i < n; ++i) {
     transverse_mercator_forward_point(s, points[i].latitude, points[i].longitude, out[i].easting, out[i].northing,
