@@ -190,6 +190,15 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_on(const GreatCircle<T, V>& arc, cons
                        at_end ? arc.end.z() : q.z());
 }
 
+/// The general form, never inlined: slerp()'s rare case in baseline builds (t beyond [−1, 2],
+/// non-finite input; double t outside [0, 1] for attitudes within 90°) kept out of the registers
+/// of loops over slerp(). Inlined beside the SSE2 kernels it made GCC spill theirs: a loop of
+/// float slerp() took 7.8 ns per element on near ends instead of 6.6 (`bench_slerp`, -O3).
+template <typename T>
+HAMILTON_NOINLINE Quaternion<T> slerp_general(const Quaternion<T>& q1, const Quaternion<T>& q2, T t) {
+  return slerp_on(GreatCircle<T>(q1, q2), t);
+}
+
 /// slerp() with |v| from sqrt_normal for double too: the body of the batch loops.
 template <typename T>
 HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_vectorisable(const Quaternion<T>& q1, const Quaternion<T>& q2, const T& t) {
@@ -218,7 +227,7 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> slerp(const Quaternion<T>& q1, const Quater
     // One result object for both forms: with two returns GCC splits the quaternion into its
     // scalars and packs the kernel's register again (9 shuffles a call; double 6% faster).
     Quaternion<T> r;
-    if (!detail::slerp_sse2(q1.data(), q2.data(), t, r.data())) r = detail::slerp_on(detail::GreatCircle<T>(q1, q2), t);
+    if (!detail::slerp_sse2(q1.data(), q2.data(), t, r.data())) r = detail::slerp_general(q1, q2, t);
     return r;
   }
 #endif

@@ -12,7 +12,7 @@
 // tθ = kπ/2 + y, |y| ≤ π/4, by the polynomials of sin_cos_kernel in two lanes.
 // The arc's sign is the general form's, q1·q2 < 0 summed as detail::arc_dot sums it, so that
 // ends a half turn apart take the same arc on every path; t = 0 gives q1 and t = 1 gives ±q2
-// exactly. Here 33 ns per element against the general form's 45 and Eigen's 30
+// exactly. Here 32.5 ns per element against the general form's 45 and Eigen's 31
 // (`slerp_far/double`, -O3). Accuracy (tests/test_slerp.cpp, against long double by a different
 // formula): ≤ 2 eps for t ∈ [0, 1] (1.73 measured: θ from A and B carries one rounding more than
 // atan2(|v|, q1·e), which would put the square root and a division back on the chain) and ≤ 5 eps
@@ -21,7 +21,7 @@
 // Float: every angle with t ∈ [−1, 2] outside the chord polynomial's range (turns beyond 90°, and
 // extrapolation): the wide form of kernels/slerp_wide.hpp, in double from the float components
 // and rounded once — no square root, no reduction, one division, the two sines in two lanes.
-// `slerp_far/float` 16.0 ns per element against 31.8 by the general form and Eigen's 17.0 (-O3;
+// `slerp_far/float` 15.2 ns per element against 31.8 by the general form and Eigen's 17.4 (-O3;
 // independent random ends, t ∈ [−0.25, 1.25]); 1.19 eps on the accuracy table's pairs.
 #pragma once
 
