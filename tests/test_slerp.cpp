@@ -3,6 +3,7 @@
 #include <hamilton/batch.hpp>
 #include <hamilton/rotation.hpp>
 #include <hamilton/kernels/slerp_chord.hpp>
+#include <hamilton/kernels/slerp_far.hpp>
 #include <hamilton/kernels/slerp_wide.hpp>
 #include <hamilton/slerp.hpp>
 
@@ -294,6 +295,56 @@ TEST_CASE("float slerp for turns beyond 90° and t in [-1, 2]: 2 eps on [0, 1], 
   CHECK(in_eps<float>(worst_inside) <= (fast_math ? 2.5 : 2));
   CHECK(in_eps<float>(worst_norm) <= 2);
   CHECK(in_eps<float>(worst_outside) <= 5);
+}
+
+// The double far form (kernels/slerp_far.hpp, in plain C++ here, so checked in every build), and
+// slerp() where the baseline form takes it (turns beyond 90°, t outside [0, 1]: its bits there, as the
+// SSE2 kernel's operations): the adversarial pairs above (angles from 10^-300) and independent random
+// attitudes (four in five more than 90° apart), with t over [−1, 2].
+TEST_CASE("double slerp's far form: 2 eps on [0, 1] and 5 beyond for turns beyond 90° and t in [-1, 2], exact ends, slerp()'s bits",
+          "[slerp]") {
+  std::mt19937_64 g(49);
+  std::uniform_real_distribution<double> U(-1, 2);
+  const double ts[] = {-1.0, -0.5, -std::numeric_limits<double>::denorm_min(), 0.0, 0.5, std::nextafter(0.5, 1.0),
+                       1.0, std::nextafter(1.0, 2.0), 1.5, 2.0};
+  LD worst_inside = 0, worst_outside = 0, worst_norm = 0, worst_slerp = 0;
+  std::size_t taken = 0, far_inside = 0, compared = 0;
+  for (std::size_t n = 0; n < 40000; ++n) {
+    AdversarialSlerpCase<double> c = adversarial_slerp_case<double>(g, n);
+    if (n % 2) c = {to<double>(haar_quaternion(g)), to<double>(haar_quaternion(g)), 0.0, false};  // mostly beyond 90°
+    const double t = n % 3 == 0 ? ts[(n / 3) % 10] : U(g);
+    INFO("pair " << n << ", t = " << t);
+    const hamilton::Quaterniond r = hamilton::slerp(c.a, c.b, t);
+    worst_slerp = std::max(worst_slerp, quaternion_error(r, reference_slerp(c.a.cast<LD>(), c.b.cast<LD>(), t, r.cast<LD>())));
+    hamilton::Quaterniond f;
+    if (!hamilton::detail::slerp_far_double(c.a.data(), c.b.data(), t, f.data())) continue;
+    ++taken;
+    const LD e = quaternion_error(f, reference_slerp(c.a.cast<LD>(), c.b.cast<LD>(), t, f.cast<LD>()));
+    const bool inside = t >= 0.0 && t <= 1.0;
+    (inside ? worst_inside : worst_outside) = std::max(inside ? worst_inside : worst_outside, e);
+    if (inside) {
+      worst_norm = std::max(worst_norm, norm_error(f));
+      REQUIRE(hamilton::dot(c.a, f) >= 0.0);
+    }
+    if (t == 0.0) REQUIRE(f == c.a);
+    if (t == 1.0) REQUIRE((f == c.b || f == -c.b));
+    const bool chord = inside && hamilton::detail::slerp_chord2(c.a.data(), c.b.data()) <=
+                                     hamilton::detail::SlerpFarDouble::max_chord2;
+    if (inside && !chord) ++far_inside;
+    if (HAMILTON_SSE_SLERP && !fast_math && !chord) {
+      ++compared;
+      REQUIRE(std::memcmp(r.data(), f.data(), sizeof(r)) == 0);
+    }
+  }
+  INFO("the far form on " << taken << " pairs (" << far_inside << " beyond 90° with t in [0, 1]): " << in_eps<double>(worst_inside)
+                          << " eps (norm " << in_eps<double>(worst_norm) << "), t outside " << in_eps<double>(worst_outside)
+                          << " eps; slerp()'s bits on " << compared << " pairs; slerp() " << in_eps<double>(worst_slerp) << " eps");
+  CHECK(far_inside > 1000);
+  CHECK(in_eps<double>(worst_inside) <= 2);
+  CHECK(in_eps<double>(worst_norm) <= 2);
+  CHECK(in_eps<double>(worst_outside) <= 5);
+  CHECK(in_eps<double>(worst_slerp) <= 5);
+  if (HAMILTON_SSE_SLERP && !fast_math) CHECK(compared > 10000);
 }
 
 TEST_CASE("slerp's baseline form and the general form, both within 2 eps: tiny angles, 90° turns, t next to 0 and 1 (double)",

@@ -11,6 +11,9 @@ coefficient's relative error on a 60 × 60 Chebyshev grid of [0, 2 − √2] × 
 (Lawson) towards the minimax fit, the function itself evaluated in mpmath.
 Wide form: F(z) = atan(√z)/√z on z ∈ [0, 1] (degree 11, printed as its even and odd coefficients)
 and S(x²) = sin x / x on x² ∈ [0, π²] (degree 7), Chebyshev fits (mpmath's chebyfit) in double.
+Double far form (include/hamilton/kernels/slerp_far.hpp): F(y) = atan(√y)/√y on y ∈ [0, 1]
+(degree 21, printed as its low and high halves: F = low(y) + y¹¹ high(y)), and the tails of cos x =
+1 − x²/2 + x⁴ Q(x²) and sin x = x + x³ P(x²) on x² ∈ [0, (π/2)²] (degree 7), in double.
 
 For each it prints the C++ literals and the largest relative error, in units of the type's
 epsilon, that the rounded coefficients leave in the function they feed, evaluated exactly
@@ -135,3 +138,35 @@ def fit_wide(name, f, hi, degree, absolute):
 
 fit_wide('F', atan_ratio, mp.mpf(1), 11, False)
 fit_wide('S', sinc, mp.pi ** 2, 7, True)
+
+
+def cos_tail(x2):  # Q(x²) = (cos x − 1 + x²/2)/x⁴
+    if x2 == 0:
+        return mp.mpf(1) / 24
+    x = mp.sqrt(x2)
+    return (mp.cos(x) - 1 + x2 / 2) / x2 ** 2
+
+
+def sin_tail(x2):  # P(x²) = (sin x / x − 1)/x²
+    if x2 == 0:
+        return -mp.mpf(1) / 6
+    x = mp.sqrt(x2)
+    return (mp.sin(x) / x - 1) / x2
+
+
+def fit_far():
+    coeffs = [float(c) for c in mp.chebyfit(atan_ratio, [0, 1], 22)]  # highest degree first
+    worst = worst_on_grid(coeffs, atan_ratio, mp.mpf(1), lambda x, p, fx: abs(p - fx) / fx)
+    low_first = list(reversed(coeffs))
+    print(f'far form F (degree 21 on [0, 1]): low {", ".join(repr(c) for c in low_first[:11])}')
+    print(f'    high {", ".join(repr(c) for c in low_first[11:])}')
+    print(f'    relative error: {mp.nstr(worst / mp.mpf(2) ** -52, 3)} eps')
+    quarter = (mp.pi / 2) ** 2
+    for name, f, scale in (('cos tail Q', cos_tail, lambda x: x ** 2), ('sin tail P', sin_tail, lambda x: x * mp.sqrt(x))):
+        c = [float(v) for v in mp.chebyfit(f, [0, quarter], 8)]
+        worst = worst_on_grid(c, f, quarter, lambda x, p, fx, scale=scale: abs(p - fx) * scale(x))
+        print(f'far form {name} (degree 7 on [0, (π/2)²]): {", ".join(repr(v) for v in reversed(c))}')
+        print(f'    absolute error of {name[:3]} x: {mp.nstr(worst / mp.mpf(2) ** -52, 3)} eps')
+
+
+fit_far()

@@ -191,8 +191,8 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_on(const GreatCircle<T, V>& arc, cons
 }
 
 /// The general form, never inlined: slerp()'s rare case in baseline builds (t beyond [−1, 2],
-/// non-finite input; double t outside [0, 1] for attitudes within 90°) kept out of the registers
-/// of loops over slerp(). Inlined beside the SSE2 kernels it made GCC spill theirs: a loop of
+/// non-finite input, double ends closer than 2^-300 rad with t outside [0, 1]) kept out of the
+/// registers of loops over slerp(). Inlined beside the SSE2 kernels it made GCC spill theirs: a loop of
 /// float slerp() took 7.8 ns per element on near ends instead of 6.6 (`bench_slerp`, -O3).
 template <typename T>
 HAMILTON_NOINLINE Quaternion<T> slerp_general(const Quaternion<T>& q1, const Quaternion<T>& q2, T t) {
@@ -217,8 +217,8 @@ HAMILTON_ALWAYS_INLINE Quaternion<T> slerp_vectorisable(const Quaternion<T>& q1,
 ///   angular rate (extrapolation).
 /// - Baseline x86-64 builds (SSE2 without AVX) take a shorter form for t ∈ [0, 1] and
 ///   attitudes within 90° of each other (kernels/slerp_sse2.hpp), and for t ∈ [−1, 2] otherwise
-///   a third (kernels/slerp_far_sse2.hpp: double's larger turns; float's larger turns and
-///   extrapolation, kernels/slerp_wide.hpp), within the same bounds.
+///   a third (kernels/slerp_far_sse2.hpp: larger turns and extrapolation; double's form in
+///   kernels/slerp_far.hpp, float's in kernels/slerp_wide.hpp), within the same bounds.
 /// Precondition: q1 and q2 are unit (the result is then unit to rounding).
 template <typename T>
 HAMILTON_ALWAYS_INLINE Quaternion<T> slerp(const Quaternion<T>& q1, const Quaternion<T>& q2, const type_identity_t<T>& t) {

@@ -1,22 +1,13 @@
 // hamilton/kernels/slerp_far_sse2.hpp — the far forms of slerp() for baseline x86-64 builds, where
 // the chord polynomials of kernels/slerp_sse2.hpp do not reach.
 //
-// Double: attitudes more than 90° apart (θ ∈ (π/4, π/2]) with t ∈ [−1, 2]. The general form's circle,
-//     q(t) = cos(tθ) q1 + sin(tθ) p/|v|,   p = q1 (0; v),   (q1·e; v) = q1* e,   e = ±q2,
-// with a shorter dependency chain than the general form's (slerp.hpp): no libm call, no
-// branch, one Cody–Waite step instead of the general reduction, and 1/|v| formed beside θ
-// rather than a division after sin(tθ). From A = |q1 − e|² and B = |q1 + e|², √A and √B in
-// one square root, then
-//     θ = π/2 + 2 atan v,   v = (√A − √B)/(√A + √B) ∈ [−tan(π/8), 0]   (tan(θ/2) = √A/√B),
-// atan v by the polynomial of core/fast_trig.hpp, and (cos tθ, sin tθ) (|tθ| ≤ π) from
-// tθ = kπ/2 + y, |y| ≤ π/4, by the polynomials of sin_cos_kernel in two lanes.
-// The arc's sign is the general form's, q1·q2 < 0 summed as detail::arc_dot sums it, so that
-// ends a half turn apart take the same arc on every path; t = 0 gives q1 and t = 1 gives ±q2
-// exactly. Here 32.5 ns per element against the general form's 45 and Eigen's 31
-// (`slerp_far/double`, -O3). Accuracy (tests/test_slerp.cpp, against long double by a different
-// formula): ≤ 2 eps for t ∈ [0, 1] (1.73 measured: θ from A and B carries one rounding more than
-// atan2(|v|, q1·e), which would put the square root and a division back on the chain) and ≤ 5 eps
-// for |t| ≤ 2.
+// Double: attitudes more than 90° apart (θ ∈ (π/4, π/2]) with t ∈ [−1, 2]: the far form of
+// kernels/slerp_far.hpp — the general form's circle from the nearer end, θ = π/2 − atan(d/|v|) by a
+// polynomial in d²/|v|² (no square root before it), cos and sin of τθ (|τθ| ≤ π/2) by polynomials
+// without a reduction; no libm call, one division and one square root beside it. The arc's sign is
+// the general form's (q1·q2 < 0 summed as detail::arc_dot sums it), so that ends a half turn apart
+// take the same arc on every path; t = 0 gives q1 and t = 1 gives ±q2 exactly.
+// `slerp_far/double` (-O3; independent random ends, t ∈ [−0.25, 1.25]): see benchmarks/README.md.
 //
 // Float: every angle with t ∈ [−1, 2] outside the chord polynomial's range (turns beyond 90°, and
 // extrapolation): the wide form of kernels/slerp_wide.hpp, in double from the float components
@@ -27,6 +18,7 @@
 
 #include <hamilton/core/config.hpp>
 #include <hamilton/core/fast_trig.hpp>
+#include <hamilton/kernels/slerp_far.hpp>
 #include <hamilton/kernels/slerp_wide.hpp>
 
 #if HAMILTON_SSE_SLERP
@@ -35,76 +27,51 @@
 namespace hamilton {
 namespace detail {
 
-/// (cos x, sin x) in the two lanes for x + x_lo, |x| ≤ π (a little beyond is fine), |x_lo| ≤ ulp(x): x = kπ/2 + y with
-/// k ∈ {−2, …, 2} in one Cody–Waite step (k π/2's first part exact, the first difference exact
-/// by Sterbenz's lemma), the Taylor polynomials of sin_cos_kernel for sin y and cos y in both
-/// lanes, then the quadrant: k for the sine, k + 1 for the cosine (cos x = sin(x + π/2)).
-HAMILTON_ALWAYS_INLINE __m128d cos_sin_half_turn_pd(double x, double x_lo) {
-  const int k = _mm_cvtsd_si32(_mm_set_sd(x * 0.6366197723675814));  // nearest (MXCSR)
-  const double kd = static_cast<double>(k);
-  const double y1 =
-      ((x - kd * 1.5707963267341256) - kd * 6.077100506303966e-11) + (x_lo - kd * 2.0222662487959506e-21);
-  const __m128d y = _mm_set1_pd(y1);
-  const __m128d z = _mm_mul_pd(y, y);
-  const __m128d z2 = _mm_mul_pd(z, z);
-  const __m128d z4 = _mm_mul_pd(z2, z2);
-  // Lane 0 the sine polynomial's coefficients, lane 1 the cosine's: one register each step.
-  const auto sc = [](double sv, double cv) { return _mm_set_pd(cv, sv); };
-  const __m128d p01 = _mm_add_pd(sc(-1.0 / 6.0, 1.0 / 24.0), _mm_mul_pd(z, sc(1.0 / 120.0, -1.0 / 720.0)));
-  const __m128d p23 = _mm_add_pd(sc(-1.0 / 5040.0, 1.0 / 40320.0), _mm_mul_pd(z, sc(1.0 / 362880.0, -1.0 / 3628800.0)));
-  const __m128d p45 =
-      _mm_add_pd(sc(-1.0 / 39916800.0, 1.0 / 479001600.0), _mm_mul_pd(z, sc(1.0 / 6227020800.0, -1.0 / 87178291200.0)));
-  const __m128d p67 = _mm_add_pd(sc(-1.0 / 1307674368000.0, 1.0 / 20922789888000.0),
-                                 _mm_mul_pd(z, sc(1.0 / 355687428096000.0, 0.0)));
-  const __m128d p = _mm_add_pd(_mm_add_pd(p01, _mm_mul_pd(z2, p23)), _mm_mul_pd(z4, _mm_add_pd(p45, _mm_mul_pd(z2, p67))));
-  // sin y = y + (y z) P, cos y = w + (((1 − w) − z/2) + z² Q) with w = 1 − z/2 (sin_cos_kernel).
-  const double zs = y1 * y1;
-  const double hz = 0.5 * zs;
-  const double w = 1.0 - hz;
-  const double s_y = y1 + (y1 * zs) * _mm_cvtsd_f64(p);
-  const double c_y = w + (((1.0 - w) - hz) + (zs * zs) * _mm_cvtsd_f64(_mm_unpackhi_pd(p, p)));
-  // Quadrant: the sine from k, the cosine from k + 1; odd takes the other polynomial, k & 2 negates.
-  const __m128d even_value = _mm_set1_pd(s_y), odd_value = _mm_set1_pd(c_y);
-  const __m128i kk = _mm_set_epi32(k + 1, k + 1, k, k);
-  const __m128i one = _mm_set1_epi32(1);
-  const __m128d odd = _mm_castsi128_pd(_mm_cmpeq_epi32(_mm_and_si128(kk, one), one));
-  const __m128d sign = _mm_castsi128_pd(_mm_slli_epi64(_mm_and_si128(kk, _mm_set_epi32(2, 0, 2, 0)), 30));
-  const __m128d r = _mm_or_pd(_mm_and_pd(odd, odd_value), _mm_andnot_pd(odd, even_value));  // lanes sin x, cos x
-  const __m128d signed_r = _mm_xor_pd(r, sign);
-  return _mm_shuffle_pd(signed_r, signed_r, 1);  // lanes cos x, sin x
+/// mask ? yes : no, lane by lane (each mask lane all ones or all zeros).
+HAMILTON_ALWAYS_INLINE __m128d select_pd(__m128d mask, __m128d yes, __m128d no) {
+  return _mm_or_pd(_mm_and_pd(mask, yes), _mm_andnot_pd(mask, no));
 }
 
-/// (cos tθ, sin tθ) for the far form's θ (see the top of this file), from AB = (A, B) for the
-/// end on q1's hemisphere.
-HAMILTON_ALWAYS_INLINE __m128d slerp_far_cos_sin(__m128d AB, double t) {
-  const __m128d roots = _mm_sqrt_pd(AB);  // √A, √B
-  const double sa = _mm_cvtsd_f64(roots), sb = _mm_cvtsd_f64(_mm_unpackhi_pd(roots, roots));
-  const double v = (sa - sb) / (sa + sb);
-  const double z = v * v;
-  const double P = atan_polynomial(z);
-  // θ = π/2 + 2 atan v = π/2 + 2v + 2vzP, π/2 in two parts, the small terms first.
-  constexpr double pio2_hi = 1.5707963267948966, pio2_lo = 6.123233995736766e-17;
-  // θ as hi + lo (Fast2Sum: |2v| < π/2), lo carried into the reduced argument, where it is not
-  // lost to the rounding of θ (t θ's own rounding stays).
-  const double v2 = 2.0 * v;
-  const double theta = pio2_hi + v2;
-  const double theta_lo = ((pio2_hi - theta) + v2) + ((v2 * z) * P + pio2_lo);
-  return cos_sin_half_turn_pd(t * theta, t * theta_lo);
+/// mask ? yes : no, lane by lane (float).
+HAMILTON_ALWAYS_INLINE __m128 select_ps(__m128 mask, __m128 yes, __m128 no) {
+  return _mm_or_ps(_mm_and_ps(mask, yes), _mm_andnot_ps(mask, no));
 }
 
-/// The far form (see the top of this file) of q1 and q2 (four doubles each, w x y z, 16-byte
-/// aligned; q2 also in registers as (b01, b23)), e = −q2 where dot = q1·q2 (arc_dot's sum) is
-/// negative, from minus_plus = (|q1 − q2|², |q1 + q2|²), into (r01, r23):
-///     r = cos(tθ) q1 + sin(tθ) p/|v|,   p = q1 (0; v),   (·; v) = q1* e,   e = ±q2,
-/// the general form's perpendicular (slerp.hpp: no cancellation for any θ, and |p| = |v| to
-/// rounding whatever q1's rounding), exactly e at t = 1 (and q1 at t = 0: sin 0 = 0, cos 0 = 1).
-HAMILTON_ALWAYS_INLINE void slerp_far_sse2(const double* q1, const double* q2, __m128d b01, __m128d b23,
-                                           __m128d minus_plus, double dot, double t, __m128d& r01,
-                                           __m128d& r23) {
+/// Two of slerp_far_estrin11 at once: lane 0 the polynomial of c0, lane 1 that of c1, both at u.
+HAMILTON_ALWAYS_INLINE __m128d slerp_far_estrin11_pd(const double* c0, const double* c1, double u1) {
+  const auto c = [&](int k) { return _mm_set_pd(c1[k], c0[k]); };
+  const __m128d u = _mm_set1_pd(u1);
+  const __m128d u2 = _mm_mul_pd(u, u), u4 = _mm_mul_pd(u2, u2), u8 = _mm_mul_pd(u4, u4);
+  const __m128d q0 = _mm_add_pd(_mm_add_pd(c(0), _mm_mul_pd(u, c(1))), _mm_mul_pd(u2, _mm_add_pd(c(2), _mm_mul_pd(u, c(3)))));
+  const __m128d q1 = _mm_add_pd(_mm_add_pd(c(4), _mm_mul_pd(u, c(5))), _mm_mul_pd(u2, _mm_add_pd(c(6), _mm_mul_pd(u, c(7)))));
+  const __m128d q2 = _mm_add_pd(_mm_add_pd(c(8), _mm_mul_pd(u, c(9))), _mm_mul_pd(u2, c(10)));
+  return _mm_add_pd(_mm_add_pd(q0, _mm_mul_pd(u4, q1)), _mm_mul_pd(u8, q2));
+}
+
+/// Two of slerp_far_estrin8 at once (lanes as slerp_far_estrin11_pd).
+HAMILTON_ALWAYS_INLINE __m128d slerp_far_estrin8_pd(const double* c0, const double* c1, double u1) {
+  const auto c = [&](int k) { return _mm_set_pd(c1[k], c0[k]); };
+  const __m128d u = _mm_set1_pd(u1);
+  const __m128d u2 = _mm_mul_pd(u, u), u4 = _mm_mul_pd(u2, u2);
+  const __m128d low = _mm_add_pd(_mm_add_pd(c(0), _mm_mul_pd(u, c(1))), _mm_mul_pd(u2, _mm_add_pd(c(2), _mm_mul_pd(u, c(3)))));
+  const __m128d high = _mm_add_pd(_mm_add_pd(c(4), _mm_mul_pd(u, c(5))), _mm_mul_pd(u2, _mm_add_pd(c(6), _mm_mul_pd(u, c(7)))));
+  return _mm_add_pd(low, _mm_mul_pd(u4, high));
+}
+
+/// The far form (kernels/slerp_far.hpp: slerp_far_double's operations in its order, the two halves
+/// of F and the two tails each in the lanes of one register) of q1 and q2 (four doubles each, w x y
+/// z, 16-byte aligned; q2 also in registers as (b01, b23)), e = −q2 where dot = q1·q2 (arc_dot's
+/// sum) is negative, into (r01, r23). Selects on masks rather than bools for the end it starts from
+/// (GCC would branch on those, and t is a coin toss in some loops); the arc's sign as a bool, which
+/// GCC turns into a branch whose outcome is known from the loads, so that the angle's chain starts
+/// before it (a mask there put the dot's sum on that chain: slower).
+HAMILTON_ALWAYS_INLINE void slerp_far_sse2(const double* q1, const double* q2, __m128d b01, __m128d b23, double dot,
+                                           double t, __m128d& r01, __m128d& r23) {
+  using C = SlerpFarDouble;
   const bool flip = dot < 0.0;
+  const double d = flip ? -dot : dot;
   const __m128d sign = _mm_set1_pd(flip ? -0.0 : 0.0);
   const __m128d e01 = _mm_xor_pd(b01, sign), e23 = _mm_xor_pd(b23, sign);
-  // v, p and 1/|v| beside θ.
   const double w1 = q1[0], x1 = q1[1], y1 = q1[2], z1 = q1[3];
   const double w2 = q2[0], x2 = q2[1], y2 = q2[2], z2 = q2[3];
   const double vx0 = (w1 * x2 - w2 * x1) - (y1 * z2 - z1 * y2);
@@ -113,16 +80,40 @@ HAMILTON_ALWAYS_INLINE void slerp_far_sse2(const double* q1, const double* q2, _
   const double vx = flip ? -vx0 : vx0, vy = flip ? -vy0 : vy0, vz = flip ? -vz0 : vz0;
   const __m128d p01 = _mm_set_pd(w1 * vx + y1 * vz - z1 * vy, -(x1 * vx) - y1 * vy - z1 * vz);
   const __m128d p23 = _mm_set_pd(w1 * vz + x1 * vy - y1 * vx, w1 * vy - x1 * vz + z1 * vx);
-  const __m128d norm_v = _mm_sqrt_pd(_mm_set1_pd((vx * vx + vy * vy) + vz * vz));
-  const __m128d inv_norm = _mm_div_pd(_mm_set1_pd(1.0), norm_v);
+  const double vv = (vx * vx + vy * vy) + vz * vz;
+  // θ (slerp_far_angle), F's halves in two lanes.
+  const double dd2 = d * d;
+  const bool near = dd2 > vv;
+  const double y = near ? vv / dd2 : dd2 / vv;
+  const double norm = std::sqrt(vv);
+  // w and 1/|v| in one division.
+  const __m128d quotients =
+      _mm_div_pd(_mm_set_pd(1.0, near ? norm : d), _mm_set_pd(vv > 0.0 ? norm : 1.0, near ? d : norm));
+  const double w = _mm_cvtsd_f64(quotients), inv_norm = _mm_cvtsd_f64(_mm_unpackhi_pd(quotients, quotients));
+  const __m128d halves = slerp_far_estrin11_pd(C::atan_ratio_low, C::atan_ratio_high, y);
+  const double yy = y * y, y8 = (yy * yy) * (yy * yy), y11 = (y8 * yy) * y;
+  const double wF = w * (_mm_cvtsd_f64(halves) + y11 * _mm_cvtsd_f64(_mm_unpackhi_pd(halves, halves)));
+  constexpr double pio2_hi = 1.5707963267948966, pio2_lo = 6.123233995736766e-17;
+  const double theta = near ? wF : pio2_hi - wF;
+  const double theta_lo = near ? 0.0 : ((pio2_hi - theta) - wF) + pio2_lo;
+  // The nearer end: q1 and p for t ≤ 1/2, else e and p' = |v|² q1 − d p with τ = 1 − t.
+  const __m128d second = _mm_cmpgt_pd(_mm_set1_pd(t), _mm_set1_pd(0.5));
+  const double tau = _mm_cvtsd_f64(select_pd(second, _mm_set_sd(1.0 - t), _mm_set_sd(t)));
   const __m128d a01 = _mm_load_pd(q1), a23 = _mm_load_pd(q1 + 2);
-  const __m128d cs = slerp_far_cos_sin(flip ? _mm_shuffle_pd(minus_plus, minus_plus, 1) : minus_plus, t);
-  const __m128d c = _mm_unpacklo_pd(cs, cs), s = _mm_mul_pd(_mm_unpackhi_pd(cs, cs), inv_norm);
-  const __m128d at_end = _mm_castsi128_pd(_mm_set1_epi64x(t == 1.0 ? -1 : 0));
-  const __m128d q01 = _mm_add_pd(_mm_mul_pd(c, a01), _mm_mul_pd(s, p01));
-  const __m128d q23 = _mm_add_pd(_mm_mul_pd(c, a23), _mm_mul_pd(s, p23));
-  r01 = _mm_or_pd(_mm_and_pd(at_end, e01), _mm_andnot_pd(at_end, q01));
-  r23 = _mm_or_pd(_mm_and_pd(at_end, e23), _mm_andnot_pd(at_end, q23));
+  const __m128d dd = _mm_set1_pd(d), vv2 = _mm_set1_pd(vv);
+  const __m128d toward01 = select_pd(second, _mm_sub_pd(_mm_mul_pd(vv2, a01), _mm_mul_pd(dd, p01)), p01);
+  const __m128d toward23 = select_pd(second, _mm_sub_pd(_mm_mul_pd(vv2, a23), _mm_mul_pd(dd, p23)), p23);
+  const __m128d start01 = select_pd(second, e01, a01), start23 = select_pd(second, e23, a23);
+  // cos τθ and sin τθ / |v| (slerp_far_cos_sin), the tails in two lanes.
+  const double x = tau * theta, x_lo = tau * theta_lo;
+  const double u = x * x + (2.0 * x) * x_lo;
+  const __m128d tails = slerp_far_estrin8_pd(C::cos_tail, C::sin_tail, u);
+  const double hu = 0.5 * u, wc = 1.0 - hu;
+  const __m128d c = _mm_set1_pd(wc + (((1.0 - wc) - hu) + (u * u) * _mm_cvtsd_f64(tails)));
+  const __m128d s =
+      _mm_set1_pd((x + (x_lo + (x * u) * _mm_cvtsd_f64(_mm_unpackhi_pd(tails, tails)))) * inv_norm);
+  r01 = _mm_add_pd(_mm_mul_pd(c, start01), _mm_mul_pd(s, toward01));
+  r23 = _mm_add_pd(_mm_mul_pd(c, start23), _mm_mul_pd(s, toward23));
 }
 
 /// The wide form of float slerp() (kernels/slerp_wide.hpp: t ∈ [−1, 2], any angle, in double from
@@ -164,12 +155,6 @@ HAMILTON_ALWAYS_INLINE void slerp_wide_sse2(__m128d a01, __m128d a23, __m128d b0
   const __m128d r01 = _mm_add_pd(_mm_mul_pd(k0, a01), _mm_mul_pd(k1, _mm_xor_pd(b01, sign)));
   const __m128d r23 = _mm_add_pd(_mm_mul_pd(k0, a23), _mm_mul_pd(k1, _mm_xor_pd(b23, sign)));
   _mm_store_ps(r, _mm_movelh_ps(_mm_cvtpd_ps(r01), _mm_cvtpd_ps(r23)));
-}
-
-/// Whether slerp()'s far form applies: t ∈ [−1, 2] and the chord A of the shorter arc
-/// beyond the chord polynomial's range (and finite: false for NaN).
-HAMILTON_ALWAYS_INLINE bool slerp_far_applies(double A, double max_chord2, double t) {
-  return t >= -1.0 && t <= 2.0 && A > max_chord2 && A <= 4.0;
 }
 
 /// Whether the wide form applies: t ∈ [−1, 2] and finite ends (A = min(|q1 ∓ q2|²) ≤ 4; false for

@@ -13,10 +13,10 @@
 // rounding does to A, so ends so close that A underflows need no scaling.
 //
 // Taken for t ∈ [0, 1] and ends at most π/4 apart on the unit sphere (θ ≤ π/4: attitudes within
-// 90°, A ≤ 2 − √2), which covers interpolation between samples of any real trajectory. Double
-// turns beyond 90° with t ∈ [−1, 2] take the far form of kernels/slerp_far_sse2.hpp from the same
-// A and B, float's other elements with t ∈ [−1, 2] (larger turns, extrapolation) its wide form;
-// other t and non-finite input return false and slerp() takes the general form (slerp.hpp). The polynomials are fits on exactly those ranges, computed for hamilton by
+// 90°, A ≤ 2 − √2), which covers interpolation between samples of any real trajectory. The other
+// elements with t ∈ [−1, 2] (larger turns, extrapolation) take the forms of kernels/slerp_far_sse2.hpp:
+// double's far form (kernels/slerp_far.hpp), float's wide form (kernels/slerp_wide.hpp); other t
+// and non-finite input return false and slerp() takes the general form (slerp.hpp). The polynomials are fits on exactly those ranges, computed for hamilton by
 // tools/fit_slerp_polynomials.py (mpmath, numpy), each below 0.1 eps before the kernel's rounding.
 //
 // Accuracy (tests/test_slerp.cpp, against long double by a different formula): ≤ 2 eps in
@@ -48,14 +48,6 @@ HAMILTON_ALWAYS_INLINE __m128 slerp_arc_dot_ps(__m128 a, __m128 b) {
   return _mm_add_ss(wxy, _mm_shuffle_ps(p, p, _MM_SHUFFLE(3, 3, 3, 3)));
 }
 
-HAMILTON_ALWAYS_INLINE __m128d select_pd(__m128d mask, __m128d yes, __m128d no) {
-  return _mm_or_pd(_mm_and_pd(mask, yes), _mm_andnot_pd(mask, no));
-}
-
-HAMILTON_ALWAYS_INLINE __m128 select_ps(__m128 mask, __m128 yes, __m128 no) {
-  return _mm_or_ps(_mm_and_ps(mask, yes), _mm_andnot_ps(mask, no));
-}
-
 /// q1·q2 as detail::arc_dot forms it (slerp.hpp: left to right; nothing contracts in a baseline
 /// x86-64 build): its sign decides the arc, so that ends a half turn apart take the same arc in
 /// every form.
@@ -76,7 +68,7 @@ HAMILTON_ALWAYS_INLINE __m128d sinc_tail(__m128d x2) {
 }
 
 /// slerp(q1, q2, t) into r for t ∈ [0, 1] and attitudes within 90° (see the top of this
-/// file), or by the far form for larger turns and t ∈ [−1, 2] (kernels/slerp_far_sse2.hpp),
+/// file), or by the far form for larger turns and for t ∈ [−1, 0) ∪ (1, 2] (kernels/slerp_far.hpp),
 /// returning true; false (r untouched) otherwise. Within 90°: A and B in parallel, z = A/B =
 /// tan²(θ/2), θ/2 = √z g(z) with g from the atan polynomial of fast_trig.hpp (so θ² = 4z g²),
 /// and θ/sin θ = g (1 + z) since sin θ = 2√z/(1 + z).
@@ -95,10 +87,10 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const double* q1, const double* q2, doubl
   const double A = _mm_cvtsd_f64(chord2);
   if (!(t >= 0.0 && t <= 1.0 && A <= slerp_sse2_max_chord2<double>)) {  // NaN as well
     // Attitudes more than 90° apart, or t ∈ [−1, 0) ∪ (1, 2]: the far form
-    // (kernels/slerp_far_sse2.hpp), or else the general one.
-    if (!slerp_far_applies(A, slerp_sse2_max_chord2<double>, t)) return false;
+    // (kernels/slerp_far.hpp), or else the general one.
+    if (!slerp_far_double_applies(A, t)) return false;
     __m128d r01, r23;
-    slerp_far_sse2(q1, q2, b01, b23, minus_plus, slerp_arc_dot(q1, q2), t, r01, r23);
+    slerp_far_sse2(q1, q2, b01, b23, slerp_arc_dot(q1, q2), t, r01, r23);
     _mm_store_pd(r, r01);
     _mm_store_pd(r + 2, r23);
     return true;
