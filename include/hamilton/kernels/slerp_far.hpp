@@ -13,16 +13,18 @@
 // (θ ≤ π/2) and ≤ π/2 for t ∈ [−1, 2]; the rounding of θ moves the point by at most |τ| of it, half
 // of what it moves the one-sided form by at t = 1; and t = 0 gives q1, t = 1 gives e exactly (τ = 0:
 // cos 0 = 1, sin 0 = 0), without a select.
-// θ = π/2 − atan w with w = d/|v| = cot θ ∈ [0, 1) (θ > π/4), atan w = w F(w²), F(y) = atan(√y)/√y:
-// a division by |v|² that needs no square root on the way to F (1/|v| is formed beside it), where the
-// form it replaces (atan of (√A − √B)/(√A + √B)) had a square root and a division one after the other.
+// θ = π/2 − atan w with w = d/|v| = cot θ ∈ [0, 1] for θ ≥ π/4, θ = atan w with w = |v|/d = tan θ
+// below (the far form also takes near ends with t outside [0, 1]); atan w = w F(w²),
+// F(y) = atan(√y)/√y: a division of squares that needs no square root on the way to F (w and 1/|v|
+// are formed beside it), where the form it replaces (atan of (√A − √B)/(√A + √B)) had a square root
+// and a division one after the other.
 // cos x = 1 − x²/2 + x⁴ Q(x²) and sin x = x + x³ P(x²) for |x| ≤ π/2, no argument reduction.
 // The polynomials are Chebyshev fits computed for hamilton by tools/fit_slerp_polynomials.py:
 // F of degree 21 on [0, 1] (0.08 eps relative, coefficients rounded), Q and P of degree 7 on
 // [0, (π/2)²] (0.07 and 0.16 eps of cos x and sin x at |x| = π/2; far less for t ∈ [0, 1]).
 // Accuracy (tests/test_slerp.cpp, against long double by a different formula): ≤ 2 eps for
-// t ∈ [0, 1], ≤ 5 eps for t ∈ [−1, 2] (1.67 and 2.06 measured on 4·10⁵ random pairs; the form it
-// replaces, 1.84 and 3.36).
+// t ∈ [0, 1], ≤ 5 eps for t ∈ [−1, 2] (1.41 and 2.18 measured there; on 4·10⁵ random pairs 1.67 and
+// 2.06, where the form it replaces gave 1.84 and 3.36).
 #pragma once
 
 #include <hamilton/core/scalar.hpp>

@@ -1,10 +1,11 @@
 // hamilton/kernels/slerp_far_sse2.hpp — the far forms of slerp() for baseline x86-64 builds, where
 // the chord polynomials of kernels/slerp_sse2.hpp do not reach.
 //
-// Double: attitudes more than 90° apart (θ ∈ (π/4, π/2]) with t ∈ [−1, 2]: the far form of
-// kernels/slerp_far.hpp — the general form's circle from the nearer end, θ = π/2 − atan(d/|v|) by a
-// polynomial in d²/|v|² (no square root before it), cos and sin of τθ (|τθ| ≤ π/2) by polynomials
-// without a reduction; no libm call, one division and one square root beside it. The arc's sign is
+// Double: attitudes more than 90° apart (θ ∈ (π/4, π/2]), and any angle with t outside [0, 1], for
+// t ∈ [−1, 2]: the far form of kernels/slerp_far.hpp — the general form's circle from the nearer end,
+// θ = π/2 − atan(d/|v|) (or atan(|v|/d) below π/4) by a polynomial in the ratio's square (no square
+// root before it), cos and sin of τθ (|τθ| ≤ π/2) by polynomials without a reduction; no libm call,
+// the square root and the divisions for 1/|v| and the ratio itself beside the polynomial. The arc's sign is
 // the general form's (q1·q2 < 0 summed as detail::arc_dot sums it), so that ends a half turn apart
 // take the same arc on every path; t = 0 gives q1 and t = 1 gives ±q2 exactly.
 // `slerp_far/double` (-O3; independent random ends, t ∈ [−0.25, 1.25]): see benchmarks/README.md.
@@ -63,8 +64,8 @@ HAMILTON_ALWAYS_INLINE __m128d slerp_far_estrin8_pd(const double* c0, const doub
 /// z, 16-byte aligned; q2 also in registers as (b01, b23)), e = −q2 where dot = q1·q2 (arc_dot's
 /// sum) is negative, into (r01, r23). Selects on masks rather than bools for the end it starts from
 /// (GCC would branch on those, and t is a coin toss in some loops); the arc's sign as a bool, which
-/// GCC turns into a branch whose outcome is known from the loads, so that the angle's chain starts
-/// before it (a mask there put the dot's sum on that chain: slower).
+/// GCC turns into a branch whose outcome is known soon after the loads (a mask there measured 4 %
+/// slower on random ends).
 HAMILTON_ALWAYS_INLINE void slerp_far_sse2(const double* q1, const double* q2, __m128d b01, __m128d b23, double dot,
                                            double t, __m128d& r01, __m128d& r23) {
   using C = SlerpFarDouble;
