@@ -299,8 +299,10 @@ TEST_CASE("float slerp for turns beyond 90° and t in [-1, 2]: 2 eps on [0, 1], 
 
 // The double far form (kernels/slerp_far.hpp, in plain C++ here, so checked in every build), and
 // slerp() where the baseline form takes it (turns beyond 90°, t outside [0, 1]: its bits there, as the
-// SSE2 kernel's operations): the adversarial pairs above (angles from 10^-300) and independent random
-// attitudes (four in five more than 90° apart), with t over [−1, 2].
+// SSE2 kernel's operations): the adversarial pairs above (angles from 10^-300), independent random
+// attitudes (four in five more than 90° apart), and ends whose |q1·q2| lies within 10^-9 of where the
+// forms change (0.7: slerp() stops forming A to decide; √½: the Gram–Schmidt branch ends), with t
+// over [−1, 2].
 TEST_CASE("double slerp's far form: 2 eps on [0, 1] and 5 beyond for turns beyond 90° and t in [-1, 2], exact ends, slerp()'s bits",
           "[slerp]") {
   std::mt19937_64 g(49);
@@ -308,10 +310,18 @@ TEST_CASE("double slerp's far form: 2 eps on [0, 1] and 5 beyond for turns beyon
   const double ts[] = {-1.0, -0.5, -std::numeric_limits<double>::denorm_min(), 0.0, 0.5, std::nextafter(0.5, 1.0),
                        1.0, std::nextafter(1.0, 2.0), 1.5, 2.0};
   LD worst_inside = 0, worst_outside = 0, worst_norm = 0, worst_slerp = 0;
-  std::size_t taken = 0, far_inside = 0, compared = 0;
+  std::size_t taken = 0, far_inside = 0, compared = 0, gram_schmidt = 0;
   for (std::size_t n = 0; n < 40000; ++n) {
     AdversarialSlerpCase<double> c = adversarial_slerp_case<double>(g, n);
     if (n % 2) c = {to<double>(haar_quaternion(g)), to<double>(haar_quaternion(g)), 0.0, false};  // mostly beyond 90°
+    if (n % 8 == 3) {  // q1·q2 = ±(0.7 or √½)(1 + δ), |δ| ≤ 10^-9
+      const QuatL a = haar_quaternion(g);
+      const Vec3L u = random_unit_vector(g);
+      const LD d = (n % 16 == 3 ? 0.7L : std::sqrt(0.5L)) * (1 + static_cast<LD>(U(g) - 0.5) * 2e-9L);
+      const LD h = std::sqrt(1 - d * d);  // a (d; h u): a turn of 2 acos d
+      const QuatL b = a * QuatL(d, h * u(0), h * u(1), h * u(2));
+      c = {to<double>(a), to<double>(n % 32 < 16 ? b : QuatL(-b)), 0.0, false};
+    }
     const double t = n % 3 == 0 ? ts[(n / 3) % 10] : U(g);
     INFO("pair " << n << ", t = " << t);
     const hamilton::Quaterniond r = hamilton::slerp(c.a, c.b, t);
@@ -331,15 +341,19 @@ TEST_CASE("double slerp's far form: 2 eps on [0, 1] and 5 beyond for turns beyon
     const bool chord = inside && hamilton::detail::slerp_chord2(c.a.data(), c.b.data()) <=
                                      hamilton::detail::SlerpFarDouble::max_chord2;
     if (inside && !chord) ++far_inside;
+    const double dot = hamilton::dot(c.a, c.b);
+    if (hamilton::detail::slerp_far_gram_schmidt(dot * dot)) ++gram_schmidt;
     if (HAMILTON_SSE_SLERP && !fast_math && !chord) {
       ++compared;
       REQUIRE(std::memcmp(r.data(), f.data(), sizeof(r)) == 0);
     }
   }
-  INFO("the far form on " << taken << " pairs (" << far_inside << " beyond 90° with t in [0, 1]): " << in_eps<double>(worst_inside)
+  INFO("the far form on " << taken << " pairs (" << far_inside << " beyond 90° with t in [0, 1], " << gram_schmidt
+                          << " by Gram–Schmidt): " << in_eps<double>(worst_inside)
                           << " eps (norm " << in_eps<double>(worst_norm) << "), t outside " << in_eps<double>(worst_outside)
                           << " eps; slerp()'s bits on " << compared << " pairs; slerp() " << in_eps<double>(worst_slerp) << " eps");
   CHECK(far_inside > 1000);
+  CHECK(gram_schmidt > 10000);
   CHECK(in_eps<double>(worst_inside) <= 2);
   CHECK(in_eps<double>(worst_norm) <= 2);
   CHECK(in_eps<double>(worst_outside) <= 5);

@@ -9,7 +9,12 @@
 // p = q1 (0; v), evaluated from the nearer end:
 //     t ≤ 1/2:  q(t) = cos(τθ) q1 + sin(τθ) p/|v|,   τ = t,
 //     t > 1/2:  q(t) = cos(τθ) e + sin(τθ) p'/|v|,   τ = 1 − t (exact),   p' = e (0; −v) = |v|² q1 − d p,
-// the second the same circle run backwards from e (e* q1 = (d; −v)). So |τθ| ≤ π/4 for t ∈ [0, 1]
+// the second the same circle run backwards from e (e* q1 = (d; −v)). For attitudes 90° or more apart
+// (d² ≤ 1/2: slerp_far_gram_schmidt) the directions come without the relative rotation, by
+// Gram–Schmidt: p = e − d q1 and p' = q1 − d e, with |v|² = 1 − d² ≥ 1/2, so no cancellation (the
+// general form forms v because ends nearly equal or antipodal make e − d q1 a difference of nearly
+// equal quaternions; here |p| ≥ √½); nearer ends, which the far form takes for t outside [0, 1], keep
+// v. So |τθ| ≤ π/4 for t ∈ [0, 1]
 // (θ ≤ π/2) and ≤ π/2 for t ∈ [−1, 2]; the rounding of θ moves the point by at most |τ| of it, half
 // of what it moves the one-sided form by at t = 1; and t = 0 gives q1, t = 1 gives e exactly (τ = 0:
 // cos 0 = 1, sin 0 = 0), without a select.
@@ -23,8 +28,9 @@
 // F of degree 21 on [0, 1] (0.08 eps relative, coefficients rounded), Q and P of degree 7 on
 // [0, (π/2)²] (0.07 and 0.16 eps of cos x and sin x at |x| = π/2; far less for t ∈ [0, 1]).
 // Accuracy (tests/test_slerp.cpp, against long double by a different formula): ≤ 2 eps for
-// t ∈ [0, 1], ≤ 5 eps for t ∈ [−1, 2] (1.41 and 2.18 measured there; on 4·10⁵ random pairs 1.67 and
-// 2.06, where the form it replaces gave 1.84 and 3.36).
+// t ∈ [0, 1], ≤ 5 eps for t ∈ [−1, 2] (1.30 and 2.33 measured there; with p from v throughout, 1.41
+// and 2.18; the form before this one, θ from |q1 ∓ q2|² and run from q1 only, 1.84 and 3.36 on 4·10⁵
+// random pairs).
 #pragma once
 
 #include <hamilton/core/scalar.hpp>
@@ -115,6 +121,10 @@ HAMILTON_ALWAYS_INLINE bool slerp_far_double_applies(double A, double t) {
   return t >= -1.0 && t <= 2.0 && A >= 0x1p-600 && A <= 4.0;
 }
 
+/// Whether the far form takes its Gram–Schmidt branch, from d = |q1·q2|: d² ≤ 1/2 (θ ≥ π/4 to rounding:
+/// attitudes at least 90° apart), where p = e − d q1 has |p| = sin θ ≥ √½ and no cancellation.
+HAMILTON_ALWAYS_INLINE bool slerp_far_gram_schmidt(double dd) { return dd <= 0.5; }
+
 /// slerp(q1, q2, t) into r by the far form where slerp_far_double_applies (A as the SSE2 kernel forms
 /// it), returning true; false (r untouched) otherwise, NaN included. The reference of the kernels (above).
 /// Precondition: q1 and q2 unit, four doubles (w, x, y, z) each; r has room for four.
@@ -123,6 +133,24 @@ HAMILTON_ALWAYS_INLINE bool slerp_far_double(const double* q1, const double* q2,
   const double dot = ((q1[0] * q2[0] + q1[1] * q2[1]) + q1[2] * q2[2]) + q1[3] * q2[3];
   const bool flip = dot < 0.0;
   const double d = flip ? -dot : dot;
+  double e[4];
+  for (int i = 0; i < 4; ++i) e[i] = flip ? -q2[i] : q2[i];
+  const bool second = t > 0.5;
+  const double tau = second ? 1.0 - t : t;
+  double theta, theta_lo, inv_norm, c, s;
+  if (slerp_far_gram_schmidt(d * d)) {
+    // Attitudes 90° or more apart: |v|² = 1 − d², and the directions along the circle are
+    // p = e − d q1 at q1 and p' = q1 − d e at e.
+    slerp_far_angle(d, 1.0 - d * d, theta, theta_lo, inv_norm);
+    slerp_far_cos_sin(tau * theta, tau * theta_lo, inv_norm, c, s);
+    for (int i = 0; i < 4; ++i) {
+      const double start = second ? e[i] : q1[i];
+      const double other = second ? q1[i] : e[i];
+      r[i] = c * start + s * (other - d * start);
+    }
+    return true;
+  }
+  // Nearer ends (t outside [0, 1]): v from the relative rotation (see GreatCircle, slerp.hpp).
   const double w1 = q1[0], x1 = q1[1], y1 = q1[2], z1 = q1[3];
   const double w2 = q2[0], x2 = q2[1], y2 = q2[2], z2 = q2[3];
   const double vx0 = (w1 * x2 - w2 * x1) - (y1 * z2 - z1 * y2);
@@ -132,15 +160,10 @@ HAMILTON_ALWAYS_INLINE bool slerp_far_double(const double* q1, const double* q2,
   const double p[4] = {-(x1 * vx) - y1 * vy - z1 * vz, w1 * vx + y1 * vz - z1 * vy, w1 * vy - x1 * vz + z1 * vx,
                        w1 * vz + x1 * vy - y1 * vx};
   const double vv = (vx * vx + vy * vy) + vz * vz;
-  double theta, theta_lo, inv_norm;
   slerp_far_angle(d, vv, theta, theta_lo, inv_norm);
-  const bool second = t > 0.5;
-  const double tau = second ? 1.0 - t : t;
-  double c, s;
   slerp_far_cos_sin(tau * theta, tau * theta_lo, inv_norm, c, s);
   for (int i = 0; i < 4; ++i) {
-    const double e = flip ? -q2[i] : q2[i];
-    const double start = second ? e : q1[i];
+    const double start = second ? e[i] : q1[i];
     const double toward = second ? vv * q1[i] - d * p[i] : p[i];  // p' = |v|² q1 − d p
     r[i] = c * start + s * toward;
   }

@@ -57,13 +57,18 @@ HAMILTON_AVX2_KERNEL __attribute__((always_inline)) __m256d far_estrin8_4(const 
                        _mm256_mul_pd(u4, _mm256_add_pd(far_pair4(c, 4, u), _mm256_mul_pd(u2, far_pair4(c, 6, u)))));
 }
 
-/// One component of the far form's result, c start + s toward: (q1, p) where `second` is clear,
-/// (e, |v|² q1 − d p) where it is set (e = ±q2 by `negate`).
+/// One component of the far form's result, c start + s toward: start q1 where `second` is clear,
+/// e = ±q2 (by `negate`) where it is set; toward p and |v|² q1 − d p in the v-form lanes, e − d q1
+/// and q1 − d e in the Gram–Schmidt lanes (`gram_schmidt` set).
 HAMILTON_AVX2_KERNEL __attribute__((always_inline)) __m256d far_component4(__m256d a, __m256d b, __m256d p,
-                                                                           __m256d negate, __m256d second, __m256d vv,
-                                                                           __m256d d, __m256d c, __m256d s) {
-  const __m256d start = select4(second, _mm256_xor_pd(b, negate), a);
-  const __m256d toward = select4(second, _mm256_sub_pd(_mm256_mul_pd(vv, a), _mm256_mul_pd(d, p)), p);
+                                                                           __m256d negate, __m256d second,
+                                                                           __m256d gram_schmidt, __m256d vv, __m256d d,
+                                                                           __m256d c, __m256d s) {
+  const __m256d e = _mm256_xor_pd(b, negate);
+  const __m256d start = select4(second, e, a);
+  const __m256d other = select4(second, a, e);
+  const __m256d toward_v = select4(second, _mm256_sub_pd(_mm256_mul_pd(vv, a), _mm256_mul_pd(d, p)), p);
+  const __m256d toward = select4(gram_schmidt, _mm256_sub_pd(other, _mm256_mul_pd(d, start)), toward_v);
   return _mm256_add_pd(_mm256_mul_pd(c, start), _mm256_mul_pd(s, toward));
 }
 
@@ -100,9 +105,11 @@ HAMILTON_AVX2_KERNEL __attribute__((always_inline)) std::uint32_t slerp_far4(
   const __m256d px = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(aw, vx), _mm256_mul_pd(ay, vz)), _mm256_mul_pd(az, vy));
   const __m256d py = _mm256_add_pd(_mm256_sub_pd(_mm256_mul_pd(aw, vy), _mm256_mul_pd(ax, vz)), _mm256_mul_pd(az, vx));
   const __m256d pz = _mm256_sub_pd(_mm256_add_pd(_mm256_mul_pd(aw, vz), _mm256_mul_pd(ax, vy)), _mm256_mul_pd(ay, vx));
-  const __m256d vv = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy)), _mm256_mul_pd(vz, vz));
-  // θ (slerp_far_angle).
+  const __m256d vv_v = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(vx, vx), _mm256_mul_pd(vy, vy)), _mm256_mul_pd(vz, vz));
+  // |v|² = 1 − d² in the Gram–Schmidt lanes (slerp_far_gram_schmidt: d² ≤ 1/2), then θ (slerp_far_angle).
   const __m256d dd = _mm256_mul_pd(d, d);
+  const __m256d gram_schmidt = _mm256_cmp_pd(dd, _mm256_set1_pd(0.5), _CMP_LE_OQ);
+  const __m256d vv = select4(gram_schmidt, _mm256_sub_pd(one, dd), vv_v);
   const __m256d near = _mm256_cmp_pd(dd, vv, _CMP_GT_OQ);
   const __m256d y = _mm256_div_pd(select4(near, vv, dd), select4(near, dd, vv));
   const __m256d norm = _mm256_sqrt_pd(vv);
@@ -131,11 +138,11 @@ HAMILTON_AVX2_KERNEL __attribute__((always_inline)) std::uint32_t slerp_far4(
                         _mm256_mul_pd(_mm256_mul_pd(u, u), far_estrin8_4(C::cos_tail, u))));
   const __m256d s = _mm256_mul_pd(
       _mm256_add_pd(x, _mm256_add_pd(x_lo, _mm256_mul_pd(_mm256_mul_pd(x, u), far_estrin8_4(C::sin_tail, u)))), inv_norm);
-  // r = c start + s toward: (q1, p) for t ≤ 1/2, (e, |v|² q1 − d p) beyond.
-  rw = far_component4(aw, bw, pw, negate, second, vv, d, c, s);
-  rx = far_component4(ax, bx, px, negate, second, vv, d, c, s);
-  ry = far_component4(ay, by, py, negate, second, vv, d, c, s);
-  rz = far_component4(az, bz, pz, negate, second, vv, d, c, s);
+  // r = c start + s toward (far_component4).
+  rw = far_component4(aw, bw, pw, negate, second, gram_schmidt, vv, d, c, s);
+  rx = far_component4(ax, bx, px, negate, second, gram_schmidt, vv, d, c, s);
+  ry = far_component4(ay, by, py, negate, second, gram_schmidt, vv, d, c, s);
+  rz = far_component4(az, bz, pz, negate, second, gram_schmidt, vv, d, c, s);
   return ~lanes_in & 0xFu;
 }
 

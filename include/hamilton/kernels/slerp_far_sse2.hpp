@@ -7,7 +7,9 @@
 // root before it), cos and sin of τθ (|τθ| ≤ π/2) by polynomials without a reduction; no libm call,
 // the square root and the divisions for 1/|v| and the ratio itself beside the polynomial. The arc's sign is
 // the general form's (q1·q2 < 0 summed as detail::arc_dot sums it), so that ends a half turn apart
-// take the same arc on every path; t = 0 gives q1 and t = 1 gives ±q2 exactly.
+// take the same arc on every path; t = 0 gives q1 and t = 1 gives ±q2 exactly. Attitudes 90° or more
+// apart take its Gram–Schmidt branch (slerp_far_gram_schmidt_sse2: no relative rotation, |v|² = 1 − d²,
+// one form of θ), about 40 fewer operations.
 // `slerp_far/double` (-O3; independent random ends, t ∈ [−0.25, 1.25]): see benchmarks/README.md.
 //
 // Float: every angle with t ∈ [−1, 2] outside the chord polynomial's range (turns beyond 90°, and
@@ -36,6 +38,12 @@ HAMILTON_ALWAYS_INLINE __m128d select_pd(__m128d mask, __m128d yes, __m128d no) 
 /// mask ? yes : no, lane by lane (float).
 HAMILTON_ALWAYS_INLINE __m128 select_ps(__m128 mask, __m128 yes, __m128 no) {
   return _mm_or_ps(_mm_and_ps(mask, yes), _mm_andnot_ps(mask, no));
+}
+
+/// The sign bit in both lanes where flip, else zero: e = q2 xor this. (From the integer bits: under
+/// -fno-signed-zeros GCC may fold flip ? −0.0 : 0.0 to 0.)
+HAMILTON_ALWAYS_INLINE __m128d arc_sign_pd(bool flip) {
+  return _mm_castsi128_pd(_mm_set1_epi64x(flip ? static_cast<long long>(0x8000000000000000ull) : 0));
 }
 
 /// Two of slerp_far_estrin11 at once: lane 0 the polynomial of c0, lane 1 that of c1, both at u.
@@ -71,7 +79,7 @@ HAMILTON_ALWAYS_INLINE void slerp_far_sse2(const double* q1, const double* q2, _
   using C = SlerpFarDouble;
   const bool flip = dot < 0.0;
   const double d = flip ? -dot : dot;
-  const __m128d sign = _mm_set1_pd(flip ? -0.0 : 0.0);
+  const __m128d sign = arc_sign_pd(flip);
   const __m128d e01 = _mm_xor_pd(b01, sign), e23 = _mm_xor_pd(b23, sign);
   const double w1 = q1[0], x1 = q1[1], y1 = q1[2], z1 = q1[3];
   const double w2 = q2[0], x2 = q2[1], y2 = q2[2], z2 = q2[3];
@@ -106,6 +114,51 @@ HAMILTON_ALWAYS_INLINE void slerp_far_sse2(const double* q1, const double* q2, _
   const __m128d toward23 = select_pd(second, _mm_sub_pd(_mm_mul_pd(vv2, a23), _mm_mul_pd(dd, p23)), p23);
   const __m128d start01 = select_pd(second, e01, a01), start23 = select_pd(second, e23, a23);
   // cos τθ and sin τθ / |v| (slerp_far_cos_sin), the tails in two lanes.
+  const double x = tau * theta, x_lo = tau * theta_lo;
+  const double u = x * x + (2.0 * x) * x_lo;
+  const __m128d tails = slerp_far_estrin8_pd(C::cos_tail, C::sin_tail, u);
+  const double hu = 0.5 * u, wc = 1.0 - hu;
+  const __m128d c = _mm_set1_pd(wc + (((1.0 - wc) - hu) + (u * u) * _mm_cvtsd_f64(tails)));
+  const __m128d s =
+      _mm_set1_pd((x + (x_lo + (x * u) * _mm_cvtsd_f64(_mm_unpackhi_pd(tails, tails)))) * inv_norm);
+  r01 = _mm_add_pd(_mm_mul_pd(c, start01), _mm_mul_pd(s, toward01));
+  r23 = _mm_add_pd(_mm_mul_pd(c, start23), _mm_mul_pd(s, toward23));
+}
+
+/// The far form's Gram–Schmidt branch (kernels/slerp_far.hpp: slerp_far_double where
+/// slerp_far_gram_schmidt(d²), attitudes at least 90° apart), its operations in its order, with the
+/// arguments of slerp_far_sse2: |v|² = 1 − d², no relative rotation, and no choice between the two
+/// forms of θ (cot θ = d/|v| ≤ 1 there); the directions along the circle p = e − d q1 and p' = q1 − d e.
+HAMILTON_ALWAYS_INLINE void slerp_far_gram_schmidt_sse2(const double* q1, __m128d b01, __m128d b23, double dot, double t,
+                                                        __m128d& r01, __m128d& r23) {
+  using C = SlerpFarDouble;
+  const bool flip = dot < 0.0;
+  const double d = flip ? -dot : dot;
+  const __m128d sign = arc_sign_pd(flip);
+  const __m128d e01 = _mm_xor_pd(b01, sign), e23 = _mm_xor_pd(b23, sign);
+  const __m128d a01 = _mm_load_pd(q1), a23 = _mm_load_pd(q1 + 2);
+  // θ = π/2 − atan(d/|v|) (slerp_far_angle), w = d/|v| and 1/|v| in one division.
+  const double dd = d * d;
+  const double vv = 1.0 - dd;
+  const double y = dd / vv;
+  const double norm = std::sqrt(vv);
+  const __m128d quotients = _mm_div_pd(_mm_set_pd(1.0, d), _mm_set1_pd(norm));
+  const double w = _mm_cvtsd_f64(quotients), inv_norm = _mm_cvtsd_f64(_mm_unpackhi_pd(quotients, quotients));
+  const __m128d halves = slerp_far_estrin11_pd(C::atan_ratio_low, C::atan_ratio_high, y);
+  const double yy = y * y, y8 = (yy * yy) * (yy * yy), y11 = (y8 * yy) * y;
+  const double wF = w * (_mm_cvtsd_f64(halves) + y11 * _mm_cvtsd_f64(_mm_unpackhi_pd(halves, halves)));
+  constexpr double pio2_hi = 1.5707963267948966, pio2_lo = 6.123233995736766e-17;
+  const double theta = pio2_hi - wF;
+  const double theta_lo = ((pio2_hi - theta) - wF) + pio2_lo;
+  // The nearer end: from q1 toward e − d q1 for t ≤ 1/2, else from e toward q1 − d e, τ = 1 − t.
+  const __m128d second = _mm_cmpgt_pd(_mm_set1_pd(t), _mm_set1_pd(0.5));
+  const double tau = _mm_cvtsd_f64(select_pd(second, _mm_set_sd(1.0 - t), _mm_set_sd(t)));
+  const __m128d start01 = select_pd(second, e01, a01), start23 = select_pd(second, e23, a23);
+  const __m128d other01 = select_pd(second, a01, e01), other23 = select_pd(second, a23, e23);
+  const __m128d dv = _mm_set1_pd(d);
+  const __m128d toward01 = _mm_sub_pd(other01, _mm_mul_pd(dv, start01));
+  const __m128d toward23 = _mm_sub_pd(other23, _mm_mul_pd(dv, start23));
+  // cos τθ and sin τθ / |v| (slerp_far_cos_sin).
   const double x = tau * theta, x_lo = tau * theta_lo;
   const double u = x * x + (2.0 * x) * x_lo;
   const __m128d tails = slerp_far_estrin8_pd(C::cos_tail, C::sin_tail, u);

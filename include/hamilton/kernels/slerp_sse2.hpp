@@ -67,34 +67,13 @@ HAMILTON_ALWAYS_INLINE __m128d sinc_tail(__m128d x2) {
   return _mm_add_pd(_mm_add_pd(p01, _mm_mul_pd(x4, p23)), _mm_mul_pd(x8, p45));
 }
 
-/// slerp(q1, q2, t) into r for t ∈ [0, 1] and attitudes within 90° (see the top of this
-/// file), or by the far form for larger turns and for t ∈ [−1, 0) ∪ (1, 2] (kernels/slerp_far.hpp),
-/// returning true; false (r untouched) otherwise. Within 90°: A and B in parallel, z = A/B =
-/// tan²(θ/2), θ/2 = √z g(z) with g from the atan polynomial of fast_trig.hpp (so θ² = 4z g²),
-/// and θ/sin θ = g (1 + z) since sin θ = 2√z/(1 + z).
-/// Precondition: q1 and q2 unit, each four doubles (w, x, y, z) 16-byte aligned, as is r.
-HAMILTON_ALWAYS_INLINE bool slerp_sse2(const double* q1, const double* q2, double t, double* r) {
-  const __m128d a01 = _mm_load_pd(q1), a23 = _mm_load_pd(q1 + 2);
-  const __m128d b01 = _mm_load_pd(q2), b23 = _mm_load_pd(q2 + 2);
-  // |q1 ∓ q2|² side by side rather than the sign of q1·q2 first: one step shorter.
-  const __m128d m01 = _mm_sub_pd(a01, b01), m23 = _mm_sub_pd(a23, b23);
-  const __m128d s01 = _mm_add_pd(a01, b01), s23 = _mm_add_pd(a23, b23);
-  const __m128d mm = _mm_add_pd(_mm_mul_pd(m01, m01), _mm_mul_pd(m23, m23));
-  const __m128d ss = _mm_add_pd(_mm_mul_pd(s01, s01), _mm_mul_pd(s23, s23));
-  const __m128d minus_plus = _mm_add_pd(_mm_unpacklo_pd(mm, ss), _mm_unpackhi_pd(mm, ss));
-  const __m128d plus_minus = _mm_shuffle_pd(minus_plus, minus_plus, 1);
-  const __m128d chord2 = _mm_min_sd(minus_plus, plus_minus);  // A (lane 0)
+/// slerp_sse2's chord kernel (t ∈ [0, 1], attitudes within 90°) into r, from q1 = (a01, a23),
+/// q2 = (b01, b23), (|q1 − q2|², |q1 + q2|²) in minus_plus, the same swapped, and A in chord2:
+/// z = A/B = tan²(θ/2), θ/2 = √z g(z) with g from the atan polynomial of fast_trig.hpp (so
+/// θ² = 4z g²), and θ/sin θ = g (1 + z) since sin θ = 2√z/(1 + z).
+HAMILTON_ALWAYS_INLINE void slerp_chord_sse2(__m128d a01, __m128d a23, __m128d b01, __m128d b23, __m128d minus_plus,
+                                             __m128d plus_minus, __m128d chord2, double t, double* r) {
   const double A = _mm_cvtsd_f64(chord2);
-  if (!(t >= 0.0 && t <= 1.0 && A <= slerp_sse2_max_chord2<double>)) {  // NaN as well
-    // Attitudes more than 90° apart, or t ∈ [−1, 0) ∪ (1, 2]: the far form
-    // (kernels/slerp_far.hpp), or else the general one.
-    if (!slerp_far_double_applies(A, t)) return false;
-    __m128d r01, r23;
-    slerp_far_sse2(q1, q2, b01, b23, slerp_arc_dot(q1, q2), t, r01, r23);
-    _mm_store_pd(r, r01);
-    _mm_store_pd(r + 2, r23);
-    return true;
-  }
   const double z = _mm_cvtsd_f64(_mm_div_sd(chord2, _mm_max_sd(minus_plus, plus_minus)));
   // q2 negated where |q1 − q2| > |q1 + q2| (q1·q2 < 0): the shorter arc.
   const __m128d flip = _mm_cmpgt_pd(_mm_unpacklo_pd(minus_plus, minus_plus), _mm_unpackhi_pd(minus_plus, minus_plus));
@@ -122,6 +101,54 @@ HAMILTON_ALWAYS_INLINE bool slerp_sse2(const double* q1, const double* q2, doubl
   const __m128d c0 = _mm_unpacklo_pd(c, c), c1 = _mm_unpackhi_pd(c, c);
   _mm_store_pd(r, _mm_add_pd(_mm_mul_pd(c0, a01), _mm_mul_pd(c1, e01)));
   _mm_store_pd(r + 2, _mm_add_pd(_mm_mul_pd(c0, a23), _mm_mul_pd(c1, e23)));
+}
+
+
+/// slerp(q1, q2, t) into r for t ∈ [0, 1] and attitudes within 90° (see the top of this
+/// file), or by the far form for larger turns and for t ∈ [−1, 0) ∪ (1, 2] (kernels/slerp_far.hpp),
+/// returning true; false (r untouched) otherwise (slerp_chord_sse2 within 90°).
+/// Precondition: q1 and q2 unit, each four doubles (w, x, y, z) 16-byte aligned, as is r.
+HAMILTON_ALWAYS_INLINE bool slerp_sse2(const double* q1, const double* q2, double t, double* r) {
+  const __m128d a01 = _mm_load_pd(q1), a23 = _mm_load_pd(q1 + 2);
+  const __m128d b01 = _mm_load_pd(q2), b23 = _mm_load_pd(q2 + 2);
+  // Attitudes more than 91° apart (|q1·q2| ≤ 0.7) with t ∈ [−1, 2] go straight to the far form's
+  // Gram–Schmidt branch: unit ends have A ≥ 0.6 there, beyond the chord kernel and within the far
+  // form's range, so the decision below (and batch::slerp's kernels') would be the same. That test
+  // takes q1·q2 from the loaded registers (rounded otherwise than arc_dot, which is for the arc's sign:
+  // 0.01 is room enough); with arc_dot's eight scalar loads first, a loop of slerp() on ends within
+  // 90° took 18.7 ns per element instead of 15.9 (15.3 without the test). One call of that branch for
+  // both ways in: two made GCC spill the chord kernel's registers.
+  const __m128d products = _mm_add_pd(_mm_mul_pd(a01, b01), _mm_mul_pd(a23, b23));
+  const double dot_lanes = _mm_cvtsd_f64(_mm_add_sd(products, _mm_unpackhi_pd(products, products)));
+  __m128d r01, r23;
+  if (!(dot_lanes * dot_lanes <= 0.49 && t >= -1.0 && t <= 2.0)) {
+    // |q1 ∓ q2|² side by side rather than the sign of q1·q2 first: one step shorter.
+    const __m128d m01 = _mm_sub_pd(a01, b01), m23 = _mm_sub_pd(a23, b23);
+    const __m128d s01 = _mm_add_pd(a01, b01), s23 = _mm_add_pd(a23, b23);
+    const __m128d mm = _mm_add_pd(_mm_mul_pd(m01, m01), _mm_mul_pd(m23, m23));
+    const __m128d ss = _mm_add_pd(_mm_mul_pd(s01, s01), _mm_mul_pd(s23, s23));
+    const __m128d minus_plus = _mm_add_pd(_mm_unpacklo_pd(mm, ss), _mm_unpackhi_pd(mm, ss));
+    const __m128d plus_minus = _mm_shuffle_pd(minus_plus, minus_plus, 1);
+    const __m128d chord2 = _mm_min_sd(minus_plus, plus_minus);  // A (lane 0)
+    const double A = _mm_cvtsd_f64(chord2);
+    if (t >= 0.0 && t <= 1.0 && A <= slerp_sse2_max_chord2<double>) {
+      slerp_chord_sse2(a01, a23, b01, b23, minus_plus, plus_minus, chord2, t, r);
+      return true;
+    }
+    // Attitudes more than 90° apart, or t ∈ [−1, 0) ∪ (1, 2]: the far form (kernels/slerp_far.hpp),
+    // or else the general one (NaN as well).
+    if (!slerp_far_double_applies(A, t)) return false;
+    const double dot = slerp_arc_dot(q1, q2);
+    if (!slerp_far_gram_schmidt(dot * dot)) {
+      slerp_far_sse2(q1, q2, b01, b23, dot, t, r01, r23);
+      _mm_store_pd(r, r01);
+      _mm_store_pd(r + 2, r23);
+      return true;
+    }
+  }
+  slerp_far_gram_schmidt_sse2(q1, b01, b23, slerp_arc_dot(q1, q2), t, r01, r23);
+  _mm_store_pd(r, r01);
+  _mm_store_pd(r + 2, r23);
   return true;
 }
 
