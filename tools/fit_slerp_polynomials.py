@@ -136,8 +136,8 @@ def fit_wide(name, f, hi, degree, absolute):
     print(f'    {"absolute" if absolute else "relative"} error: {mp.nstr(worst, 3)}')
 
 
-fit_wide('F', atan_ratio, mp.mpf(1), 11, False)
-fit_wide('S', sinc, mp.pi ** 2, 7, True)
+fit_wide('F', atan_ratio, mp.mpf(1), 9, False)
+fit_wide('S', sinc, mp.pi ** 2, 6, True)
 
 
 def cos_tail(x2):  # Q(x²) = (cos x − 1 + x²/2)/x⁴

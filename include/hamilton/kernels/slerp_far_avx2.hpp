@@ -146,13 +146,13 @@ HAMILTON_AVX2_KERNEL __attribute__((always_inline)) std::uint32_t slerp_far4(
   return ~lanes_in & 0xFu;
 }
 
-/// ((k0 + y k1) + y2 (k2 + y k3)) + y4 (k4 + y k5): half of the wide form's F (slerp_wide_atan_ratio).
+/// ((k0 + y k1) + y2 (k2 + y k3)) + y4 k4: half of the wide form's F (slerp_wide_atan_ratio).
 HAMILTON_AVX2_KERNEL __attribute__((always_inline)) __m256d wide_half4(__m256d y, __m256d y2, __m256d y4,
                                                                        const double* k) {
   return _mm256_add_pd(
       _mm256_add_pd(_mm256_add_pd(_mm256_set1_pd(k[0]), _mm256_mul_pd(y, _mm256_set1_pd(k[1]))),
                     _mm256_mul_pd(y2, _mm256_add_pd(_mm256_set1_pd(k[2]), _mm256_mul_pd(y, _mm256_set1_pd(k[3]))))),
-      _mm256_mul_pd(y4, _mm256_add_pd(_mm256_set1_pd(k[4]), _mm256_mul_pd(y, _mm256_set1_pd(k[5])))));
+      _mm256_mul_pd(y4, _mm256_set1_pd(k[4])));
 }
 
 /// S(x²) = sin x / x, four lanes (slerp_wide_sinc).
@@ -162,7 +162,7 @@ HAMILTON_AVX2_KERNEL __attribute__((always_inline)) __m256d wide_sinc4(__m256d x
   const __m256d low = _mm256_add_pd(_mm256_add_pd(_mm256_set1_pd(S[0]), _mm256_mul_pd(x2, _mm256_set1_pd(S[1]))),
                                     _mm256_mul_pd(x4, _mm256_add_pd(_mm256_set1_pd(S[2]), _mm256_mul_pd(x2, _mm256_set1_pd(S[3])))));
   const __m256d high = _mm256_add_pd(_mm256_add_pd(_mm256_set1_pd(S[4]), _mm256_mul_pd(x2, _mm256_set1_pd(S[5]))),
-                                     _mm256_mul_pd(x4, _mm256_add_pd(_mm256_set1_pd(S[6]), _mm256_mul_pd(x2, _mm256_set1_pd(S[7])))));
+                                     _mm256_mul_pd(x4, _mm256_set1_pd(S[6])));
   return _mm256_add_pd(low, _mm256_mul_pd(x8, high));
 }
 

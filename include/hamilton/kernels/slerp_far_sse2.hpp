@@ -170,44 +170,63 @@ HAMILTON_ALWAYS_INLINE void slerp_far_gram_schmidt_sse2(const double* q1, __m128
   r23 = _mm_add_pd(_mm_mul_pd(c, start23), _mm_mul_pd(s, toward23));
 }
 
+/// S's coefficients each twice, a lane pair per coefficient (16-byte aligned), for slerp_wide_sse2.
+struct SlerpWideS2 {
+  alignas(16) static constexpr double pairs[14] = {
+      SlerpWideFloat::S[0], SlerpWideFloat::S[0], SlerpWideFloat::S[1], SlerpWideFloat::S[1],
+      SlerpWideFloat::S[2], SlerpWideFloat::S[2], SlerpWideFloat::S[3], SlerpWideFloat::S[3],
+      SlerpWideFloat::S[4], SlerpWideFloat::S[4], SlerpWideFloat::S[5], SlerpWideFloat::S[5],
+      SlerpWideFloat::S[6], SlerpWideFloat::S[6]};
+};
+
+/// p, with its target's values hidden from the optimiser (an empty asm that may change p): GCC
+/// then takes each pair of a table as a memory operand of the multiply or add rather than load
+/// one double and broadcast it, as it does with a constant it can see is uniform (seven
+/// shuffles fewer in the wide form: about 1 % faster on random ends).
+HAMILTON_ALWAYS_INLINE const double* opaque(const double* p) {
+  __asm__("" : "+r"(p));
+  return p;
+}
+
 /// The wide form of float slerp() (kernels/slerp_wide.hpp: t ∈ [−1, 2], any angle, in double from
 /// the float components), slerp_wide_float's operations in its order, from the components widened
 /// (a01, a23, b01, b23), minus_plus = (|q1 − q2|², |q1 + q2|²) as float forms them, widened, and
 /// q1·q2 in lane 0 of dot (arc_dot's sum in float), into r (four floats, 16-byte aligned). Both
-/// ratios A/B and B/A in one division, then the one of the arc that dot decides, so that the dot and
-/// its mask are formed off the chain; the two sines in two lanes.
+/// ratios A/B and B/A in one division, then the one of the arc that dot decides, so that the dot is
+/// formed off the chain; the two sines in two lanes; e = −q2 as the second coefficient's sign.
 HAMILTON_ALWAYS_INLINE void slerp_wide_sse2(__m128d a01, __m128d a23, __m128d b01, __m128d b23, __m128d minus_plus,
                                             __m128 dot, float t, float* r) {
   using C = SlerpWideFloat;
   const __m128d ratios = _mm_div_pd(minus_plus, _mm_shuffle_pd(minus_plus, minus_plus, 1));
-  const __m128 negative = _mm_cmplt_ss(dot, _mm_setzero_ps());
-  const __m128d flip = _mm_castsi128_pd(_mm_shuffle_epi32(_mm_castps_si128(negative), 0));
-  const double z =
-      _mm_cvtsd_f64(_mm_or_pd(_mm_and_pd(flip, _mm_unpackhi_pd(ratios, ratios)), _mm_andnot_pd(flip, ratios)));
+  // The arc as a bool (GCC branches on it; the branch resolves soon after the loads): 5 % faster on
+  // random ends than a select on the mask, which put three operations between the division and F.
+  const bool negative = _mm_cvtss_f32(dot) < 0.0f;
+  const double z = negative ? _mm_cvtsd_f64(_mm_unpackhi_pd(ratios, ratios)) : _mm_cvtsd_f64(ratios);
   // F(z) = E(z²) + z O(z²), E in lane 0 and O in lane 1.
   const auto eo = [](int k) { return _mm_set_pd(C::F_odd[k], C::F_even[k]); };
   const __m128d y = _mm_set1_pd(z * z);
   const __m128d y2 = _mm_mul_pd(y, y), y4 = _mm_mul_pd(y2, y2);
   const __m128d p01 = _mm_add_pd(eo(0), _mm_mul_pd(y, eo(1)));
   const __m128d p23 = _mm_add_pd(eo(2), _mm_mul_pd(y, eo(3)));
-  const __m128d p45 = _mm_add_pd(eo(4), _mm_mul_pd(y, eo(5)));
-  const __m128d even_odd = _mm_add_pd(_mm_add_pd(p01, _mm_mul_pd(y2, p23)), _mm_mul_pd(y4, p45));
+  const __m128d even_odd = _mm_add_pd(_mm_add_pd(p01, _mm_mul_pd(y2, p23)), _mm_mul_pd(y4, eo(4)));
   const double F = _mm_cvtsd_f64(even_odd) + z * _mm_cvtsd_f64(_mm_unpackhi_pd(even_odd, even_odd));
   // Lanes w = 1 − t and w = t (both exact): x² = w²θ², w θ/sin θ, S(x²), their product.
   const double td = static_cast<double>(t);
   const __m128d w = _mm_set_pd(td, 1.0 - td);
   const __m128d x2 = _mm_mul_pd(_mm_mul_pd(w, w), _mm_set1_pd(((4.0 * z) * F) * F));
-  const __m128d wg = _mm_mul_pd(w, _mm_set1_pd(F * (1.0 + z)));
-  const auto s = [](int k) { return _mm_set1_pd(C::S[k]); };
+  // k1 e = (−k1) q2 where e = −q2, the same bits: the sign goes on w θ/sin θ's second lane.
+  const __m128d e_sign = _mm_castsi128_pd(_mm_set_epi64x(negative ? static_cast<long long>(0x8000000000000000ull) : 0, 0));
+  const __m128d wg = _mm_xor_pd(_mm_mul_pd(w, _mm_set1_pd(F * (1.0 + z))), e_sign);
+  const double* S2 = opaque(SlerpWideS2::pairs);
+  const auto s = [&](int k) { return _mm_load_pd(S2 + 2 * k); };
   const __m128d x4 = _mm_mul_pd(x2, x2), x8 = _mm_mul_pd(x4, x4);
   const __m128d S = _mm_add_pd(
       _mm_add_pd(_mm_add_pd(s(0), _mm_mul_pd(x2, s(1))), _mm_mul_pd(x4, _mm_add_pd(s(2), _mm_mul_pd(x2, s(3))))),
-      _mm_mul_pd(x8, _mm_add_pd(_mm_add_pd(s(4), _mm_mul_pd(x2, s(5))), _mm_mul_pd(x4, _mm_add_pd(s(6), _mm_mul_pd(x2, s(7)))))));
+      _mm_mul_pd(x8, _mm_add_pd(_mm_add_pd(s(4), _mm_mul_pd(x2, s(5))), _mm_mul_pd(x4, s(6)))));
   const __m128d k = _mm_mul_pd(wg, S);
   const __m128d k0 = _mm_unpacklo_pd(k, k), k1 = _mm_unpackhi_pd(k, k);
-  const __m128d sign = _mm_and_pd(flip, _mm_set1_pd(-0.0));
-  const __m128d r01 = _mm_add_pd(_mm_mul_pd(k0, a01), _mm_mul_pd(k1, _mm_xor_pd(b01, sign)));
-  const __m128d r23 = _mm_add_pd(_mm_mul_pd(k0, a23), _mm_mul_pd(k1, _mm_xor_pd(b23, sign)));
+  const __m128d r01 = _mm_add_pd(_mm_mul_pd(k0, a01), _mm_mul_pd(k1, b01));
+  const __m128d r23 = _mm_add_pd(_mm_mul_pd(k0, a23), _mm_mul_pd(k1, b23));
   _mm_store_ps(r, _mm_movelh_ps(_mm_cvtpd_ps(r01), _mm_cvtpd_ps(r23)));
 }
 

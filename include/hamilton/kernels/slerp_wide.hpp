@@ -13,10 +13,11 @@
 // with F over the whole of [0, 1] and S over [0, π²] (|wθ| ≤ π for t ∈ [−1, 2]). No square root,
 // no reduction, one division. z is a ratio, so ends unit only to float's rounding give the angle
 // between their directions. The polynomials are Chebyshev fits computed for hamilton by
-// tools/fit_slerp_polynomials.py: F of degree 11 (relative error 7e-11), S of degree 7 (absolute
-// error of sin x 2e-11), far below float's rounding.
+// tools/fit_slerp_polynomials.py: F of degree 9 (relative error 2.8e-9), S of degree 6 (absolute
+// error of sin x 2.3e-9), below a twentieth of float's rounding (degrees 11 and 7 until 2026-12-24:
+// four operations more, a loop of slerp() on random ends 2 % slower).
 // Exact ends without a select: equal ends give z = 0, and t = 0 or t = 1 one coefficient exactly 0
-// (sin 0) and the other 1 to within 1e-10; a float times such a factor rounds back to itself
+// (sin 0) and the other 1 to within 4e-9; a float times such a factor rounds back to itself
 // (|k − 1| < 2^-25), so the result is q1, or e, exactly.
 // Accuracy (tests/test_slerp.cpp, against long double by a different formula): ≤ 2 eps for
 // t ∈ [0, 1], ≤ 5 eps beyond (0.87 and 1.23 measured on the adversarial pairs there).
@@ -29,15 +30,15 @@ namespace detail {
 
 /// The coefficients of the wide form (see the top of this file), as fitted.
 struct SlerpWideFloat {
-  /// F(z) = E(z²) + z O(z²): E's coefficients (of z⁰, z², …, z¹⁰) and O's (of z¹, z³, …, z¹¹).
-  static constexpr double F_even[6] = {0.9999999999293037,   0.19999901102171555,  0.11091922963683302,
-                                       0.07228278345377252,  0.033826218952786875, 0.00473248419342192};
-  static constexpr double F_odd[6] = {-0.3333333129088999,  -0.14283813255743194,  -0.08974171958363882,
-                                      -0.05395668057137172, -0.015828322749149415, -0.0006633954571104787};
+  /// F(z) = E(z²) + z O(z²): E's coefficients (of z⁰, z², …, z⁸) and O's (of z¹, z³, …, z⁹).
+  static constexpr double F_even[5] = {0.9999999971605454, 0.19998075281148714, 0.10932341501303093,
+                                       0.05708955593030619, 0.010487649254949306};
+  static constexpr double F_odd[5] = {-0.3333327629198255, -0.14260016082820906, -0.08349724968301601,
+                                      -0.030351864785781172, -0.0017011700640685973};
   /// S(y) = Σ S[k] y^k, y = x².
-  static constexpr double S[8] = {0.999999999993119,     -0.1666666665774057,    0.008333333143185814,
-                                  -0.0001984125439331171, 2.7556701970341756e-06, -2.5038681868588084e-08,
-                                  1.589647453347059e-10,  -6.610123743444017e-13};
+  static constexpr double S[7] = {0.9999999992502202,     -0.166666659218917,      0.008333321235977286,
+                                  -0.00019840531555422378, 2.753580048579453e-06,  -2.4728366504509055e-08,
+                                  1.3611596264829657e-10};
 };
 
 /// F(z) = atan(√z)/√z for z ∈ [0, 1], in the kernels' order (Estrin in y = z², E and O side by side).
@@ -45,10 +46,8 @@ HAMILTON_ALWAYS_INLINE double slerp_wide_atan_ratio(double z) {
   using C = SlerpWideFloat;
   const double y = z * z;
   const double y2 = y * y, y4 = y2 * y2;
-  const double e = ((C::F_even[0] + y * C::F_even[1]) + y2 * (C::F_even[2] + y * C::F_even[3])) +
-                   y4 * (C::F_even[4] + y * C::F_even[5]);
-  const double o = ((C::F_odd[0] + y * C::F_odd[1]) + y2 * (C::F_odd[2] + y * C::F_odd[3])) +
-                   y4 * (C::F_odd[4] + y * C::F_odd[5]);
+  const double e = ((C::F_even[0] + y * C::F_even[1]) + y2 * (C::F_even[2] + y * C::F_even[3])) + y4 * C::F_even[4];
+  const double o = ((C::F_odd[0] + y * C::F_odd[1]) + y2 * (C::F_odd[2] + y * C::F_odd[3])) + y4 * C::F_odd[4];
   return e + z * o;
 }
 
@@ -56,8 +55,7 @@ HAMILTON_ALWAYS_INLINE double slerp_wide_atan_ratio(double z) {
 HAMILTON_ALWAYS_INLINE double slerp_wide_sinc(double x2) {
   using C = SlerpWideFloat;
   const double x4 = x2 * x2, x8 = x4 * x4;
-  return ((C::S[0] + x2 * C::S[1]) + x4 * (C::S[2] + x2 * C::S[3])) +
-         x8 * ((C::S[4] + x2 * C::S[5]) + x4 * (C::S[6] + x2 * C::S[7]));
+  return ((C::S[0] + x2 * C::S[1]) + x4 * (C::S[2] + x2 * C::S[3])) + x8 * ((C::S[4] + x2 * C::S[5]) + x4 * C::S[6]);
 }
 
 /// The coefficients (sin((1 − t)θ)/sin θ, sin(tθ)/sin θ) from z = tan²(θ/2) and t.
