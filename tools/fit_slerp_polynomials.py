@@ -9,8 +9,8 @@ Float: sin(wθ)/sin θ = w + w (1 − u) A H(A, u) with u = w², A = 4 sin²(θ/
 H = Σ_k A^k h_k(u), h_k of degrees 0, 1, 2, 2, 1: a least-squares fit (numpy) of the
 coefficient's relative error on a 60 × 60 Chebyshev grid of [0, 2 − √2] × [0, 1], reweighted
 (Lawson) towards the minimax fit, the function itself evaluated in mpmath.
-Wide form: F(z) = atan(√z)/√z on z ∈ [0, 1] (degree 11, printed as its even and odd coefficients)
-and S(x²) = sin x / x on x² ∈ [0, π²] (degree 7), Chebyshev fits (mpmath's chebyfit) in double.
+Wide form: F(z) = atan(√z)/√z on z ∈ [0, 1] (degree 9, printed as its even and odd coefficients)
+and S(x²) = sin x / x on x² ∈ [0, π²] (degree 6), Chebyshev fits (mpmath's chebyfit) in double.
 Double far form (include/hamilton/kernels/slerp_far.hpp): F(y) = atan(√y)/√y on y ∈ [0, 1]
 (degree 21, printed as its low and high halves: F = low(y) + y¹¹ high(y)), and the tails of cos x =
 1 − x²/2 + x⁴ Q(x²) and sin x = x + x³ P(x²) on x² ∈ [0, (π/2)²] (degree 7), in double.

@@ -15,7 +15,7 @@
 // Float: every angle with t ∈ [−1, 2] outside the chord polynomial's range (turns beyond 90°, and
 // extrapolation): the wide form of kernels/slerp_wide.hpp, in double from the float components
 // and rounded once — no square root, no reduction, one division, the two sines in two lanes.
-// `slerp_far/float` 15.2 ns per element against 31.8 by the general form and Eigen's 17.4 (-O3;
+// `slerp_far/float` 13.9–14.2 ns per element against 31.8 by the general form and Eigen's 18.1–18.9 (-O3;
 // independent random ends, t ∈ [−0.25, 1.25]); 1.19 eps on the accuracy table's pairs.
 #pragma once
 
@@ -126,9 +126,10 @@ HAMILTON_ALWAYS_INLINE void slerp_far_sse2(const double* q1, const double* q2, _
 }
 
 /// The far form's Gram–Schmidt branch (kernels/slerp_far.hpp: slerp_far_double where
-/// slerp_far_gram_schmidt(d²), attitudes at least 90° apart), its operations in its order, with the
-/// arguments of slerp_far_sse2: |v|² = 1 − d², no relative rotation, and no choice between the two
-/// forms of θ (cot θ = d/|v| ≤ 1 there); the directions along the circle p = e − d q1 and p' = q1 − d e.
+/// slerp_far_gram_schmidt(d²), attitudes at least 90° apart), its operations in its order, from q1
+/// (four doubles, 16-byte aligned), q2 in registers (b01, b23), dot = q1·q2 (arc_dot's sum) and t,
+/// into (r01, r23): |v|² = 1 − d², no relative rotation, and no choice between the two forms of θ
+/// (cot θ = d/|v| ≤ 1 there); the directions along the circle p = e − d q1 and p' = q1 − d e.
 HAMILTON_ALWAYS_INLINE void slerp_far_gram_schmidt_sse2(const double* q1, __m128d b01, __m128d b23, double dot, double t,
                                                         __m128d& r01, __m128d& r23) {
   using C = SlerpFarDouble;
@@ -172,6 +173,7 @@ HAMILTON_ALWAYS_INLINE void slerp_far_gram_schmidt_sse2(const double* q1, __m128
 
 /// S's coefficients each twice, a lane pair per coefficient (16-byte aligned), for slerp_wide_sse2.
 struct SlerpWideS2 {
+  /// S[0], S[0], S[1], S[1], …, S[6], S[6].
   alignas(16) static constexpr double pairs[14] = {
       SlerpWideFloat::S[0], SlerpWideFloat::S[0], SlerpWideFloat::S[1], SlerpWideFloat::S[1],
       SlerpWideFloat::S[2], SlerpWideFloat::S[2], SlerpWideFloat::S[3], SlerpWideFloat::S[3],
