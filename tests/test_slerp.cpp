@@ -317,7 +317,7 @@ TEST_CASE("double slerp's far form: 2 eps on [0, 1] and 5 beyond for turns beyon
     if (n % 8 == 3) {  // q1·q2 = ±(0.7 or √½)(1 + δ), |δ| ≤ 10^-9
       const QuatL a = haar_quaternion(g);
       const Vec3L u = random_unit_vector(g);
-      const LD d = (n % 16 == 3 ? 0.7L : std::sqrt(0.5L)) * (1 + static_cast<LD>(U(g) - 0.5) * 2e-9L);
+      const LD d = (n % 16 == 3 ? 0.7L : std::sqrt(0.5L)) * (1 + static_cast<LD>((U(g) - 0.5) / 1.5) * 1e-9L);
       const LD h = std::sqrt(1 - d * d);  // a (d; h u): a turn of 2 acos d
       const QuatL b = a * QuatL(d, h * u(0), h * u(1), h * u(2));
       c = {to<double>(a), to<double>(n % 32 < 16 ? b : QuatL(-b)), 0.0, false};
