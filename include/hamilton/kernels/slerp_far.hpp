@@ -28,7 +28,7 @@
 // F of degree 21 on [0, 1] (0.08 eps relative, coefficients rounded), Q and P of degree 7 on
 // [0, (π/2)²] (0.07 and 0.16 eps of cos x and sin x at |x| = π/2; far less for t ∈ [0, 1]).
 // Accuracy (tests/test_slerp.cpp, against long double by a different formula): ≤ 2 eps for
-// t ∈ [0, 1], ≤ 5 eps for t ∈ [−1, 2] (1.30 and 2.33 measured there; with p from v throughout, 1.41
+// t ∈ [0, 1], ≤ 5 eps for t ∈ [−1, 2] (1.30 and 2.54 measured there; with p from v throughout, 1.41
 // and 2.18; the form before this one, θ from |q1 ∓ q2|² and run from q1 only, 1.84 and 3.36 on 4·10⁵
 // random pairs).
 #pragma once
