@@ -67,6 +67,31 @@ HAMILTON_ALWAYS_INLINE __m128d slerp_far_estrin8_pd(const double* c0, const doub
   return _mm_add_pd(low, _mm_mul_pd(u4, high));
 }
 
+/// w F(y) = atan w for y = w² ∈ [0, 1] (slerp_far_angle's wF): F's halves in the lanes of one register.
+HAMILTON_ALWAYS_INLINE double slerp_far_atan_sse2(double w, double y) {
+  using C = SlerpFarDouble;
+  const __m128d halves = slerp_far_estrin11_pd(C::atan_ratio_low, C::atan_ratio_high, y);
+  const double yy = y * y, y8 = (yy * yy) * (yy * yy), y11 = (y8 * yy) * y;
+  return w * (_mm_cvtsd_f64(halves) + y11 * _mm_cvtsd_f64(_mm_unpackhi_pd(halves, halves)));
+}
+
+/// r = cos(τθ) start + (sin(τθ)/|v|) toward into (r01, r23), θ as theta + theta_lo: cos and sin by
+/// slerp_far_cos_sin's operations, the two tails in the lanes of one register.
+HAMILTON_ALWAYS_INLINE void slerp_far_point_sse2(double tau, double theta, double theta_lo, double inv_norm,
+                                                 __m128d start01, __m128d start23, __m128d toward01, __m128d toward23,
+                                                 __m128d& r01, __m128d& r23) {
+  using C = SlerpFarDouble;
+  const double x = tau * theta, x_lo = tau * theta_lo;
+  const double u = x * x + (2.0 * x) * x_lo;
+  const __m128d tails = slerp_far_estrin8_pd(C::cos_tail, C::sin_tail, u);
+  const double hu = 0.5 * u, wc = 1.0 - hu;
+  const __m128d c = _mm_set1_pd(wc + (((1.0 - wc) - hu) + (u * u) * _mm_cvtsd_f64(tails)));
+  const __m128d s =
+      _mm_set1_pd((x + (x_lo + (x * u) * _mm_cvtsd_f64(_mm_unpackhi_pd(tails, tails)))) * inv_norm);
+  r01 = _mm_add_pd(_mm_mul_pd(c, start01), _mm_mul_pd(s, toward01));
+  r23 = _mm_add_pd(_mm_mul_pd(c, start23), _mm_mul_pd(s, toward23));
+}
+
 /// The far form (kernels/slerp_far.hpp: slerp_far_double's operations in its order, the two halves
 /// of F and the two tails each in the lanes of one register) of q1 and q2 (four doubles each, w x y
 /// z, 16-byte aligned; q2 also in registers as (b01, b23)), e = −q2 where dot = q1·q2 (arc_dot's
@@ -76,7 +101,6 @@ HAMILTON_ALWAYS_INLINE __m128d slerp_far_estrin8_pd(const double* c0, const doub
 /// slower on random ends).
 HAMILTON_ALWAYS_INLINE void slerp_far_sse2(const double* q1, const double* q2, __m128d b01, __m128d b23, double dot,
                                            double t, __m128d& r01, __m128d& r23) {
-  using C = SlerpFarDouble;
   const bool flip = dot < 0.0;
   const double d = flip ? -dot : dot;
   const __m128d sign = arc_sign_pd(flip);
@@ -99,9 +123,7 @@ HAMILTON_ALWAYS_INLINE void slerp_far_sse2(const double* q1, const double* q2, _
   const __m128d quotients =
       _mm_div_pd(_mm_set_pd(1.0, near ? norm : d), _mm_set_pd(vv > 0.0 ? norm : 1.0, near ? d : norm));
   const double w = _mm_cvtsd_f64(quotients), inv_norm = _mm_cvtsd_f64(_mm_unpackhi_pd(quotients, quotients));
-  const __m128d halves = slerp_far_estrin11_pd(C::atan_ratio_low, C::atan_ratio_high, y);
-  const double yy = y * y, y8 = (yy * yy) * (yy * yy), y11 = (y8 * yy) * y;
-  const double wF = w * (_mm_cvtsd_f64(halves) + y11 * _mm_cvtsd_f64(_mm_unpackhi_pd(halves, halves)));
+  const double wF = slerp_far_atan_sse2(w, y);
   constexpr double pio2_hi = 1.5707963267948966, pio2_lo = 6.123233995736766e-17;
   const double theta = near ? wF : pio2_hi - wF;
   const double theta_lo = near ? 0.0 : ((pio2_hi - theta) - wF) + pio2_lo;
@@ -113,16 +135,7 @@ HAMILTON_ALWAYS_INLINE void slerp_far_sse2(const double* q1, const double* q2, _
   const __m128d toward01 = select_pd(second, _mm_sub_pd(_mm_mul_pd(vv2, a01), _mm_mul_pd(dd, p01)), p01);
   const __m128d toward23 = select_pd(second, _mm_sub_pd(_mm_mul_pd(vv2, a23), _mm_mul_pd(dd, p23)), p23);
   const __m128d start01 = select_pd(second, e01, a01), start23 = select_pd(second, e23, a23);
-  // cos τθ and sin τθ / |v| (slerp_far_cos_sin), the tails in two lanes.
-  const double x = tau * theta, x_lo = tau * theta_lo;
-  const double u = x * x + (2.0 * x) * x_lo;
-  const __m128d tails = slerp_far_estrin8_pd(C::cos_tail, C::sin_tail, u);
-  const double hu = 0.5 * u, wc = 1.0 - hu;
-  const __m128d c = _mm_set1_pd(wc + (((1.0 - wc) - hu) + (u * u) * _mm_cvtsd_f64(tails)));
-  const __m128d s =
-      _mm_set1_pd((x + (x_lo + (x * u) * _mm_cvtsd_f64(_mm_unpackhi_pd(tails, tails)))) * inv_norm);
-  r01 = _mm_add_pd(_mm_mul_pd(c, start01), _mm_mul_pd(s, toward01));
-  r23 = _mm_add_pd(_mm_mul_pd(c, start23), _mm_mul_pd(s, toward23));
+  slerp_far_point_sse2(tau, theta, theta_lo, inv_norm, start01, start23, toward01, toward23, r01, r23);
 }
 
 /// The far form's Gram–Schmidt branch (kernels/slerp_far.hpp: slerp_far_double where
@@ -132,7 +145,6 @@ HAMILTON_ALWAYS_INLINE void slerp_far_sse2(const double* q1, const double* q2, _
 /// (cot θ = d/|v| ≤ 1 there); the directions along the circle p = e − d q1 and p' = q1 − d e.
 HAMILTON_ALWAYS_INLINE void slerp_far_gram_schmidt_sse2(const double* q1, __m128d b01, __m128d b23, double dot, double t,
                                                         __m128d& r01, __m128d& r23) {
-  using C = SlerpFarDouble;
   const bool flip = dot < 0.0;
   const double d = flip ? -dot : dot;
   const __m128d sign = arc_sign_pd(flip);
@@ -145,9 +157,7 @@ HAMILTON_ALWAYS_INLINE void slerp_far_gram_schmidt_sse2(const double* q1, __m128
   const double norm = std::sqrt(vv);
   const __m128d quotients = _mm_div_pd(_mm_set_pd(1.0, d), _mm_set1_pd(norm));
   const double w = _mm_cvtsd_f64(quotients), inv_norm = _mm_cvtsd_f64(_mm_unpackhi_pd(quotients, quotients));
-  const __m128d halves = slerp_far_estrin11_pd(C::atan_ratio_low, C::atan_ratio_high, y);
-  const double yy = y * y, y8 = (yy * yy) * (yy * yy), y11 = (y8 * yy) * y;
-  const double wF = w * (_mm_cvtsd_f64(halves) + y11 * _mm_cvtsd_f64(_mm_unpackhi_pd(halves, halves)));
+  const double wF = slerp_far_atan_sse2(w, y);
   constexpr double pio2_hi = 1.5707963267948966, pio2_lo = 6.123233995736766e-17;
   const double theta = pio2_hi - wF;
   const double theta_lo = ((pio2_hi - theta) - wF) + pio2_lo;
@@ -159,16 +169,7 @@ HAMILTON_ALWAYS_INLINE void slerp_far_gram_schmidt_sse2(const double* q1, __m128
   const __m128d dv = _mm_set1_pd(d);
   const __m128d toward01 = _mm_sub_pd(other01, _mm_mul_pd(dv, start01));
   const __m128d toward23 = _mm_sub_pd(other23, _mm_mul_pd(dv, start23));
-  // cos τθ and sin τθ / |v| (slerp_far_cos_sin).
-  const double x = tau * theta, x_lo = tau * theta_lo;
-  const double u = x * x + (2.0 * x) * x_lo;
-  const __m128d tails = slerp_far_estrin8_pd(C::cos_tail, C::sin_tail, u);
-  const double hu = 0.5 * u, wc = 1.0 - hu;
-  const __m128d c = _mm_set1_pd(wc + (((1.0 - wc) - hu) + (u * u) * _mm_cvtsd_f64(tails)));
-  const __m128d s =
-      _mm_set1_pd((x + (x_lo + (x * u) * _mm_cvtsd_f64(_mm_unpackhi_pd(tails, tails)))) * inv_norm);
-  r01 = _mm_add_pd(_mm_mul_pd(c, start01), _mm_mul_pd(s, toward01));
-  r23 = _mm_add_pd(_mm_mul_pd(c, start23), _mm_mul_pd(s, toward23));
+  slerp_far_point_sse2(tau, theta, theta_lo, inv_norm, start01, start23, toward01, toward23, r01, r23);
 }
 
 /// S's coefficients each twice, a lane pair per coefficient (16-byte aligned), for slerp_wide_sse2.
