@@ -384,5 +384,15 @@ if(HAMILTON_NODE)
                    ${CMAKE_CURRENT_BINARY_DIR}/independent.las ${CMAKE_CURRENT_BINARY_DIR}/independent.csv)
   set_tests_properties("independent: @loaders.gl/las reads LasWriter's file as written" PROPERTIES
                        FIXTURES_REQUIRED independent_las SKIP_RETURN_CODE 77)
+  add_test(NAME "independent: LasWriter writes a LAS 1.4 file of format 7 (colour)"
+           COMMAND write_las_for_independent_reader ${CMAKE_CURRENT_BINARY_DIR}/independent7.las
+                   ${CMAKE_CURRENT_BINARY_DIR}/independent7.csv 7)
+  set_tests_properties("independent: LasWriter writes a LAS 1.4 file of format 7 (colour)" PROPERTIES
+                       FIXTURES_SETUP independent_las7)
+  add_test(NAME "independent: @loaders.gl/las reads LasWriter's format 7 file, colour included, as written"
+           COMMAND ${HAMILTON_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/independent/read_las.mjs
+                   ${CMAKE_CURRENT_BINARY_DIR}/independent7.las ${CMAKE_CURRENT_BINARY_DIR}/independent7.csv)
+  set_tests_properties("independent: @loaders.gl/las reads LasWriter's format 7 file, colour included, as written"
+                       PROPERTIES FIXTURES_REQUIRED independent_las7 SKIP_RETURN_CODE 77)
 endif()
 

@@ -568,6 +568,11 @@ TEST_CASE("policy: las files: std::runtime_error naming the file, std::invalid_a
     CHECK_THROWS_WITH(w.write(&p, 1), Catch::StartsWith("hamilton::LasWriter") && Catch::Contains("point 0"));
   }
   CHECK(!std::ifstream(out).good());
+  hamilton::LasWriterOptions legacy;
+  legacy.point_format = 3;
+  CHECK_THROWS_WITH(hamilton::LasWriter(out, legacy),
+                    Catch::StartsWith("hamilton::LasWriter") && Catch::Contains("point format 3"));
+  CHECK(!std::ifstream(out + ".tmp").good());
   CHECK(hamilton::read_las(dir + "1.2_0.las").size() == 1);
 }
 

@@ -97,6 +97,7 @@ TEST_CASE("read_las: PDAL's 1.2-with-color.las, points 0-2 and 100-102 as PDAL e
   for (int i = 0; i < 6; ++i) {
     for (int k = 0; k < 3; ++k) CHECK(std::abs(p[index[i]].position[k] - expected[i][k]) < 1e-6);
   }
+  CHECK(p[0].color == std::array<std::uint16_t, 4>{68, 77, 88, 0});  // PDAL's red, green, blue of point 0
   check_against_header(h, p);
 }
 
@@ -280,6 +281,80 @@ TEST_CASE("LasWriter: extra float fields after format 6's 30 bytes, described in
   }
   CHECK(same);
   std::remove(path.c_str());
+}
+
+TEST_CASE("LasWriter: formats 7 and 8 carry the colour (and near infrared), extra fields after them", "[las]") {
+  for (const std::uint8_t format : {std::uint8_t(7), std::uint8_t(8)}) {
+    INFO("format " << int(format));
+    const std::string path = scratch("colour.las");
+    hamilton::LasWriterOptions options;
+    options.point_format = format;
+    options.extra_fields = {{"thu95", ""}};
+    std::vector<hamilton::LasPoint> points(3000);
+    std::vector<float> extra(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      hamilton::LasPoint& p = points[i];
+      p.position = Eigen::Vector3d(0.001 * double(i), 2.0, -1.0);
+      p.gps_time = 1e5 + double(i);
+      p.intensity = static_cast<std::uint16_t>(i);
+      p.classification = 6;
+      for (std::size_t k = 0; k < 4; ++k) p.color[k] = static_cast<std::uint16_t>((i * 7919 + k * 1237) % 65536);
+      extra[i] = 0.25f * static_cast<float>(i);
+    }
+    std::vector<Eigen::Vector3d> positions;
+    std::vector<double> times;
+    for (const hamilton::LasPoint& p : points) {
+      positions.push_back(p.position);
+      times.push_back(p.gps_time);
+    }
+    {
+      hamilton::LasWriter w(path, options);
+      w.write(hamilton::Threads{2}, positions.data(), times.data(), points.data(), extra.data(), points.size());
+      w.close();
+    }
+    hamilton::LasHeader h;
+    const std::vector<hamilton::LasPoint> back = hamilton::read_las(path, &h);
+    const std::size_t record = format == 7 ? 36 + 4 : 38 + 4;
+    CHECK(h.point_format == format);
+    CHECK(h.record_length == record);
+    REQUIRE(back.size() == points.size());
+    const std::vector<char> bytes = bytes_of(path);
+    std::size_t wrong = 0;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const char* r = bytes.data() + h.offset_to_points + record * i;
+      // The specification's layout: red, green, blue at bytes 30, 32, 34, near infrared at 36.
+      for (std::size_t k = 0; k < (format == 8 ? 4u : 3u); ++k) {
+        std::uint16_t c = 0;
+        std::memcpy(&c, r + 30 + 2 * k, 2);
+        wrong += c != points[i].color[k];
+        wrong += back[i].color[k] != points[i].color[k];
+      }
+      if (format == 7) wrong += back[i].color[3] != 0;
+      float x = 0;
+      std::memcpy(&x, r + record - 4, 4);
+      wrong += x != extra[i];
+      wrong += back[i].intensity != points[i].intensity || back[i].gps_time != points[i].gps_time;
+    }
+    CHECK(wrong == 0);
+    std::remove(path.c_str());
+  }
+  // Format 6 has no colour: it reads back as 0.
+  const std::string path = scratch("no_colour.las");
+  hamilton::LasPoint p;
+  p.color = {1, 2, 3, 4};
+  {
+    hamilton::LasWriter w(path, hamilton::LasWriterOptions());
+    w.write(&p, 1);
+    w.close();
+  }
+  CHECK(hamilton::read_las(path)[0].color == std::array<std::uint16_t, 4>{});
+  std::remove(path.c_str());
+  for (const std::uint8_t format : {std::uint8_t(0), std::uint8_t(3), std::uint8_t(5), std::uint8_t(9), std::uint8_t(10)}) {
+    hamilton::LasWriterOptions bad;
+    bad.point_format = format;
+    CHECK_THROWS_WITH(hamilton::LasWriter(path, bad), Catch::Contains("point format " + std::to_string(format)));
+    CHECK(!exists(path + ".tmp"));
+  }
 }
 
 TEST_CASE("LAS bad input: a clear error naming the file, and the writer leaves no file", "[las][input]") {

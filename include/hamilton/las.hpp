@@ -1,6 +1,6 @@
 // hamilton/las.hpp — the ASPRS LAS point cloud format: a reader for LAS 1.0–1.4, point data
-// record formats 0–10 (not LAZ), and a streaming writer of LAS 1.4, point format 6, with the
-// coordinate reference system as an OGC WKT record.
+// record formats 0–10 (not LAZ), and a streaming writer of LAS 1.4, point format 6, 7 (with RGB)
+// or 8 (RGB and near infrared), with the coordinate reference system as an OGC WKT record.
 //
 // Conventions: coordinates in the file are int32 counts of a scale
 // (per axis) from an offset, X = x_int · scale + offset; LasPoint holds the scaled values.
@@ -367,8 +367,8 @@ inline std::vector<LasPoint> read_las(const std::string& path, LasHeader* header
   return out;
 }
 
-/// A field LasWriter adds to each point after format 6's 30 bytes: a float32, named in the file's
-/// extra-bytes record (LASF_Spec 4) so that readers show it by name.
+/// A field LasWriter adds to each point after the format's bytes (30, 36 or 38): a float32, named
+/// in the file's extra-bytes record (LASF_Spec 4) so that readers show it by name.
 struct LasExtraField {
   std::string name;         ///< up to 31 characters, e.g. "thu95"
   std::string description;  ///< up to 31 characters
@@ -385,13 +385,16 @@ struct LasWriterOptions {
   std::uint16_t file_source_id = 0;                              ///< flight line or source number
   std::uint16_t creation_day = 0;                                ///< day of the year, 1–366 (0: unknown)
   std::uint16_t creation_year = 0;                               ///< four digits (0: unknown)
-  std::vector<LasExtraField> extra_fields;  ///< float32 fields after each record's 30 bytes (none by default)
+  std::vector<LasExtraField> extra_fields;  ///< float32 fields after each record's format bytes (none by default)
+  /// 6 (30 bytes a point), 7 (36: LasPoint::color's red, green, blue) or 8 (38: and near
+  /// infrared, color[3]); the writer refuses any other.
+  std::uint8_t point_format = 6;
 };
 
-/// A LAS 1.4 file of point format 6 written as points arrive: the header and the WKT record
-/// (and the extra-bytes record of LasWriterOptions::extra_fields) first (the counts and bounds
-/// left to fill), the points, then close() writes the counts, the returns and the bounds and
-/// renames the temporary file to `path`.
+/// A LAS 1.4 file of point format 6, 7 or 8 (LasWriterOptions::point_format) written as points
+/// arrive: the header and the WKT record (and the extra-bytes record of
+/// LasWriterOptions::extra_fields) first (the counts and bounds left to fill), the points, then
+/// close() writes the counts, the returns and the bounds and renames the temporary file to `path`.
 class LasWriter {
  public:
   /// Opens `path`.tmp (next to path) for writing. Throws std::runtime_error if it cannot.
@@ -403,6 +406,10 @@ class LasWriter {
     }
     if (options.wkt.size() > 65534) throw std::invalid_argument("hamilton::LasWriter: the WKT is over 65534 bytes");
     if (options.extra_fields.size() > 64) throw std::invalid_argument("hamilton::LasWriter: more than 64 extra fields");
+    if (options.point_format < 6 || options.point_format > 8) {
+      throw std::invalid_argument("hamilton::LasWriter: point format " + std::to_string(options.point_format) +
+                                  " is not written (6, 7 or 8)");
+    }
     out_.open(temporary_, std::ios::binary | std::ios::trunc);
     if (!out_) throw std::runtime_error("hamilton::LasWriter: cannot write " + temporary_);
     std::vector<char> head(375 + vlr_bytes(), '\0');
@@ -477,7 +484,7 @@ class LasWriter {
     detail::las_put(b + 94, std::uint16_t(375));
     detail::las_put(b + 96, static_cast<std::uint32_t>(375 + vlr_bytes()));
     detail::las_put(b + 100, std::uint32_t((options_.wkt.empty() ? 0 : 1) + (options_.extra_fields.empty() ? 0 : 1)));
-    b[104] = 6;
+    b[104] = static_cast<char>(options_.point_format);
     detail::las_put(b + 105, static_cast<std::uint16_t>(record_bytes()));
     // Legacy counts are 0 for formats 6-10 (the specification), the 1.4 counts below.
     for (int k = 0; k < 3; ++k) {
@@ -538,7 +545,7 @@ class LasWriter {
       for (std::size_t i = first; i < first + count; ++i) {
         encode(i, fields(i), position(i), time(i), part);
         if (fields_count > 0) {
-          char* x = buffer_.data() + bytes * i + 30;
+          char* x = buffer_.data() + bytes * i + format_bytes();
           if (extra != nullptr) {
             std::memcpy(x, extra + fields_count * i, 4 * fields_count);
           } else {
@@ -597,6 +604,10 @@ class LasWriter {
     detail::las_put(r + 18, static_cast<std::int16_t>(std::max(-30000.0, std::min(30000.0, units))));
     detail::las_put(r + 20, p.point_source_id);
     detail::las_put(r + 22, t);
+    if (options_.point_format >= 7) {
+      for (std::size_t k = 0; k < 3; ++k) detail::las_put(r + 30 + 2 * k, p.color[k]);
+    }
+    if (options_.point_format == 8) detail::las_put(r + 36, p.color[3]);
     if (rn >= 1) ++summary.by_return[static_cast<std::size_t>(rn - 1)];
   }
 
@@ -606,8 +617,10 @@ class LasWriter {
   std::size_t vlr_bytes() const {
     return wkt_vlr_bytes() + (options_.extra_fields.empty() ? 0 : 54 + 192 * options_.extra_fields.size());
   }
-  /// Bytes of a point record: format 6's 30 and 4 an extra field.
-  std::size_t record_bytes() const { return 30 + 4 * options_.extra_fields.size(); }
+  /// Bytes of the point format's fields: 30 (format 6), 36 (7) or 38 (8).
+  std::size_t format_bytes() const { return static_cast<std::size_t>(detail::las_format_length(options_.point_format)); }
+  /// Bytes of a point record: the format's and 4 an extra field.
+  std::size_t record_bytes() const { return format_bytes() + 4 * options_.extra_fields.size(); }
 
   std::string path_, temporary_;
   LasWriterOptions options_;

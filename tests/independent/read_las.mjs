@@ -1,7 +1,9 @@
 // Reads a LAS file with @loaders.gl/las (a reader hamilton did not write) and compares it with
 // the values the writer was given, listed in a CSV beside it (tests/independent/write_las.cpp):
 // the header's point count, scale, offset and bounds exactly, each point's coordinates within
-// half the scale (the writer's rounding to counts), intensity and classification exactly.
+// half the scale (the writer's rounding to counts), intensity and classification exactly, and for
+// format 7 the 16-bit red, green and blue exactly (the loader gives 8 bits of each: read once for
+// the low byte, colorDepth 8, and once for the high byte, colorDepth 16).
 //   usage: node read_las.mjs FILE.las EXPECTED.csv      (exit 0: all agree; 1: a difference)
 import {readFileSync} from 'fs';
 
@@ -25,8 +27,9 @@ globalThis.fetch = async (url, ...rest) => {
 
 const [file, expectedFile] = process.argv.slice(2);
 const bytes = readFileSync(file);
-const mesh = await load(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength), LAZRsLoader,
-                        {worker: false, las: {shape: 'mesh', fp64: true}});
+const read = (colorDepth) => load(bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength),
+                                  LAZRsLoader, {worker: false, las: {shape: 'mesh', fp64: true, colorDepth}});
+const mesh = await read(8);
 const h = mesh.loaderData;
 const lines = readFileSync(expectedFile, 'utf8').trim().split('\n');
 const head = Object.fromEntries(lines[0].split(';').map((kv) => kv.split('=')));
@@ -34,7 +37,9 @@ const rows = lines.slice(2).map((l) => l.split(',').map(Number));
 let failures = 0;
 const check = (ok, what) => { if (!ok) { console.error('differs: ' + what); ++failures; } };
 check(h.versionAsString === '1.4', `version ${h.versionAsString}`);
-check(h.pointsFormatId === 6 && h.pointsStructSize === 30, `format ${h.pointsFormatId}, record ${h.pointsStructSize}`);
+const format = Number(head.format);
+check(h.pointsFormatId === format && h.pointsStructSize === (format === 7 ? 36 : 30),
+      `format ${h.pointsFormatId}, record ${h.pointsStructSize}`);
 check(h.pointsCount === rows.length, `count ${h.pointsCount} against ${rows.length}`);
 const scale = head.scale.split(' ').map(Number), offset = head.offset.split(' ').map(Number);
 for (let k = 0; k < 3; ++k) {
@@ -55,6 +60,16 @@ rows.forEach((r, i) => {
   if (cls[i] !== r[4]) check(false, `classification of point ${i}: ${cls[i]} against ${r[4]}`);
 });
 check(worst <= 0.5 + 1e-6, `coordinates ${worst} counts from the values given (at most 0.5)`);
+if (format === 7) {
+  const low = mesh.attributes.COLOR_0.value, high = (await read(16)).attributes.COLOR_0.value;
+  let wrong = 0;
+  rows.forEach((r, i) => {
+    for (let k = 0; k < 3; ++k) wrong += low[4 * i + k] + 256 * high[4 * i + k] !== r[5 + k];
+  });
+  check(wrong === 0, `${wrong} colour values differ from those given`);
+} else {
+  check(mesh.attributes.COLOR_0 === undefined, 'format 6 has no colour');
+}
 for (let k = 0; k < 3; ++k) {
   check(Math.abs(h.mins[k] - lo[k]) <= 1e-9 * Math.abs(lo[k]), `min ${k}: ${h.mins[k]} against ${lo[k]}`);
   check(Math.abs(h.maxs[k] - hi[k]) <= 1e-9 * Math.abs(hi[k]), `max ${k}: ${h.maxs[k]} against ${hi[k]}`);
