@@ -334,6 +334,112 @@ TEST_CASE("hamilton-georeference: one thread and two write the same bytes, CSV a
   CHECK(carried);
 }
 
+TEST_CASE("hamilton-georeference: the input's colour carried (RGB: LAS format 7, with near infrared: 8), in LAS "
+          "and CSV output",
+          "[program]") {
+  TempDir dir;
+  const Survey s(20000);
+  s.write_sbet(dir / "flight.sbet");
+  const std::string base = "--trajectory " + dir / "flight.sbet" + " " + s.calibration() + " --no-progress";
+  const auto colour_of = [](std::size_t i, std::size_t k) { return static_cast<std::uint16_t>((i * 7919 + k * 4099) % 65536); };
+  for (const std::uint8_t format : {std::uint8_t(6), std::uint8_t(7), std::uint8_t(8)}) {
+    INFO("input format " << int(format));
+    hamilton::LasWriterOptions o;
+    o.scale = Vector3d::Constant(1e-4);
+    o.point_format = format;
+    std::vector<hamilton::LasPoint> p(s.times.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      p[i].position = s.points[i];
+      p[i].gps_time = s.times[i];
+      for (std::size_t k = 0; k < 4; ++k) p[i].color[k] = colour_of(i, k);
+    }
+    {
+      hamilton::LasWriter w(dir / "in.las", o);
+      w.write(p.data(), p.size());
+      w.close();
+    }
+    REQUIRE(run(base + " --points " + dir / "in.las" + " --output " + dir / "out.las") == 0);
+    hamilton::LasHeader h;
+    const std::vector<hamilton::LasPoint> out = hamilton::read_las(dir / "out.las", &h);
+    CHECK(h.point_format == format);
+    REQUIRE(out.size() == p.size());
+    const std::size_t channels = format == 8 ? 4 : format == 7 ? 3 : 0;
+    std::size_t wrong = 0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      for (std::size_t k = 0; k < 4; ++k) wrong += out[i].color[k] != (k < channels ? colour_of(i, k) : 0);
+    }
+    CHECK(wrong == 0);
+    // CSV output: the colour's columns after the other fields.
+    REQUIRE(run(base + " --points " + dir / "in.las" + " --output " + dir / "out.csv") == 0);
+    std::string header;
+    const auto rows = read_csv(dir / "out.csv", &header);
+    const std::string names[] = {"", "", "", ",red,green,blue", ",red,green,blue,nir"};
+    CHECK(header == "x,y,z,time,intensity,return_number,number_of_returns,classification,scan_angle,user_data,"
+                    "point_source_id" + names[channels]);
+    REQUIRE(rows.size() == p.size());
+    wrong = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      REQUIRE(rows[i].size() == 11 + channels);
+      for (std::size_t k = 0; k < channels; ++k) wrong += rows[i][11 + k] != colour_of(i, k);
+    }
+    CHECK(wrong == 0);
+  }
+  // CSV input with colour columns: format 7 (red, green, blue), 8 with nir.
+  for (const bool nir : {false, true}) {
+    INFO("nir column: " << nir);
+    {
+      std::ofstream csv(dir / "in.csv");
+      csv << "time,x,y,z,Blue,red,green" << (nir ? ",NIR" : "") << "\n";
+      char b[300];
+      for (std::size_t i = 0; i < s.times.size(); ++i) {
+        std::snprintf(b, sizeof b, "%.17g,%.17g,%.17g,%.17g,%d,%d,%d", s.times[i], s.points[i].x(), s.points[i].y(),
+                      s.points[i].z(), colour_of(i, 2), colour_of(i, 0), colour_of(i, 1));
+        csv << b;
+        if (nir) csv << ',' << colour_of(i, 3);
+        csv << "\n";
+      }
+    }
+    REQUIRE(run(base + " --points " + dir / "in.csv" + " --output " + dir / "csv.las") == 0);
+    hamilton::LasHeader h;
+    const std::vector<hamilton::LasPoint> out = hamilton::read_las(dir / "csv.las", &h);
+    CHECK(h.point_format == (nir ? 8 : 7));
+    REQUIRE(out.size() == s.times.size());
+    std::size_t wrong = 0;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      for (std::size_t k = 0; k < 4; ++k) wrong += out[i].color[k] != (k < 3 || nir ? colour_of(i, k) : 0);
+    }
+    CHECK(wrong == 0);
+  }
+  // A legacy format with colour: PDAL's LAS 1.2 format 3 file, its records' coordinates and
+  // times moved into the survey (the colour bytes kept), gives format 7 with PDAL's colours.
+  {
+    const std::string pdal = std::string(HAMILTON_TEST_DATA_DIR) + "/pdal/las/1.2-with-color.las";
+    std::vector<hamilton::LasPoint> expected = hamilton::read_las(pdal);
+    std::ifstream in(pdal, std::ios::binary);
+    std::string b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::uint32_t offset = 0;
+    std::memcpy(&offset, b.data() + 96, 4);
+    REQUIRE(b[104] == 3);
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      char* r = &b[offset + 34 * i];
+      const std::int32_t xyz[3] = {static_cast<std::int32_t>(100 * (i % 50)), 0, 50000};  // 0.01 m counts
+      const double t = 345600.5 + 0.05 * static_cast<double>(i);
+      std::memcpy(r, xyz, sizeof xyz);
+      std::memcpy(r + 20, &t, 8);
+    }
+    std::ofstream(dir / "legacy.las", std::ios::binary).write(b.data(), static_cast<std::streamsize>(b.size()));
+    REQUIRE(run(base + " --points " + dir / "legacy.las" + " --output " + dir / "legacy_out.las") == 0);
+    hamilton::LasHeader h;
+    const std::vector<hamilton::LasPoint> out = hamilton::read_las(dir / "legacy_out.las", &h);
+    CHECK(h.point_format == 7);
+    REQUIRE(out.size() == expected.size());
+    std::size_t wrong = 0;
+    for (std::size_t i = 0; i < out.size(); ++i) wrong += out[i].color != expected[i].color;
+    CHECK(wrong == 0);
+    CHECK(expected[0].color == std::array<std::uint16_t, 4>{68, 77, 88, 0});  // PDAL's first point's colour
+  }
+}
+
 TEST_CASE("hamilton-georeference: memory bounded whatever the input's size (3e6 returns, peak below 256 MB)",
           "[program]") {
   // 96 MB of returns in, 90 MB of LAS out: read whole, they alone would pass the bar the

@@ -174,9 +174,31 @@ struct Frame {
 };
 
 // ---------------------------------------------------------------- writers
-/// The names of the LAS attributes carried into CSV output (and read from CSV input columns).
+/// The names of the LAS attributes read from CSV input columns: the first field_count are
+/// carried into CSV output from LAS and CSD input, the colour's (red, green, blue, near
+/// infrared) where the input has them.
 const char* const attribute_names[] = {"intensity", "return_number", "number_of_returns", "classification",
-                                       "scan_angle", "user_data", "point_source_id"};
+                                       "scan_angle",  "user_data",     "point_source_id",   "red",
+                                       "green",       "blue",          "nir"};
+constexpr std::size_t field_count = 7, attribute_count = 11;
+
+/// The colour channels the input's points have: 0, 3 (red, green, blue: LAS formats 2, 3, 5, 7,
+/// or CSV columns red, green or blue) or 4 (and near infrared: LAS formats 8, 10, or a CSV
+/// column nir). They choose the output's LAS point format, 6, 7 or 8.
+std::size_t colour_channels(PointsFormat format, const std::string& path) {
+  if (format == PointsFormat::las) {
+    const int f = hamilton::read_las_header(path).point_format;
+    return f == 8 || f == 10 ? 4 : f == 2 || f == 3 || f == 5 || f == 7 ? 3 : 0;
+  }
+  if (format != PointsFormat::csv) return 0;
+  std::size_t channels = 0;
+  for (const std::string& name : hamilton::read_csv_returns_header(path).extra_names()) {
+    const std::string n = lower(name);
+    if (n == "nir") channels = 4;
+    if ((n == "red" || n == "green" || n == "blue") && channels == 0) channels = 3;
+  }
+  return channels;
+}
 
 class Writer {
  public:
@@ -228,8 +250,10 @@ void append_number(std::string& s, T v) {
 
 class CsvOutput : public Writer {
  public:
-  CsvOutput(std::string path, const std::string& header, bool attributes)
-      : path_(std::move(path)), temporary_(path_ + ".tmp"), attributes_(attributes) {
+  /// attributes: the input's LAS fields as columns (attribute_names' first field_count, then
+  /// colour of them: 0, 3 or 4 colour channels).
+  CsvOutput(std::string path, const std::string& header, bool attributes, std::size_t colour)
+      : path_(std::move(path)), temporary_(path_ + ".tmp"), attributes_(attributes), colour_(colour) {
     f_ = std::fopen(temporary_.c_str(), "wb");
     if (!f_) fail("cannot write " + temporary_);
     put(header + "\n");
@@ -265,6 +289,10 @@ class CsvOutput : public Writer {
           text_ += ',';
           append_number(text_, x);
         }
+        for (std::size_t k = 0; k < colour_; ++k) {
+          text_ += ',';
+          append_number(text_, a.color[k]);
+        }
       }
       text_ += '\n';
     }
@@ -287,6 +315,7 @@ class CsvOutput : public Writer {
   }
   std::string path_, temporary_, text_;
   bool attributes_;
+  std::size_t colour_;
   std::FILE* f_ = nullptr;
   std::uint64_t count_ = 0;
 };
@@ -482,7 +511,7 @@ void set_attribute(LasPoint& p, std::size_t k, const std::string& text, const st
   if (!hamilton::detail::parse_double(text, v) || !hamilton::detail::is_finite(v)) {
     fail(where + ": column " + attribute_names[k] + " is not a number: \"" + text + "\"");
   }
-  const double most[] = {65535, 15, 15, 255, 180, 255, 65535};
+  const double most[] = {65535, 15, 15, 255, 180, 255, 65535, 65535, 65535, 65535, 65535};
   if (k != 4 && (v != std::floor(v) || v < 0 || v > most[k])) {
     fail(where + ": column " + attribute_names[k] + " is not a whole number from 0 to " +
          std::to_string(static_cast<int>(most[k])) + ": \"" + text + "\"");
@@ -494,7 +523,8 @@ void set_attribute(LasPoint& p, std::size_t k, const std::string& text, const st
     case 3: p.classification = static_cast<std::uint8_t>(v); break;
     case 4: p.scan_angle = static_cast<float>(std::max(-180.0, std::min(180.0, v))); break;
     case 5: p.user_data = static_cast<std::uint8_t>(v); break;
-    default: p.point_source_id = static_cast<std::uint16_t>(v); break;
+    case 6: p.point_source_id = static_cast<std::uint16_t>(v); break;
+    default: p.color[k - field_count] = static_cast<std::uint16_t>(v); break;
   }
 }
 
@@ -522,9 +552,9 @@ void read_csv(Run& run, bool las_output) {
       [&](const hamilton::CsvReturnsHeader& h) {
         for (const std::string& name : h.extra_names()) {
           std::size_t k = 0;
-          while (k < 7 && lower(name) != attribute_names[k]) ++k;
-          attribute_of.push_back(k < 7 ? k : 99);
-          any_attribute = any_attribute || k < 7;
+          while (k < attribute_count && lower(name) != attribute_names[k]) ++k;
+          attribute_of.push_back(k < attribute_count ? k : 99);
+          any_attribute = any_attribute || k < attribute_count;
         }
         if (!las_output) run.chunk.extra_count = h.extra.size();
       },
@@ -678,8 +708,10 @@ int run(const Options& o) {
 
   const bool las = ext == "las";
   const bool attributes = o.format == PointsFormat::las || o.format == PointsFormat::optech_csd;
+  const std::size_t colour = colour_channels(o.format, o.points);
   if (las) {
     hamilton::LasWriterOptions lo;
+    lo.point_format = colour == 4 ? 8 : colour == 3 ? 7 : 6;
     lo.wkt = r.frame.wkt();
     lo.adjusted_standard_gps_time = r.gps_week >= 0;
     lo.generating_software = "hamilton-georeference";
@@ -695,9 +727,9 @@ int run(const Options& o) {
       for (const std::string& name : hamilton::read_csv_returns_header(o.points).extra_names()) header += "," + name;
     }
     if (attributes) {
-      for (const char* name : attribute_names) header += std::string(",") + name;
+      for (std::size_t k = 0; k < field_count + colour; ++k) header += std::string(",") + attribute_names[k];
     }
-    r.writer = std::make_unique<CsvOutput>(o.output, header, attributes);
+    r.writer = std::make_unique<CsvOutput>(o.output, header, attributes, attributes ? colour : 0);
   }
 
   switch (o.format) {

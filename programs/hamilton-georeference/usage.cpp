@@ -39,7 +39,8 @@ OPTIONS
                          sensor frame). csv: a header line naming time,x,y,z (any order; other
                          columns are carried into CSV output, and intensity, return_number,
                          number_of_returns, classification, scan_angle, user_data,
-                         point_source_id into LAS output). las: LAS 1.0-1.4, point formats
+                         point_source_id, red, green, blue, nir into LAS output). las: LAS
+                         1.0-1.4, point formats
                          0-10 (not LAZ), sensor-frame coordinates and GPS time (adjusted
                          standard time needs --gps-week). optech-csd: Optech's CSD, range and
                          scan angle per pulse, its calibration and GPS week in the header.
@@ -84,12 +85,14 @@ OPTIONS
     --help               This text.
 
 OUTPUT
-    LAS: version 1.4, point format 6, scale 1 mm (1e-8 degree for geodetic), an offset near the
-    data, the CRS as an OGC WKT record (LASF_Projection 2112; global encoding bit 4), GPS time
-    t + DT. LAS or Optech input carries intensity, returns, classification, flags, scan angle,
-    user data and point source through.
+    LAS: version 1.4, point format 6, or 7 when the input has colour (red, green, blue), 8 with
+    near infrared as well; scale 1 mm (1e-8 degree for geodetic), an offset near the data, the
+    CRS as an OGC WKT record (LASF_Projection 2112; global encoding bit 4), GPS time t + DT. LAS
+    or Optech input carries intensity, returns, classification, flags, scan angle, user data,
+    point source and colour through (not waveform packets or extra bytes).
     CSV: a header line, then x,y,z,time (longitude,latitude,height,time for geodetic) and the
-    carried columns, numbers in the shortest form that reads back exactly.
+    carried columns (red,green,blue[,nir] last where a LAS input has colour), numbers in the
+    shortest form that reads back exactly.
 
 EXIT STATUS
     0 on success; 1 when an input cannot be read or is wrong (the message names the file and the
