@@ -10,6 +10,7 @@
 #include <hamilton/optech_csd.hpp>
 #include <hamilton/transverse_mercator.hpp>
 #include <hamilton/rotation.hpp>
+#include <hamilton/sensor_returns.hpp>
 #include <hamilton/uncertainty.hpp>
 
 #include <catch2/catch.hpp>
@@ -438,6 +439,60 @@ TEST_CASE("hamilton-georeference: the input's colour carried (RGB: LAS format 7,
     CHECK(wrong == 0);
     CHECK(expected[0].color == std::array<std::uint16_t, 4>{68, 77, 88, 0});  // PDAL's first point's colour
   }
+}
+
+TEST_CASE("hamilton-georeference: CSV input quoted as R's write.csv writes it, its text columns quoted again in CSV "
+          "output where they need it",
+          "[program]") {
+  TempDir dir;
+  const Survey s(2000);
+  s.write_sbet(dir / "flight.sbet");
+  s.write_binary(dir / "returns.bin");
+  const std::string base = "--trajectory " + dir / "flight.sbet" + " " + s.calibration() + " --no-progress";
+  {
+    std::ofstream csv(dir / "quoted.csv");
+    csv << "\"time\",\"x\",\"y\",\"z\",\"site, line\",\"intensity\"\n";
+    char b[300];
+    for (std::size_t i = 0; i < s.times.size(); ++i) {
+      std::snprintf(b, sizeof b, "%.17g,%.17g,%.17g,%.17g,\"A, \"\"%zu\"\"\",\"%zu\"\n", s.times[i], s.points[i].x(),
+                    s.points[i].y(), s.points[i].z(), i, i % 1000);
+      csv << b;
+    }
+  }
+  REQUIRE(run(base + " --points " + dir / "quoted.csv" + " --output " + dir / "quoted_out.csv") == 0);
+  REQUIRE(run(base + " --points " + dir / "returns.bin" + " --output " + dir / "bin_out.csv") == 0);
+  // The output is CSV that the program's own reader takes: its text column read back as given.
+  hamilton::CsvReturnsHeader h;
+  std::vector<std::string> text;
+  std::vector<hamilton::SensorReturn> back;
+  {
+    std::ifstream in(dir / "quoted_out.csv");
+    std::string header;
+    std::getline(in, header);
+    CHECK(header == "x,y,z,time,\"site, line\",intensity");
+  }
+  hamilton::read_csv_returns_blocks(
+      dir / "quoted_out.csv", [&](const hamilton::CsvReturnsHeader& got) { h = got; },
+      [&](const hamilton::SensorReturn* r, const std::string* e, std::size_t n) {
+        back.insert(back.end(), r, r + n);
+        text.insert(text.end(), e, e + 2 * n);
+      });
+  CHECK(h.extra_names() == std::vector<std::string>{"site, line", "intensity"});
+  const auto reference = read_csv(dir / "bin_out.csv");
+  REQUIRE(back.size() == reference.size());
+  std::size_t wrong = 0;
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    wrong += text[2 * i] != "A, \"" + std::to_string(i) + "\"" || text[2 * i + 1] != std::to_string(i % 1000);
+    wrong += back[i].point != Vector3d(reference[i][0], reference[i][1], reference[i][2]) || back[i].time != reference[i][3];
+  }
+  CHECK(wrong == 0);
+  // To LAS, the quoted intensity column fills the intensity field.
+  REQUIRE(run(base + " --points " + dir / "quoted.csv" + " --output " + dir / "quoted.las") == 0);
+  const std::vector<hamilton::LasPoint> las = hamilton::read_las(dir / "quoted.las");
+  REQUIRE(las.size() == s.times.size());
+  wrong = 0;
+  for (std::size_t i = 0; i < las.size(); ++i) wrong += las[i].intensity != i % 1000;
+  CHECK(wrong == 0);
 }
 
 TEST_CASE("hamilton-georeference: memory bounded whatever the input's size (3e6 returns, peak below 256 MB)",

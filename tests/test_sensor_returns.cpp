@@ -1,6 +1,6 @@
 // Tests of hamilton/sensor_returns.hpp: the binary and CSV returns files written here and read
-// back exactly (every double through the shortest decimal), streamed in blocks; and every bad
-// file an error naming it, the line and the record.
+// back exactly (every double through the shortest decimal), streamed in blocks; CSV quoting as
+// R's write.csv writes it; and every bad file an error naming it, the line and the record.
 #include <hamilton/sensor_returns.hpp>
 
 #include <catch2/catch.hpp>
@@ -117,6 +117,45 @@ TEST_CASE("read_csv_returns_blocks: every bad file an error naming it, the line 
   CHECK(csv_error("time,x,y,z\n1,2,3,4 5\n").find("column z") != std::string::npos);
   CHECK(csv_error("time,x,y,z\n" + std::string(std::size_t(3) << 20, '1')).find("over 1 MiB") != std::string::npos);
   CHECK(csv_error("time,x,y,z\n 1 ,+2,\t3,4\n").empty());  // spaces around a number and a '+' are fine
+}
+
+TEST_CASE("read_csv_returns_blocks: RFC 4180 quoting (R's write.csv), undone, and csv_field quotes where needed",
+          "[sensor_returns][input]") {
+  TempFile f;
+  // As R's write.csv writes: every name and text quoted, "" for a quote; numbers quoted too here.
+  f.write("\"time\",\"x\", \"Y\" ,\"z\",\"note\",\"empty\"\r\n"
+          "1,2,3,4,\"a, \"\"b\"\"\",\"\"\n"
+          "\"5.5\", 6 ,7,8,\"\"\"\",\n"
+          "9,10,11,12,plain \"inner\" quote, \"c\" \n");
+  std::vector<std::string> extra;
+  hamilton::CsvReturnsHeader h;
+  const std::vector<hamilton::SensorReturn> r = read_csv(f.path, &extra, &h);
+  CHECK(h.names == std::vector<std::string>{"time", "x", "Y", "z", "note", "empty"});
+  REQUIRE(r.size() == 3);
+  CHECK(r[1].time == 5.5);
+  CHECK(r[1].point == Eigen::Vector3d(6, 7, 8));
+  CHECK(extra == std::vector<std::string>{"a, \"b\"", "", "\"", "", "plain \"inner\" quote", "c"});
+  // What is wrong is named with the line and the record.
+  CHECK(csv_error("time,x,y,z,note\n1,2,3,4,\"open\n").find("line 2 (record 0): a quoted field is not closed") !=
+        std::string::npos);
+  CHECK(csv_error("time,x,y,z,note\n1,2,3,4,ok\n1,2,3,4,\"a\"b\n").find("line 3 (record 1): text follows") !=
+        std::string::npos);
+  CHECK(csv_error("\"time,x,y,z\n").find("line 1: a quoted field is not closed") != std::string::npos);
+  CHECK(csv_error("time,x,y,z\n\"1\"2,2,3,4\n").find("text follows") != std::string::npos);
+  // csv_field: quoted only where a comma, a quote or a line break needs it; read back as given.
+  CHECK(hamilton::csv_field("n0") == "n0");
+  CHECK(hamilton::csv_field(" a b ") == " a b ");
+  CHECK(hamilton::csv_field("a,b") == "\"a,b\"");
+  CHECK(hamilton::csv_field("say \"hi\"") == "\"say \"\"hi\"\"\"");
+  const std::vector<std::string> texts = {"", "a,b", "\"", "\"\"", " \"x", ",", "a\"\"b,", "  ", "x y"};
+  std::string file = "time,x,y,z";
+  for (std::size_t k = 0; k < texts.size(); ++k) file += ",c" + std::to_string(k);
+  file += "\n1,2,3,4";
+  for (const std::string& t : texts) file += "," + hamilton::csv_field(t);
+  f.write(file + "\n");
+  extra.clear();
+  REQUIRE(read_csv(f.path, &extra).size() == 1);
+  CHECK(extra == texts);
 }
 
 TEST_CASE("read_binary_returns_blocks: a size that is not whole records, a non-finite value, a missing file",

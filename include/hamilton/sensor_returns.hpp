@@ -5,15 +5,18 @@
 //           trajectory's time base), x, y, z (metres, sensor frame); no header;
 //   CSV:    a header line naming the columns, comma-separated; the columns named time, x, y and z
 //           (any order, names trimmed and matched without case) are the return, every other
-//           column is carried through as text. No quoting: a field holds no comma. Lines end in
+//           column is carried through as text. A field may be quoted as RFC 4180 has it (as R's
+//           write.csv and spreadsheets write them): "a, ""b""" is the text a, "b"; blanks
+//           around the quotes are allowed; a quoted field does not span lines. Lines end in
 //           LF or CR LF; empty lines are skipped.
 //
 // Both stream the file in blocks (memory bounded whatever its size) and check every record,
 // throwing std::runtime_error that names the file and the record (counted from 0; for CSV also
 // the line, counted from 1): a missing or unreadable file, a binary size that is not a whole
 // number of records, a CSV without a header naming time, x, y and z, a line with another number
-// of fields than the header, a field of the four that is not a number (the whole field, spaces
-// around it allowed), a time or coordinate that is not finite, a line over 1 MiB.
+// of fields than the header, a quote not closed on its line or followed by text before the
+// next comma, a field of the four that is not a number (the whole field, spaces around it
+// allowed), a time or coordinate that is not finite, a line over 1 MiB.
 #pragma once
 
 #include <hamilton/core/scalar.hpp>
@@ -27,6 +30,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -69,14 +73,48 @@ inline std::string_view trim_view(std::string_view s) {
   return s;
 }
 
-/// The fields of a line split at commas (views into it), into fields.
-inline void split_commas(std::string_view line, std::vector<std::string_view>& fields) {
+/// The fields of a line split at commas, into fields, with RFC 4180's quoting undone: a field
+/// whose first character other than a blank is " holds the text up to the closing " ("" inside
+/// standing for one "), blanks allowed after it. The fields view the line, or for a quoted field
+/// with "" inside, a string kept in unescaped. Returns nullptr, or what is wrong: a quote not
+/// closed on the line, or text between a closing quote and the next comma.
+inline const char* split_fields(std::string_view line, std::vector<std::string_view>& fields,
+                                std::deque<std::string>& unescaped) {
   fields.clear();
-  for (;;) {
-    const std::size_t comma = line.find(',');
-    fields.push_back(line.substr(0, comma));
-    if (comma == std::string_view::npos) return;
-    line.remove_prefix(comma + 1);
+  unescaped.clear();
+  const auto blank = [](char c) { return c == ' ' || c == '\t'; };
+  for (std::size_t i = 0;;) {
+    std::size_t open = i;
+    while (open < line.size() && blank(line[open])) ++open;
+    if (open == line.size() || line[open] != '"') {  // unquoted: up to the next comma
+      const std::size_t comma = line.find(',', i);
+      fields.push_back(line.substr(i, comma == std::string_view::npos ? std::string_view::npos : comma - i));
+      if (comma == std::string_view::npos) return nullptr;
+      i = comma + 1;
+      continue;
+    }
+    std::size_t close = open + 1;
+    bool doubled = false;
+    for (;; close += 2, doubled = true) {
+      close = line.find('"', close);
+      if (close == std::string_view::npos) return "a quoted field is not closed on its line";
+      if (close + 1 == line.size() || line[close + 1] != '"') break;
+    }
+    std::string_view text = line.substr(open + 1, close - open - 1);
+    if (doubled) {
+      std::string& u = unescaped.emplace_back();
+      for (std::size_t k = 0; k < text.size(); ++k) {
+        u += text[k];
+        if (text[k] == '"') ++k;  // "" stands for one "
+      }
+      text = u;
+    }
+    fields.push_back(text);
+    std::size_t after = close + 1;
+    while (after < line.size() && blank(line[after])) ++after;
+    if (after == line.size()) return nullptr;
+    if (line[after] != ',') return "text follows a quoted field's closing quote";
+    i = after + 1;
   }
 }
 
@@ -93,7 +131,10 @@ inline bool parse_double(std::string_view field, double& value) {
 inline CsvReturnsHeader csv_returns_header(std::string_view line, const std::string& path) {
   CsvReturnsHeader h;
   std::vector<std::string_view> fields;
-  split_commas(line, fields);
+  std::deque<std::string> unescaped;
+  if (const char* wrong = split_fields(line, fields, unescaped)) {
+    returns_fail("read_csv_returns", path, "line 1: " + std::string(wrong));
+  }
   const std::size_t none = fields.size();
   std::size_t found[4] = {none, none, none, none};
   const char* wanted[4] = {"time", "x", "y", "z"};
@@ -133,6 +174,7 @@ inline void csv_returns_rows(const char* text, std::size_t n, const CsvReturnsHe
                              std::size_t& line, std::size_t& record, std::vector<SensorReturn>& returns,
                              std::vector<std::string>& extra) {
   std::vector<std::string_view> fields;
+  std::deque<std::string> unescaped;
   for (std::size_t start = 0; start < n;) {
     const std::size_t end = static_cast<std::size_t>(static_cast<const char*>(std::memchr(text + start, '\n', n - start)) - text);
     std::string_view row(text + start, end - start);
@@ -140,8 +182,9 @@ inline void csv_returns_rows(const char* text, std::size_t n, const CsvReturnsHe
     ++line;
     if (!row.empty() && row.back() == '\r') row.remove_suffix(1);
     if (trim_view(row).empty()) continue;
-    split_commas(row, fields);
+    const char* wrong = split_fields(row, fields, unescaped);
     const std::string where = "line " + std::to_string(line) + " (record " + std::to_string(record) + ")";
+    if (wrong != nullptr) returns_fail("read_csv_returns", path, where + ": " + wrong);
     if (fields.size() != h.names.size()) {
       returns_fail("read_csv_returns", path,
                    where + " has " + std::to_string(fields.size()) + " fields, the header " + std::to_string(h.names.size()));
@@ -164,6 +207,19 @@ inline void csv_returns_rows(const char* text, std::size_t n, const CsvReturnsHe
 }
 
 }  // namespace detail
+
+/// text as one CSV field that read_csv_returns_blocks gives back as text: as it is, or quoted
+/// (RFC 4180, " doubled) where it holds a comma, a quote or a line break (a field with a line
+/// break is valid CSV, but that reader takes no quoted line breaks).
+inline std::string csv_field(std::string_view text) {
+  if (text.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(text);
+  std::string out = "\"";
+  for (const char c : text) {
+    out += c;
+    if (c == '"') out += '"';
+  }
+  return out += '"';
+}
 
 /// Streams a binary returns file (see the header) to block(returns, n) in blocks of up to 65 536.
 /// Throws std::runtime_error naming the file and the record (see the header).

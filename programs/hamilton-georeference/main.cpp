@@ -279,7 +279,7 @@ class CsvOutput : public Writer {
           append_number(text_, uncertainty[2 * i + static_cast<std::size_t>(k)]);
         }
       }
-      for (std::size_t k = 0; k < c.extra_count; ++k) (text_ += ',') += c.extra[i * c.extra_count + k];
+      for (std::size_t k = 0; k < c.extra_count; ++k) (text_ += ',') += hamilton::csv_field(c.extra[i * c.extra_count + k]);
       if (attributes_) {
         const LasPoint& a = c.attributes[i];
         const double v[] = {double(a.intensity), double(a.return_number), double(a.number_of_returns),
@@ -724,7 +724,9 @@ int run(const Options& o) {
     std::string header = o.crs == Crs::geodetic ? "longitude,latitude,height,time" : "x,y,z,time";
     if (r.budget) header += ",thu95,tvu95";
     if (o.format == PointsFormat::csv) {
-      for (const std::string& name : hamilton::read_csv_returns_header(o.points).extra_names()) header += "," + name;
+      for (const std::string& name : hamilton::read_csv_returns_header(o.points).extra_names()) {
+        header += "," + hamilton::csv_field(name);
+      }
     }
     if (attributes) {
       for (std::size_t k = 0; k < field_count + colour; ++k) header += std::string(",") + attribute_names[k];

@@ -39,10 +39,10 @@ OPTIONS
                          sensor frame). csv: a header line naming time,x,y,z (any order; other
                          columns are carried into CSV output, and intensity, return_number,
                          number_of_returns, classification, scan_angle, user_data,
-                         point_source_id, red, green, blue, nir into LAS output). las: LAS
-                         1.0-1.4, point formats
-                         0-10 (not LAZ), sensor-frame coordinates and GPS time (adjusted
-                         standard time needs --gps-week). optech-csd: Optech's CSD, range and
+                         point_source_id, red, green, blue, nir into LAS output; fields may
+                         be quoted, "a, ""b"""). las: LAS 1.0-1.4, point formats 0-10 (not
+                         LAZ), sensor-frame coordinates and GPS time (adjusted standard time
+                         needs --gps-week). optech-csd: Optech's CSD, range and
                          scan angle per pulse, its calibration and GPS week in the header.
                          Default: from the extension (.las, .csv, .csd; otherwise binary).
     --boresight R,P,Y    Boresight angles in degrees: R_s^b = R_z(Y) R_y(P) R_x(R), sensor to

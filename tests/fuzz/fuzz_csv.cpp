@@ -1,14 +1,18 @@
 // Fuzz harness: sensor_returns.hpp's CSV reader on arbitrary text, and on a valid header with
 // fuzzed rows. Invariants: every input either reads (each return finite, as many extra fields a
-// row as the header has other columns, the header naming time, x, y and z) or throws
+// row as the header has other columns, the header naming time, x, y and z, each extra field
+// without a line break and given back as itself when csv_field writes it) or throws
 // std::runtime_error naming the file; nothing else escapes, and the sanitizers see nothing.
 #include <hamilton/sensor_returns.hpp>
 
 #include "fuzz_support.hpp"
 
 #include <cstdio>
+#include <deque>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace hamilton_fuzz {
 
@@ -26,6 +30,8 @@ void harness(const std::uint8_t* data, std::size_t size) {
   std::FILE* f = fmemopen(text.empty() ? nullptr : &text[0], text.size(), "rb");
   if (f == nullptr) return;  // (fmemopen takes no empty buffer on some libcs)
   std::size_t extra_count = 0, rows = 0;
+  std::vector<std::string_view> fields;
+  std::deque<std::string> unescaped;
   try {
     hamilton::detail::csv_returns_stream(
         f, "fuzz.csv",
@@ -39,7 +45,14 @@ void harness(const std::uint8_t* data, std::size_t size) {
             FUZZ_CHECK(hamilton::detail::is_finite(r[i].time));
             FUZZ_CHECK(hamilton::detail::is_finite(r[i].point.x()) && hamilton::detail::is_finite(r[i].point.y()) &&
                        hamilton::detail::is_finite(r[i].point.z()));
-            for (std::size_t k = 0; k < extra_count; ++k) FUZZ_CHECK(extra[i * extra_count + k].find(',') == std::string::npos);
+            for (std::size_t k = 0; k < extra_count; ++k) {
+              const std::string& e = extra[i * extra_count + k];
+              FUZZ_CHECK(e.find('\n') == std::string::npos);
+              // Written by csv_field, the field reads back as itself, alone.
+              const std::string written = hamilton::csv_field(e);
+              FUZZ_CHECK(hamilton::detail::split_fields(written, fields, unescaped) == nullptr);
+              FUZZ_CHECK(fields.size() == 1 && fields[0] == e);
+            }
           }
           rows += n;
         });

@@ -243,6 +243,8 @@ def csv_seeds():
     yield "fields", b"\x01" + b"1,2,3,4,5\n1,2,3\n"
     yield "not_numbers", b"\x01" + b"1,2,3,4,5,a\nnan,inf,1e400,-0x1p3,5,b\n"
     yield "empty", b""
+    yield "quoted", b'"time","x","y","z","note"\r\n1,2,3,4,"a, ""b"""\n"5", 6 ,7,8, "c" \n'
+    yield "quoted_bad", b"\x01" + b'1,2,3,4,5,"open\n1,2,3,4,"a"b,c\n'
 
 
 def csd_seeds():
