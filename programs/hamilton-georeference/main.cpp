@@ -250,8 +250,8 @@ void append_number(std::string& s, T v) {
 
 class CsvOutput : public Writer {
  public:
-  /// attributes: the input's LAS fields as columns (attribute_names' first field_count, then
-  /// colour of them: 0, 3 or 4 colour channels).
+  /// attributes: the input's LAS fields as columns (the first field_count names of
+  /// attribute_names), then its colour channels (colour of them: 0, 3 or 4).
   CsvOutput(std::string path, const std::string& header, bool attributes, std::size_t colour)
       : path_(std::move(path)), temporary_(path_ + ".tmp"), attributes_(attributes), colour_(colour) {
     f_ = std::fopen(temporary_.c_str(), "wb");
