@@ -145,6 +145,12 @@ struct Survey {
     write_binary(dir / "returns.bin");
     return "--trajectory " + dir / "flight.sbet" + " --points " + dir / "returns.bin";
   }
+  /// Writes dir/flight.sbet; the program's options for it, the calibration and no progress bar
+  /// (the returns left to name).
+  std::string write_trajectory(const TempDir& dir) const {
+    write_sbet(dir / "flight.sbet");
+    return "--trajectory " + dir / "flight.sbet" + " " + calibration() + " --no-progress";
+  }
   void write_binary(const std::string& path) const {
     std::ofstream out(path, std::ios::binary);
     for (std::size_t i = 0; i < times.size(); ++i) {
@@ -256,9 +262,8 @@ TEST_CASE("hamilton-georeference: one thread and two write the same bytes, CSV a
           "[program]") {
   TempDir dir;
   const Survey s(300000);
-  s.write_sbet(dir / "flight.sbet");
+  const std::string base = s.write_trajectory(dir);
   s.write_binary(dir / "returns.bin");
-  const std::string base = "--trajectory " + dir / "flight.sbet" + " " + s.calibration() + " --no-progress";
   REQUIRE(run(base + " --points " + dir / "returns.bin" + " --threads 1 --output " + dir / "one.las") == 0);
   REQUIRE(run(base + " --points " + dir / "returns.bin" + " --threads 2 --output " + dir / "two.las") == 0);
   const auto bytes = [](const std::string& p) {
@@ -340,8 +345,7 @@ TEST_CASE("hamilton-georeference: the input's colour carried (RGB: LAS format 7,
           "[program]") {
   TempDir dir;
   const Survey s(20000);
-  s.write_sbet(dir / "flight.sbet");
-  const std::string base = "--trajectory " + dir / "flight.sbet" + " " + s.calibration() + " --no-progress";
+  const std::string base = s.write_trajectory(dir);
   const auto colour_of = [](std::size_t i, std::size_t k) { return static_cast<std::uint16_t>((i * 7919 + k * 4099) % 65536); };
   for (const std::uint8_t format : {std::uint8_t(6), std::uint8_t(7), std::uint8_t(8)}) {
     INFO("input format " << int(format));
@@ -446,9 +450,8 @@ TEST_CASE("hamilton-georeference: CSV input quoted as R's write.csv writes it, i
           "[program]") {
   TempDir dir;
   const Survey s(2000);
-  s.write_sbet(dir / "flight.sbet");
+  const std::string base = s.write_trajectory(dir);
   s.write_binary(dir / "returns.bin");
-  const std::string base = "--trajectory " + dir / "flight.sbet" + " " + s.calibration() + " --no-progress";
   {
     std::ofstream csv(dir / "quoted.csv");
     csv << "\"time\",\"x\",\"y\",\"z\",\"site, line\",\"intensity\"\n";
